@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(dfcov VERSION 0.1.0 LANGUAGES CXX)
+
+# The controller library (common + firmware/controller) builds everywhere, cross builds
+# included; the host simulator and the benchmarks need host libraries and are optional.
+option(DFCOV_BUILD_HOST_SIM "Build the host simulator (dfsim) and its tests" ON)
+option(DFCOV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DFCOV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+include(cmake/dfcov_flags.cmake)
+
+add_subdirectory(common)
+add_subdirectory(firmware)
+if(DFCOV_BUILD_HOST_SIM)
+  add_subdirectory(host_sim)
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(DFCOV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

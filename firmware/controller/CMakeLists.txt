@@ -1,0 +1,18 @@
+# The DF controller library: pure computation, restricted C++ (see cmake/dfcov_flags.cmake).
+add_library(dfcov_controller STATIC
+  src/adf/adf.cpp
+  src/adf/field_of_view.cpp
+  src/adf/gaussian.cpp
+  src/adf/polynomial.cpp
+  src/task/cost.cpp
+  src/task/task_field.cpp
+  src/task/task_spec.cpp
+  src/decide/collision_term.cpp
+  src/decide/coverage_term.cpp
+  src/decide/input_mapping.cpp
+  src/decide/step_guard.cpp
+  src/agent_controller.cpp
+)
+target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dfcov_controller PUBLIC dfcov_common)
+dfcov_restricted(dfcov_controller)

@@ -1,0 +1,10 @@
+#pragma once
+// Gaussian ADF (1.2): d = A·exp(−½ (Rθ Δ)ᵀ Σ⁻¹ (Rθ Δ)), Δ = q − Sp, Σ = diag(σx², σy²).
+#include "dfcov/controller/adf/adf.hpp"
+
+namespace dfcov::ctrl {
+
+double gaussian_value(const AdfParams& params, const Pose& pose, const Vec2& q);
+AdfSample gaussian_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
+
+}  // namespace dfcov::ctrl

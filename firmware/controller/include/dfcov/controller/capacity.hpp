@@ -1,0 +1,22 @@
+#pragma once
+// Every capacity of the controller, fixed at compile time. A board build may lower them
+// (e.g. -DDFCOV_MAX_MAP_CELLS=16384); the map, team and mission chosen at run time must fit.
+#include <cstddef>
+
+#ifndef DFCOV_MAX_MAP_CELLS
+#define DFCOV_MAX_MAP_CELLS 65536  // e.g. 256 × 256 cells: 100 m × 100 m at 0.4 m
+#endif
+#ifndef DFCOV_MAX_NEIGHBOURS
+#define DFCOV_MAX_NEIGHBOURS 32
+#endif
+#ifndef DFCOV_MAX_TARGETS
+#define DFCOV_MAX_TARGETS 16
+#endif
+
+namespace dfcov::ctrl {
+
+inline constexpr std::size_t kMaxMapCells = DFCOV_MAX_MAP_CELLS;
+inline constexpr std::size_t kMaxNeighbours = DFCOV_MAX_NEIGHBOURS;
+inline constexpr std::size_t kMaxTargets = DFCOV_MAX_TARGETS;
+
+}  // namespace dfcov::ctrl

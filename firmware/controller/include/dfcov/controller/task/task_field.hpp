@@ -1,0 +1,40 @@
+#pragma once
+// The agent's copy of d* on its own map. Static densities are rasterised once when the mission
+// arrives, so a tick only reads memory; targets are evaluated where needed because they move.
+#include <array>
+#include <cstddef>
+
+#include "dfcov/common/grid.hpp"
+#include "dfcov/common/span.hpp"
+#include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/task/task_spec.hpp"
+
+namespace dfcov::ctrl {
+
+class TaskField {
+ public:
+  Status configure(const GridSpec& grid);
+  // Replaces the task. A raster density must be supplied afterwards with set_raster.
+  Status set_task(const TaskSpec& task);
+  // One value per map cell, row-major; every value finite and ≥ 0.
+  Status set_raster(Span<const float> values);
+  Status move_target(std::size_t index, double x_m, double y_m);
+
+  const GridSpec& grid() const { return grid_; }
+  const TaskSpec& task() const { return task_; }
+  bool ready() const { return ready_; }
+
+  // d* at map cell `cell` whose centre is q.
+  double desired(std::size_t cell, const Vec2& q) const;
+
+ private:
+  void rasterise_sinusoid();
+
+  GridSpec grid_{};
+  TaskSpec task_{};
+  bool configured_ = false;
+  bool ready_ = false;
+  std::array<float, kMaxMapCells> raster_{};
+};
+
+}  // namespace dfcov::ctrl

@@ -1,0 +1,141 @@
+#include "dfcov/controller/agent_controller.hpp"
+
+#include <cmath>
+
+#include "dfcov/controller/decide/coverage_term.hpp"
+
+namespace dfcov::ctrl {
+
+Status validate(const AgentConfig& config) {
+  Status s = validate(config.adf);
+  if (is_ok(s)) s = validate(config.limits);
+  if (is_ok(s)) s = validate(config.radii);
+  if (is_ok(s)) s = validate(StepGuardParams{config.radii.safety_m, config.period_s, config.guard_share});
+  if (!is_ok(s)) return s;
+  if (!std::isfinite(config.look_ahead_m) || !std::isfinite(config.gains.coverage) ||
+      !std::isfinite(config.gains.collision)) {
+    return Status::not_finite;
+  }
+  if (config.look_ahead_m <= 0.0 || config.gains.coverage < 0.0 || config.gains.collision < 0.0) {
+    return Status::invalid_argument;
+  }
+  if (config.dynamics != DynamicsKind::single_integrator && config.dynamics != DynamicsKind::unicycle) {
+    return Status::invalid_argument;
+  }
+  // The guard only sees neighbours within R. An agent beyond R may be ignored only if no
+  // step can close share·(R − r): the fastest step must stay below that.
+  const double fastest_step_m = config.limits.max_speed_mps * config.period_s;
+  if (fastest_step_m > config.guard_share * (config.radii.detection_m - config.radii.safety_m)) {
+    return Status::invalid_argument;
+  }
+  return Status::ok;
+}
+
+Status AgentController::configure(const AgentConfig& config, const GridSpec& grid) {
+  configured_ = false;
+  has_mission_ = false;
+  Status s = validate(config);
+  if (is_ok(s)) s = task_.configure(grid);
+  if (!is_ok(s)) return s;
+  config_ = config;
+  grid_ = grid;
+  for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
+  configured_ = true;
+  return Status::ok;
+}
+
+Status AgentController::set_mission(const Mission& mission) {
+  if (!configured_) return Status::not_configured;
+  Status s = validate(mission.cost);
+  if (is_ok(s)) s = task_.set_task(mission.task);
+  if (!is_ok(s)) {
+    has_mission_ = false;
+    return s;
+  }
+  mission_ = mission;
+  has_mission_ = true;
+  return Status::ok;
+}
+
+Status AgentController::set_density_raster(Span<const float> values) {
+  if (!configured_) return Status::not_configured;
+  return task_.set_raster(values);
+}
+
+Status AgentController::set_cell_weight(std::size_t cell, float weight) {
+  if (!configured_) return Status::not_configured;
+  if (cell >= grid_.cell_count()) return Status::out_of_range;
+  if (!std::isfinite(weight)) return Status::not_finite;
+  if (weight < 0.0f) return Status::invalid_argument;
+  weights_[cell] = weight;
+  return Status::ok;
+}
+
+Status AgentController::move_target(std::size_t index, double x_m, double y_m) {
+  if (!has_mission_) return Status::not_configured;
+  return task_.move_target(index, x_m, y_m);
+}
+
+Steering AgentController::effective_steering() const {
+  if (config_.steering != Steering::automatic) return config_.steering;
+  if (config_.dynamics == DynamicsKind::unicycle && is_heading_invariant(config_.adf)) {
+    return Steering::look_ahead;
+  }
+  return Steering::direct;
+}
+
+Status AgentController::tick(const TickInput& input, TickReport& report) {
+  report = TickReport{};
+  report.command = Command::stop(config_.dynamics);
+  if (!configured_ || !has_mission_ || !task_.ready()) return Status::not_configured;
+  if (!is_finite(input.pose) || !std::isfinite(input.time_s)) return Status::not_finite;
+
+  // Sense: keep the neighbours that can be used, once each.
+  overlap_candidates_.clear();
+  nearby_positions_.clear();
+  const Vec2 own = input.pose.position();
+  const double detection_m = config_.radii.detection_m;
+  for (std::size_t i = 0; i < input.neighbours.size(); ++i) {
+    const NeighbourState& n = input.neighbours[i];
+    bool usable = n.id != config_.id && is_finite(n.adf.pose) && is_ok(validate(n.adf.params));
+    for (std::size_t k = 0; usable && k < i; ++k) usable = input.neighbours[k].id != n.id;
+    if (!usable || overlap_candidates_.full()) {
+      ++report.neighbours_rejected;
+      continue;
+    }
+    (void)overlap_candidates_.push_back(n.adf);
+    if ((n.adf.pose.position() - own).norm() < detection_m) {
+      (void)nearby_positions_.push_back(n.adf.pose.position());
+    }
+  }
+
+  // Decide: weighted sum of the terms' pose gradients, mapped through the dynamics.
+  const PlacedAdf self{config_.adf, input.pose};
+  const CoverageTerm coverage = coverage_term(task_, mission_.cost, weights(), self,
+                                              overlap_candidates_.view());
+  Vec3 total = config_.gains.coverage * coverage.gradient;
+  const Vec2 avoid = collision_gradient(config_.radii, own, nearby_positions_.view());
+  total.head<2>() += config_.gains.collision * avoid;
+
+  Command command = map_gradient_to_command(config_.dynamics, effective_steering(),
+                                            config_.look_ahead_m, input.pose, total);
+  report.saturation_scale = saturate(config_.limits, command);
+  const StepGuardParams guard{config_.radii.safety_m, config_.period_s, config_.guard_share};
+  report.guard_scale = step_guard_scale(guard, input.pose, command, nearby_positions_.view());
+  command.scale(report.guard_scale);
+
+  report.xi_local = coverage.xi_local;
+  report.xi_gradient = coverage.gradient;
+  report.total_gradient = total;
+  report.neighbours_used = static_cast<std::uint16_t>(coverage.neighbours_overlapping);
+  report.neighbours_in_range = static_cast<std::uint16_t>(nearby_positions_.size());
+  if (!is_finite(command.velocity_mps) || !std::isfinite(command.forward_mps) ||
+      !std::isfinite(command.turn_radps)) {
+    return Status::not_finite;  // report.command is still the stop command
+  }
+  report.command = command;
+  report.mode = Mode::coverage;
+  return Status::ok;
+}
+
+}  // namespace dfcov::ctrl

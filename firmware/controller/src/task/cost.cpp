@@ -1,0 +1,68 @@
+#include "dfcov/controller/task/cost.hpp"
+
+#include <cmath>
+
+#include "dfcov/controller/task/task_field.hpp"
+
+namespace dfcov::ctrl {
+
+namespace {
+double integer_power(double base, std::int32_t exponent) {
+  double result = 1.0;
+  for (std::int32_t i = 0; i < exponent; ++i) result *= base;
+  return result;
+}
+}  // namespace
+
+Status validate(const CostParams& params) {
+  if (params.penalty_exponent < 2 || params.penalty_exponent > 8) return Status::invalid_argument;
+  if (params.error_kind == ErrorKind::relative) {
+    if (!std::isfinite(params.relative_offset)) return Status::not_finite;
+    if (params.relative_offset <= 0.0) return Status::invalid_argument;
+  } else if (params.error_kind != ErrorKind::absolute) {
+    return Status::invalid_argument;
+  }
+  return Status::ok;
+}
+
+double penalty(double error, std::int32_t exponent) {
+  return error > 0.0 ? integer_power(error, exponent) : 0.0;
+}
+
+double penalty_derivative(double error, std::int32_t exponent) {
+  return error > 0.0 ? exponent * integer_power(error, exponent - 1) : 0.0;
+}
+
+CellCost cell_cost(const CostParams& params, double desired, double coverage) {
+  CellCost out;
+  if (params.error_kind == ErrorKind::absolute) {
+    const double error = desired - coverage;
+    out.cost = penalty(error, params.penalty_exponent);
+    out.dcost_dcoverage = -penalty_derivative(error, params.penalty_exponent);
+    return out;
+  }
+  const double denominator = coverage + params.relative_offset;
+  const double error = desired / denominator - 1.0;
+  out.cost = penalty(error, params.penalty_exponent);
+  out.dcost_dcoverage = -penalty_derivative(error, params.penalty_exponent) * desired /
+                        (denominator * denominator);
+  return out;
+}
+
+double total_cost(const TaskField& task, const CostParams& params, Span<const double> coverage,
+                  Span<const float> weights) {
+  const GridSpec& grid = task.grid();
+  double sum = 0.0;
+  for (std::int32_t row = 0; row < grid.rows; ++row) {
+    for (std::int32_t col = 0; col < grid.cols; ++col) {
+      const std::size_t cell = grid.index(col, row);
+      const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
+      if (weight == 0.0) continue;
+      const double desired = task.desired(cell, grid.cell_centre(col, row));
+      sum += weight * cell_cost(params, desired, coverage[cell]).cost;
+    }
+  }
+  return sum * grid.cell_area_m2();
+}
+
+}  // namespace dfcov::ctrl

@@ -1,0 +1,85 @@
+#include "dfcov/controller/task/task_field.hpp"
+
+#include <cmath>
+
+#include "dfcov/controller/adf/adf.hpp"
+
+namespace dfcov::ctrl {
+
+Status TaskField::configure(const GridSpec& grid) {
+  const Status s = grid.validate(kMaxMapCells);
+  if (!is_ok(s)) return s;
+  grid_ = grid;
+  configured_ = true;
+  ready_ = false;
+  return Status::ok;
+}
+
+Status TaskField::set_task(const TaskSpec& task) {
+  if (!configured_) return Status::not_configured;
+  const Status s = validate(task);
+  if (!is_ok(s)) return s;
+  task_ = task;
+  ready_ = true;
+  if (task_.kind == TaskKind::static_density) {
+    if (task_.density_source == DensitySource::sinusoid) {
+      rasterise_sinusoid();
+    } else {
+      ready_ = false;  // waits for set_raster
+    }
+  }
+  return Status::ok;
+}
+
+Status TaskField::set_raster(Span<const float> values) {
+  if (!configured_) return Status::not_configured;
+  if (task_.kind != TaskKind::static_density || task_.density_source != DensitySource::raster) {
+    return Status::invalid_argument;
+  }
+  if (values.size() != grid_.cell_count()) return Status::invalid_argument;
+  for (float v : values) {
+    if (!std::isfinite(v)) return Status::not_finite;
+    if (v < 0.0f) return Status::invalid_argument;
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) raster_[i] = values[i];
+  ready_ = true;
+  return Status::ok;
+}
+
+Status TaskField::move_target(std::size_t index, double x_m, double y_m) {
+  if (task_.kind != TaskKind::target_assignment) return Status::invalid_argument;
+  if (index >= task_.targets.size()) return Status::unknown_id;
+  if (!std::isfinite(x_m) || !std::isfinite(y_m)) return Status::not_finite;
+  task_.targets[index].x_m = x_m;
+  task_.targets[index].y_m = y_m;
+  return Status::ok;
+}
+
+void TaskField::rasterise_sinusoid() {
+  const SinusoidDensity& s = task_.sinusoid;
+  for (std::int32_t row = 0; row < grid_.rows; ++row) {
+    for (std::int32_t col = 0; col < grid_.cols; ++col) {
+      const Vec2 q = grid_.cell_centre(col, row);
+      const double value = s.offset + s.amplitude * (std::sin(s.wavenumber_per_m * (q.x() + q.y())) +
+                                                     std::cos(s.wavenumber_per_m * (q.x() - q.y())));
+      raster_[grid_.index(col, row)] = static_cast<float>(value);
+    }
+  }
+}
+
+double TaskField::desired(std::size_t cell, const Vec2& q) const {
+  switch (task_.kind) {
+    case TaskKind::uniform: return task_.uniform_level;
+    case TaskKind::static_density: return raster_[cell];
+    case TaskKind::target_assignment: {
+      double sum = 0.0;
+      for (const Target& target : task_.targets) {
+        sum += adf_value(target.descriptor, Pose{target.x_m, target.y_m, 0.0}, q);
+      }
+      return sum;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace dfcov::ctrl

@@ -1,0 +1,70 @@
+#pragma once
+// A scenario: everything one simulator run needs, read from one TOML file
+// (docs/scenario-format.md). Host-side C++: strings and vectors are fine here.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dfcov/common/grid.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+
+namespace dfcov::sim {
+
+struct AgentSpec {
+  ctrl::AgentConfig config{};  // config.id is the agent's id; period and radii come from the scenario
+  Pose start{};
+};
+
+enum class FaultKind : std::uint8_t {
+  agent_stops = 0,  // from at_s on, the agent commands nothing and tells nothing (a dead robot)
+};
+
+struct FaultSpec {
+  FaultKind kind = FaultKind::agent_stops;
+  std::uint16_t agent_id = 0;
+  double at_s = 0.0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_path;  // the file it was read from
+
+  GridSpec grid{};
+  double duration_s = 20.0;
+  double period_s = 0.05;
+  std::int32_t log_every_steps = 1;
+
+  ctrl::Mission mission{};
+  std::vector<float> density_raster;  // one value per cell, row-major, when the density is a raster
+
+  std::vector<AgentSpec> agents;
+  std::vector<FaultSpec> faults;
+
+  std::vector<double> task_map_times_s;  // when to draw the task map picture
+};
+
+struct ScenarioError {
+  std::string file;
+  int line = 0;    // 1-based; 0 when the problem has no single place (e.g. a missing table)
+  int column = 0;  // 1-based; 0 when unknown
+  std::string message;
+
+  // "file:line:column: message" (line and column omitted when 0).
+  std::string to_string() const;
+};
+
+struct ScenarioLoad {
+  std::optional<Scenario> scenario;   // set only when errors is empty
+  std::vector<ScenarioError> errors;  // every problem found, in file order
+};
+
+// Reads and validates a scenario file. Relative paths inside it (a raster) are taken relative
+// to the scenario file's folder.
+ScenarioLoad load_scenario_file(const std::string& path);
+
+// The same from text; `source_name` is used in errors.
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name);
+
+}  // namespace dfcov::sim

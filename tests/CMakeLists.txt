@@ -1,0 +1,29 @@
+# Every test is a CMocka program run by ctest. Cross builds run them under qemu through
+# CMAKE_CROSSCOMPILING_EMULATOR (set by the toolchain files).
+find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
+find_library(CMOCKA_LIBRARY cmocka REQUIRED)
+add_library(dfcov_cmocka INTERFACE)
+target_include_directories(dfcov_cmocka INTERFACE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(dfcov_cmocka INTERFACE ${CMOCKA_LIBRARY})
+
+# dfcov_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS label ...])
+# Builds bin/tests/<name> and registers it with ctest under that name.
+function(dfcov_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE dfcov_cmocka ${T_LIBS})
+  target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
+  set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/tests)
+  dfcov_warnings(${T_NAME})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  # CMocka's summary is what CI reads; keep it on stdout.
+  set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout"
+                                             LABELS "${T_LABELS}")
+endfunction()
+
+add_subdirectory(unit)
+if(DFCOV_BUILD_HOST_SIM)
+  add_subdirectory(scenario_format)
+  add_subdirectory(plot)
+  add_subdirectory(sim)
+endif()
