@@ -11,6 +11,8 @@ add_library(dfcov_controller STATIC
   src/decide/coverage_term.cpp
   src/decide/input_mapping.cpp
   src/decide/step_guard.cpp
+  src/decide/motion_model.cpp
+  src/decide/descent_check.cpp
   src/agent_controller.cpp
 )
 target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,10 +1,33 @@
 #include "dfcov/controller/agent_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dfcov/controller/decide/coverage_term.hpp"
+#include "dfcov/controller/decide/descent_check.hpp"
+#include "dfcov/controller/decide/motion_model.hpp"
 
 namespace dfcov::ctrl {
+
+namespace {
+// Below 1/64 of a step the move is under any pose resolution that matters: the agent waits.
+constexpr double kSmallestDescentScale = 1.0 / 64.0;
+constexpr std::int32_t kMaxDescentAttempts = 4;
+constexpr double kMinDescentShrink = 0.1;
+constexpr double kMaxDescentShrink = 0.5;
+
+// The guard closes a share of the gap every step, so two agents pressing together approach its
+// radius geometrically; guarding 2% of (R − r) outside r keeps rounding from ever reaching r.
+double guarded_radius_m(const CollisionRadii& radii) {
+  return radii.safety_m + 0.02 * (radii.detection_m - radii.safety_m);
+}
+}  // namespace
+
+double max_safe_speed_mps(const AgentConfig& config) {
+  // The guard only sees neighbours within R. One beyond R may be ignored only if no step can
+  // close the share of the gap the guard would allow it: share·(R − guarded radius).
+  return config.guard_share * (config.radii.detection_m - guarded_radius_m(config.radii)) / config.period_s;
+}
 
 Status validate(const AgentConfig& config) {
   Status s = validate(config.adf);
@@ -22,12 +45,7 @@ Status validate(const AgentConfig& config) {
   if (config.dynamics != DynamicsKind::single_integrator && config.dynamics != DynamicsKind::unicycle) {
     return Status::invalid_argument;
   }
-  // The guard only sees neighbours within R. An agent beyond R may be ignored only if no
-  // step can close share·(R − r): the fastest step must stay below that.
-  const double fastest_step_m = config.limits.max_speed_mps * config.period_s;
-  if (fastest_step_m > config.guard_share * (config.radii.detection_m - config.radii.safety_m)) {
-    return Status::invalid_argument;
-  }
+  if (config.limits.max_speed_mps > max_safe_speed_mps(config)) return Status::invalid_argument;
   return Status::ok;
 }
 
@@ -54,12 +72,15 @@ Status AgentController::set_mission(const Mission& mission) {
   }
   mission_ = mission;
   has_mission_ = true;
+  penalty_curvature_ = penalty_curvature_bound(mission_.cost, task_.max_desired());
   return Status::ok;
 }
 
 Status AgentController::set_density_raster(Span<const float> values) {
   if (!configured_) return Status::not_configured;
-  return task_.set_raster(values);
+  const Status s = task_.set_raster(values);
+  if (is_ok(s)) penalty_curvature_ = penalty_curvature_bound(mission_.cost, task_.max_desired());
+  return s;
 }
 
 Status AgentController::set_cell_weight(std::size_t cell, float weight) {
@@ -103,7 +124,7 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
       ++report.neighbours_rejected;
       continue;
     }
-    (void)overlap_candidates_.push_back(n.adf);
+    if (n.covering) (void)overlap_candidates_.push_back(n.adf);
     if ((n.adf.pose.position() - own).norm() < detection_m) {
       (void)nearby_positions_.push_back(n.adf.pose.position());
     }
@@ -120,9 +141,37 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   Command command = map_gradient_to_command(config_.dynamics, effective_steering(),
                                             config_.look_ahead_m, input.pose, total);
   report.saturation_scale = saturate(config_.limits, command);
-  const StepGuardParams guard{config_.radii.safety_m, config_.period_s, config_.guard_share};
+  const StepGuardParams guard{guarded_radius_m(config_.radii), config_.period_s, config_.guard_share};
   report.guard_scale = step_guard_scale(guard, input.pose, command, nearby_positions_.view());
   command.scale(report.guard_scale);
+
+  // Discrete-time descent: shorten the step until the charged potential change is ≤ 0.
+  // A quadratic model through the linear prediction ∇Φ·Δp and the failed trial picks the
+  // next length, so a tick costs one or two extra window passes, not a long halving chain.
+  report.descent_scale = 1.0;
+  for (std::int32_t attempt = 0;; ++attempt) {
+    const Pose next = predict_pose(input.pose, command, config_.period_s);
+    const PotentialChange change = potential_change(
+        task_, mission_.cost, weights(), config_.adf, input.pose, next, overlap_candidates_.view(),
+        nearby_positions_.view(), config_.radii, config_.gains.coverage, config_.gains.collision,
+        penalty_curvature_);
+    if (change.charged() <= 0.0) break;
+    const Vec3 step(next.x_m - input.pose.x_m, next.y_m - input.pose.y_m,
+                    wrap_angle_rad(next.theta_rad - input.pose.theta_rad));
+    const double linear = total.dot(step);  // < 0 along a descent direction
+    const double curvature = change.charged() - linear;
+    double shrink = kMinDescentShrink;
+    if (linear < 0.0 && curvature > 0.0) {
+      shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, -linear / (2.0 * curvature)));
+    }
+    report.descent_scale *= shrink;
+    if (attempt == kMaxDescentAttempts || report.descent_scale < kSmallestDescentScale) {
+      report.descent_scale = 0.0;
+      command.scale(0.0);
+      break;
+    }
+    command.scale(shrink);
+  }
 
   report.xi_local = coverage.xi_local;
   report.xi_gradient = coverage.gradient;

@@ -53,22 +53,46 @@ bool is_heading_invariant(const AdfParams& p) {
   return false;
 }
 
-double adf_value(const AdfParams& params, const Pose& pose, const Vec2& q) {
-  switch (params.kind) {
-    case AdfKind::gaussian: return gaussian_value(params, pose, q);
-    case AdfKind::field_of_view: return field_of_view_value(params, pose, q);
-    case AdfKind::polynomial: return polynomial_value(params, pose, q);
+PreparedAdf prepare_adf(const AdfParams& params, const Pose& pose) {
+  PreparedAdf adf;
+  adf.params = params;
+  adf.pose = pose;
+  adf.window = adf_window(params, pose);
+  adf.cos_theta = std::cos(pose.theta_rad);
+  adf.sin_theta = std::sin(pose.theta_rad);
+  adf.inv_sigma_x2 = 1.0 / (params.sigma_x_m * params.sigma_x_m);
+  adf.inv_sigma_y2 = params.kind == AdfKind::field_of_view
+                         ? adf.inv_sigma_x2
+                         : 1.0 / (params.sigma_y_m * params.sigma_y_m);
+  adf.cos_half_fov = std::cos(0.5 * params.fov_angle_rad);
+  adf.sin_half_fov = std::sin(0.5 * params.fov_angle_rad);
+  return adf;
+}
+
+double adf_value(const PreparedAdf& adf, const Vec2& q) {
+  switch (adf.params.kind) {
+    case AdfKind::gaussian: return gaussian_value(adf, q);
+    case AdfKind::field_of_view: return field_of_view_value(adf, q);
+    case AdfKind::polynomial: return polynomial_value(adf, q);
   }
   return 0.0;
 }
 
-AdfSample adf_sample(const AdfParams& params, const Pose& pose, const Vec2& q) {
-  switch (params.kind) {
-    case AdfKind::gaussian: return gaussian_sample(params, pose, q);
-    case AdfKind::field_of_view: return field_of_view_sample(params, pose, q);
-    case AdfKind::polynomial: return polynomial_sample(params, pose, q);
+AdfSample adf_sample(const PreparedAdf& adf, const Vec2& q) {
+  switch (adf.params.kind) {
+    case AdfKind::gaussian: return gaussian_sample(adf, q);
+    case AdfKind::field_of_view: return field_of_view_sample(adf, q);
+    case AdfKind::polynomial: return polynomial_sample(adf, q);
   }
   return AdfSample{};
+}
+
+double adf_value(const AdfParams& params, const Pose& pose, const Vec2& q) {
+  return adf_value(prepare_adf(params, pose), q);
+}
+
+AdfSample adf_sample(const AdfParams& params, const Pose& pose, const Vec2& q) {
+  return adf_sample(prepare_adf(params, pose), q);
 }
 
 Box adf_window(const AdfParams& params, const Pose& pose) {
@@ -89,11 +113,12 @@ Box adf_window(const AdfParams& params, const Pose& pose) {
 
 namespace dfcov::ctrl {
 
-void accumulate_adf(const GridSpec& grid, const PlacedAdf& adf, Span<double> coverage) {
-  const CellWindow w = grid.window_of(adf_window(adf.params, adf.pose));
+void accumulate_adf(const GridSpec& grid, const PlacedAdf& placed, Span<double> coverage) {
+  const PreparedAdf adf = prepare_adf(placed.params, placed.pose);
+  const CellWindow w = grid.window_of(adf.window);
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
     for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
-      coverage[grid.index(col, row)] += adf_value(adf.params, adf.pose, grid.cell_centre(col, row));
+      coverage[grid.index(col, row)] += adf_value(adf, grid.cell_centre(col, row));
     }
   }
 }

@@ -8,27 +8,20 @@ namespace dfcov::ctrl {
 
 namespace {
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
-
-AdfParams isotropic(const AdfParams& params) {
-  AdfParams iso = params;
-  iso.sigma_y_m = params.sigma_x_m;
-  return iso;
-}
 }  // namespace
 
-AdfSample fov_shape(const AdfParams& params, const Pose& pose, const Vec2& q) {
-  const double dx = q.x() - pose.x_m;
-  const double dy = q.y() - pose.y_m;
-  const double c = std::cos(pose.theta_rad);
-  const double s = std::sin(pose.theta_rad);
+AdfSample fov_shape(const PreparedAdf& adf, const Vec2& q) {
+  const double dx = q.x() - adf.pose.x_m;
+  const double dy = q.y() - adf.pose.y_m;
+  const double c = adf.cos_theta;
+  const double s = adf.sin_theta;
   // (1.4)–(1.5) with cos(θ − π/2) = sin θ and sin(θ − π/2) = −cos θ:
   // r2 is the distance ahead along the heading, r1 the distance to its right.
   const double r1 = dx * s - dy * c;
   const double r2 = dx * c + dy * s;
-  const double half = 0.5 * params.fov_angle_rad;
-  const double ch = std::cos(half);
-  const double sh = std::sin(half);
-  const double k = params.fov_slope_per_m;
+  const double ch = adf.cos_half_fov;
+  const double sh = adf.sin_half_fov;
+  const double k = adf.params.fov_slope_per_m;
   const double s1 = logistic(k * (r1 * ch + r2 * sh));
   const double s2 = logistic(k * (-r1 * ch + r2 * sh));
 
@@ -45,13 +38,20 @@ AdfSample fov_shape(const AdfParams& params, const Pose& pose, const Vec2& q) {
   return out;
 }
 
-double field_of_view_value(const AdfParams& params, const Pose& pose, const Vec2& q) {
-  return gaussian_value(isotropic(params), pose, q) * fov_shape(params, pose, q).value;
+AdfSample fov_shape(const AdfParams& params, const Pose& pose, const Vec2& q) {
+  return fov_shape(prepare_adf(params, pose), q);
 }
 
-AdfSample field_of_view_sample(const AdfParams& params, const Pose& pose, const Vec2& q) {
-  const AdfSample g = gaussian_sample(isotropic(params), pose, q);
-  const AdfSample f = fov_shape(params, pose, q);
+double field_of_view_value(const PreparedAdf& adf, const Vec2& q) {
+  // The Gaussian factor first: far from the agent it is ~0 and the sigmoids need not be known.
+  const double gaussian = gaussian_value(adf, q);
+  if (gaussian == 0.0) return 0.0;
+  return gaussian * fov_shape(adf, q).value;
+}
+
+AdfSample field_of_view_sample(const PreparedAdf& adf, const Vec2& q) {
+  const AdfSample g = gaussian_sample(adf, q);
+  const AdfSample f = fov_shape(adf, q);
   AdfSample out;
   out.value = g.value * f.value;
   out.gradient = g.gradient * f.value + g.value * f.gradient;

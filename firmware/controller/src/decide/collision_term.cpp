@@ -32,9 +32,14 @@ Vec2 collision_gradient(const CollisionRadii& radii, const Vec2& own, Span<const
     const Vec2 delta = own - other;
     double rho2 = delta.squaredNorm();
     if (rho2 >= big_r2 || rho2 == 0.0) continue;
-    if (rho2 < floor_rho2) rho2 = floor_rho2;
+    Vec2 offset = delta;
+    if (rho2 < floor_rho2) {
+      // Push as from the floor distance, along the true direction, however deep the intrusion.
+      offset = delta * std::sqrt(floor_rho2 / rho2);
+      rho2 = floor_rho2;
+    }
     const double gap = rho2 - r2;
-    gradient += 2.0 * 4.0 * (big_r2 - r2) * (rho2 - big_r2) / (gap * gap * gap) * delta;
+    gradient += 2.0 * 4.0 * (big_r2 - r2) * (rho2 - big_r2) / (gap * gap * gap) * offset;
   }
   return gradient;
 }

@@ -7,22 +7,16 @@
 
 namespace dfcov::ctrl {
 
-namespace {
-struct Overlapping {
-  const PlacedAdf* adf;
-  Box window;
-};
-}  // namespace
-
 CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<const float> weights,
                            const PlacedAdf& own, Span<const PlacedAdf> neighbours) {
   const GridSpec& grid = task.grid();
-  const Box own_box = adf_window(own.params, own.pose);
+  const PreparedAdf mine_adf = prepare_adf(own.params, own.pose);
+  const Box own_box = mine_adf.window;
 
-  FixedVector<Overlapping, kMaxNeighbours> overlapping;
+  FixedVector<PreparedAdf, kMaxNeighbours> overlapping;
   for (const PlacedAdf& other : neighbours) {
-    const Box box = adf_window(other.params, other.pose);
-    if (box.overlaps(own_box)) (void)overlapping.push_back(Overlapping{&other, box});
+    const PreparedAdf prepared = prepare_adf(other.params, other.pose);
+    if (prepared.window.overlaps(own_box)) (void)overlapping.push_back(prepared);
   }
 
   CoverageTerm term;
@@ -34,14 +28,11 @@ CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<c
       const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
       if (weight == 0.0) continue;
       const Vec2 q = grid.cell_centre(col, row);
-      const AdfSample mine = adf_sample(own.params, own.pose, q);
+      const AdfSample mine = adf_sample(mine_adf, q);
       double coverage = mine.value;
-      for (const Overlapping& other : overlapping) {
+      for (const PreparedAdf& other : overlapping) {
         // The same window rule as accumulate_adf, so local and global ξ agree cell by cell.
-        if (q.x() >= other.window.min_x_m && q.x() <= other.window.max_x_m &&
-            q.y() >= other.window.min_y_m && q.y() <= other.window.max_y_m) {
-          coverage += adf_value(other.adf->params, other.adf->pose, q);
-        }
+        if (other.window_contains(q)) coverage += adf_value(other, q);
       }
       const CellCost c = cell_cost(cost, task.desired(cell, q), coverage);
       term.xi_local += weight * c.cost;

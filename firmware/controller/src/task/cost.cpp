@@ -33,6 +33,20 @@ double penalty_derivative(double error, std::int32_t exponent) {
   return error > 0.0 ? exponent * integer_power(error, exponent - 1) : 0.0;
 }
 
+double penalty_curvature_bound(const CostParams& params, double max_desired) {
+  const std::int32_t p = params.penalty_exponent;
+  if (params.error_kind == ErrorKind::absolute) {
+    // f(e) = max(0, e)^p with 0 ≤ e ≤ d*: f'' ≤ p(p − 1)·d*^(p−2).
+    return p * (p - 1) * integer_power(max_desired, p - 2);
+  }
+  // f(d*/(d + c) − 1): with u = d + c ≥ c and e = d*/u − 1 ≤ d*/c, differentiating twice in d
+  // gives f''(e)·d*²/u⁴ + f'(e)·2d*/u³ ≤ p(p−1)E^(p−2)·d*²/c⁴ + p E^(p−1)·2d*/c³, E = d*/c.
+  const double c = params.relative_offset;
+  const double e_max = max_desired / c;
+  return p * (p - 1) * integer_power(e_max, p - 2) * max_desired * max_desired / (c * c * c * c) +
+         p * integer_power(e_max, p - 1) * 2.0 * max_desired / (c * c * c);
+}
+
 CellCost cell_cost(const CostParams& params, double desired, double coverage) {
   CellCost out;
   if (params.error_kind == ErrorKind::absolute) {

@@ -1,5 +1,6 @@
 #include "dfcov/controller/task/task_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dfcov/controller/adf/adf.hpp"
@@ -21,6 +22,12 @@ Status TaskField::set_task(const TaskSpec& task) {
   if (!is_ok(s)) return s;
   task_ = task;
   ready_ = true;
+  max_desired_ = 0.0;
+  if (task_.kind == TaskKind::uniform) max_desired_ = task_.uniform_level;
+  if (task_.kind == TaskKind::target_assignment) {
+    for (const Target& target : task_.targets) max_desired_ += target.descriptor.amplitude;
+  }
+  prepare_targets();
   if (task_.kind == TaskKind::static_density) {
     if (task_.density_source == DensitySource::sinusoid) {
       rasterise_sinusoid();
@@ -41,7 +48,11 @@ Status TaskField::set_raster(Span<const float> values) {
     if (!std::isfinite(v)) return Status::not_finite;
     if (v < 0.0f) return Status::invalid_argument;
   }
-  for (std::size_t i = 0; i < values.size(); ++i) raster_[i] = values[i];
+  max_desired_ = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    raster_[i] = values[i];
+    max_desired_ = std::max(max_desired_, static_cast<double>(values[i]));
+  }
   ready_ = true;
   return Status::ok;
 }
@@ -52,7 +63,15 @@ Status TaskField::move_target(std::size_t index, double x_m, double y_m) {
   if (!std::isfinite(x_m) || !std::isfinite(y_m)) return Status::not_finite;
   task_.targets[index].x_m = x_m;
   task_.targets[index].y_m = y_m;
+  prepare_targets();
   return Status::ok;
+}
+
+void TaskField::prepare_targets() {
+  prepared_targets_.clear();
+  for (const Target& target : task_.targets) {
+    (void)prepared_targets_.push_back(prepare_adf(target.descriptor, Pose{target.x_m, target.y_m, 0.0}));
+  }
 }
 
 void TaskField::rasterise_sinusoid() {
@@ -63,6 +82,7 @@ void TaskField::rasterise_sinusoid() {
       const double value = s.offset + s.amplitude * (std::sin(s.wavenumber_per_m * (q.x() + q.y())) +
                                                      std::cos(s.wavenumber_per_m * (q.x() - q.y())));
       raster_[grid_.index(col, row)] = static_cast<float>(value);
+      if (value > max_desired_) max_desired_ = value;
     }
   }
 }
@@ -73,9 +93,7 @@ double TaskField::desired(std::size_t cell, const Vec2& q) const {
     case TaskKind::static_density: return raster_[cell];
     case TaskKind::target_assignment: {
       double sum = 0.0;
-      for (const Target& target : task_.targets) {
-        sum += adf_value(target.descriptor, Pose{target.x_m, target.y_m, 0.0}, q);
-      }
+      for (const PreparedAdf& target : prepared_targets_) sum += adf_value(target, q);
       return sum;
     }
   }

@@ -38,6 +38,10 @@ struct AgentConfig {
 
 Status validate(const AgentConfig& config);
 
+// The largest max_speed_mps the discrete-time safety guard can honour with this period, share
+// and radii (validate rejects faster agents): share·(R − r_guard)/T with r_guard = r + 0.02(R − r).
+double max_safe_speed_mps(const AgentConfig& config);
+
 struct Mission {
   TaskSpec task{};
   CostParams cost{};
@@ -47,6 +51,9 @@ struct Mission {
 struct NeighbourState {
   std::uint16_t id = 0;
   PlacedAdf adf{};  // the neighbour's ADF parameters at its latest pose
+  // False for a body that is sensed but does not cover (a dead robot): it is avoided, but it
+  // adds nothing to the partial cTDF.
+  bool covering = true;
 };
 
 enum class Mode : std::uint8_t {
@@ -68,6 +75,7 @@ struct TickReport {
   Vec3 total_gradient = Vec3::Zero();  // β ∂ξ/∂p_i + γ ∂v/∂p_i
   double saturation_scale = 1.0;
   double guard_scale = 1.0;
+  double descent_scale = 1.0;  // halvings of the step taken so the own potential does not rise
   std::uint16_t neighbours_used = 0;      // windows overlapping: entered the partial cTDF
   std::uint16_t neighbours_in_range = 0;  // within R: entered collision avoidance
   std::uint16_t neighbours_rejected = 0;  // non-finite, duplicate or own id: ignored
@@ -100,6 +108,7 @@ class AgentController {
   Mission mission_{};
   bool configured_ = false;
   bool has_mission_ = false;
+  double penalty_curvature_ = 0.0;  // bound of f'' for the descent check
   TaskField task_{};
   std::array<float, kMaxMapCells> weights_{};
   // Scratch of one tick, kept as members so a tick touches no stack arrays of unknown size.

@@ -20,6 +20,29 @@ AdfSample adf_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
 // World-coordinate box that contains the ADF's support (1.7).
 Box adf_window(const AdfParams& params, const Pose& pose);
 
+// An ADF at a pose with its per-placement constants worked out once, so a window pass does no
+// trigonometry per cell. The hot loops prepare each placement once per tick.
+struct PreparedAdf {
+  AdfParams params{};
+  Pose pose{};
+  Box window{};
+  double cos_theta = 1.0;
+  double sin_theta = 0.0;
+  double inv_sigma_x2 = 1.0;  // 1/σx² (FoV: its isotropic σ)
+  double inv_sigma_y2 = 1.0;  // 1/σy² (FoV: the same)
+  double cos_half_fov = 1.0;  // cos(φ/2)
+  double sin_half_fov = 0.0;  // sin(φ/2)
+
+  bool window_contains(const Vec2& q) const {
+    return q.x() >= window.min_x_m && q.x() <= window.max_x_m && q.y() >= window.min_y_m &&
+           q.y() <= window.max_y_m;
+  }
+};
+
+PreparedAdf prepare_adf(const AdfParams& params, const Pose& pose);
+double adf_value(const PreparedAdf& adf, const Vec2& q);
+AdfSample adf_sample(const PreparedAdf& adf, const Vec2& q);
+
 }  // namespace dfcov::ctrl
 
 namespace dfcov {

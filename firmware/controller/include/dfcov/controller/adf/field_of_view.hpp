@@ -6,9 +6,10 @@
 namespace dfcov::ctrl {
 
 // f_FOV and its gradient with respect to the pose (value in [0, 1]).
+AdfSample fov_shape(const PreparedAdf& adf, const Vec2& q);
 AdfSample fov_shape(const AdfParams& params, const Pose& pose, const Vec2& q);
 
-double field_of_view_value(const AdfParams& params, const Pose& pose, const Vec2& q);
-AdfSample field_of_view_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
+double field_of_view_value(const PreparedAdf& adf, const Vec2& q);
+AdfSample field_of_view_sample(const PreparedAdf& adf, const Vec2& q);
 
 }  // namespace dfcov::ctrl

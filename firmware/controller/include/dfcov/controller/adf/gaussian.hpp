@@ -4,7 +4,7 @@
 
 namespace dfcov::ctrl {
 
-double gaussian_value(const AdfParams& params, const Pose& pose, const Vec2& q);
-AdfSample gaussian_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
+double gaussian_value(const PreparedAdf& adf, const Vec2& q);
+AdfSample gaussian_sample(const PreparedAdf& adf, const Vec2& q);
 
 }  // namespace dfcov::ctrl

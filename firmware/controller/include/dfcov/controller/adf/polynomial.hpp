@@ -5,7 +5,7 @@
 
 namespace dfcov::ctrl {
 
-double polynomial_value(const AdfParams& params, const Pose& pose, const Vec2& q);
-AdfSample polynomial_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
+double polynomial_value(const PreparedAdf& adf, const Vec2& q);
+AdfSample polynomial_sample(const PreparedAdf& adf, const Vec2& q);
 
 }  // namespace dfcov::ctrl

@@ -27,6 +27,10 @@ Status validate(const CostParams& params);
 double penalty(double error, std::int32_t exponent);
 double penalty_derivative(double error, std::int32_t exponent);
 
+// A bound of |d²f/dd²| over coverages d ≥ 0 when d* ≤ max_desired: what the descent check
+// needs to bound the effect of neighbours moving in the same tick.
+double penalty_curvature_bound(const CostParams& params, double max_desired);
+
 // The integrand of ξ at one cell (without σ and cell area) and its derivative with respect to
 // the coverage d at that cell; ∂ξ/∂p_i follows by the chain rule through ∂d_i/∂p_i.
 struct CellCost {

@@ -6,6 +6,7 @@
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/common/span.hpp"
+#include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
 
@@ -24,17 +25,23 @@ class TaskField {
   const TaskSpec& task() const { return task_; }
   bool ready() const { return ready_; }
 
+  // The largest d* can be anywhere on the map (an upper bound for targets).
+  double max_desired() const { return max_desired_; }
+
   // d* at map cell `cell` whose centre is q.
   double desired(std::size_t cell, const Vec2& q) const;
 
  private:
   void rasterise_sinusoid();
+  void prepare_targets();
 
   GridSpec grid_{};
   TaskSpec task_{};
   bool configured_ = false;
   bool ready_ = false;
+  double max_desired_ = 0.0;
   std::array<float, kMaxMapCells> raster_{};
+  FixedVector<PreparedAdf, kMaxTargets> prepared_targets_{};  // targets' descriptors, ready to evaluate
 };
 
 }  // namespace dfcov::ctrl

@@ -1,0 +1,73 @@
+#include "dfcov/controller/decide/descent_check.hpp"
+
+#include <algorithm>
+
+#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/common/grid.hpp"
+#include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/task/task_field.hpp"
+
+namespace dfcov::ctrl {
+
+namespace {
+double barrier_sum(const CollisionRadii& radii, const Vec2& own, Span<const Vec2> nearby) {
+  double sum = 0.0;
+  for (const Vec2& other : nearby) sum += collision_barrier(radii, (own - other).norm());
+  return 2.0 * sum;  // v counts every pair twice, as its gradient does
+}
+}  // namespace
+
+PotentialChange potential_change(const TaskField& task, const CostParams& cost, Span<const float> weights,
+                        const AdfParams& own, const Pose& now, const Pose& next,
+                        Span<const PlacedAdf> neighbours, Span<const Vec2> nearby,
+                        const CollisionRadii& radii, double coverage_gain, double collision_gain,
+                        double penalty_curvature) {
+  const GridSpec& grid = task.grid();
+  const PreparedAdf own_now = prepare_adf(own, now);
+  const PreparedAdf own_next = prepare_adf(own, next);
+  const Box& box_now = own_now.window;
+  const Box& box_next = own_next.window;
+  const Box both{std::min(box_now.min_x_m, box_next.min_x_m), std::min(box_now.min_y_m, box_next.min_y_m),
+                 std::max(box_now.max_x_m, box_next.max_x_m), std::max(box_now.max_y_m, box_next.max_y_m)};
+
+  FixedVector<PreparedAdf, kMaxNeighbours> overlapping;
+  for (const PlacedAdf& n : neighbours) {
+    const PreparedAdf prepared = prepare_adf(n.params, n.pose);
+    if (prepared.window.overlaps(both)) (void)overlapping.push_back(prepared);
+  }
+
+  double xi_change = 0.0;
+  double squared_change = 0.0;
+  const CellWindow w = grid.window_of(both);
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
+      const std::size_t cell = grid.index(col, row);
+      const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
+      if (weight == 0.0) continue;
+      const Vec2 q = grid.cell_centre(col, row);
+      const double mine_now = own_now.window_contains(q) ? adf_value(own_now, q) : 0.0;
+      const double mine_next = own_next.window_contains(q) ? adf_value(own_next, q) : 0.0;
+      if (mine_now == mine_next) continue;
+      double others = 0.0;
+      for (const PreparedAdf& n : overlapping) {
+        if (n.window_contains(q)) others += adf_value(n, q);
+      }
+      const double delta = mine_next - mine_now;
+      squared_change += weight * delta * delta;
+      const double desired = task.desired(cell, q);
+      xi_change += weight * (cell_cost(cost, desired, others + mine_next).cost -
+                             cell_cost(cost, desired, others + mine_now).cost);
+    }
+  }
+  xi_change *= grid.cell_area_m2();
+  squared_change *= grid.cell_area_m2();
+  const double v_change =
+      barrier_sum(radii, next.position(), nearby) - barrier_sum(radii, now.position(), nearby);
+  PotentialChange change;
+  change.own = coverage_gain * xi_change + collision_gain * v_change;
+  change.interaction = coverage_gain * 0.5 * penalty_curvature *
+                       static_cast<double>(overlapping.size()) * squared_change;
+  return change;
+}
+
+}  // namespace dfcov::ctrl

@@ -1,0 +1,26 @@
+# The host simulator: ordinary modern C++ around the restricted controller library.
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_subdirectory(scenario)
+add_subdirectory(output)
+
+add_library(dfcov_sim STATIC
+  world/ground_truth.cpp
+  runner/in_process_runner.cpp
+  report/csv_outputs.cpp
+  report/summary_json.cpp
+  report/run_pictures.cpp
+  report/run_outputs.cpp
+)
+target_include_directories(dfcov_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov_sim_plot
+                               PRIVATE nlohmann_json::nlohmann_json)
+dfcov_warnings(dfcov_sim)
+
+add_executable(dfsim app/dfsim_main.cpp)
+target_link_libraries(dfsim PRIVATE dfcov_sim CLI11::CLI11)
+dfcov_warnings(dfsim)

@@ -1,0 +1,40 @@
+#include <cstdio>
+#include <fstream>
+
+#include "report/run_outputs.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+// Fixed formatting so that two runs of the same scenario give byte-identical files.
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return text;
+}
+}  // namespace
+
+std::string write_metrics_csv(const RunLog& log, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return "cannot write " + path;
+  out << "t,xi,xi_norm,covered_fraction,min_pair_distance,min_obstacle_distance,collisions\n";
+  for (const MetricsRow& row : log.metrics) {
+    out << number(row.t_s) << ',' << number(row.truth.xi) << ',' << number(row.xi_norm) << ','
+        << number(row.truth.covered_fraction) << ',' << number(row.truth.min_pair_distance_m) << ','
+        << number(row.truth.min_obstacle_distance_m) << ',' << row.truth.collisions << '\n';
+  }
+  return out ? std::string() : "error while writing " + path;
+}
+
+std::string write_agents_csv(const RunLog& log, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return "cannot write " + path;
+  out << "t,id,x,y,theta,mode\n";
+  for (const AgentRow& row : log.agents) {
+    out << number(row.t_s) << ',' << row.id << ',' << number(row.pose.x_m) << ','
+        << number(row.pose.y_m) << ',' << number(row.pose.theta_rad) << ',' << row.mode << '\n';
+  }
+  return out ? std::string() : "error while writing " + path;
+}
+
+}  // namespace dfcov::sim

@@ -1,0 +1,34 @@
+#include "report/run_outputs.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+namespace dfcov::sim {
+
+WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
+                                 const std::string& out_dir) {
+  WrittenOutputs out;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    out.error = "cannot create output folder " + out_dir + ": " + ec.message();
+    return out;
+  }
+  const std::string metrics = out_dir + "/metrics.csv";
+  const std::string agents = out_dir + "/agents.csv";
+  const std::string summary = out_dir + "/summary.json";
+  for (const auto& [path, failure] :
+       {std::pair{metrics, write_metrics_csv(log, metrics)}, std::pair{agents, write_agents_csv(log, agents)},
+        std::pair{summary, write_summary_json(scenario, log, summary)}}) {
+    if (!failure.empty()) {
+      out.error = failure;
+      return out;
+    }
+    out.files.push_back(path);
+  }
+  std::vector<std::string> pictures = write_run_pictures(scenario, log, out_dir, out.error);
+  out.files.insert(out.files.end(), pictures.begin(), pictures.end());
+  return out;
+}
+
+}  // namespace dfcov::sim

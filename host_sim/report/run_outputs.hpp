@@ -1,0 +1,27 @@
+#pragma once
+// Writes a run's outputs into its folder: metrics.csv, agents.csv, summary.json and the PNG
+// pictures (SYSTEM.md, "Scenario files and outputs"). The same for every run mode.
+#include <string>
+#include <vector>
+
+#include "runner/run_log.hpp"
+#include "scenario/scenario.hpp"
+
+namespace dfcov::sim {
+
+struct WrittenOutputs {
+  std::vector<std::string> files;  // every path written
+  std::string error;               // empty on success; names the file that failed
+};
+
+WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
+                                 const std::string& out_dir);
+
+// The parts, for tests and other modes.
+std::string write_metrics_csv(const RunLog& log, const std::string& path);
+std::string write_agents_csv(const RunLog& log, const std::string& path);
+std::string write_summary_json(const Scenario& scenario, const RunLog& log, const std::string& path);
+std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunLog& log,
+                                            const std::string& out_dir, std::string& error);
+
+}  // namespace dfcov::sim

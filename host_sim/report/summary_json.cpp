@@ -1,0 +1,63 @@
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "report/run_outputs.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+// JSON has no infinity: a distance that never existed (one agent) is written as null.
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+std::string write_summary_json(const Scenario& scenario, const RunLog& log, const std::string& path) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.source_path;
+  j["mode"] = log.mode;
+  j["steps"] = log.steps;
+  j["period_s"] = scenario.period_s;
+  j["simulated_s"] = log.simulated_s;
+  j["wall_time_s"] = log.wall_time_s;
+  j["real_time_factor"] = log.wall_time_s > 0.0 ? log.simulated_s / log.wall_time_s : 0.0;
+  j["agents"] = scenario.agents.size();
+
+  double min_pair = std::numeric_limits<double>::infinity();
+  std::int64_t collisions = 0;
+  double worst_xi_rise = 0.0;
+  for (std::size_t k = 0; k < log.metrics.size(); ++k) {
+    min_pair = std::min(min_pair, log.metrics[k].truth.min_pair_distance_m);
+    collisions = std::max<std::int64_t>(collisions, log.metrics[k].truth.collisions);
+    if (k > 0) worst_xi_rise = std::max(worst_xi_rise, log.metrics[k].truth.xi - log.metrics[k - 1].truth.xi);
+  }
+  if (!log.metrics.empty()) {
+    const MetricsRow& last = log.metrics.back();
+    j["final"] = {{"t", last.t_s},
+                  {"xi", last.truth.xi},
+                  {"xi_norm", last.xi_norm},
+                  {"covered_fraction", last.truth.covered_fraction},
+                  {"min_pair_distance", finite_or_null(last.truth.min_pair_distance_m)},
+                  {"collisions", last.truth.collisions}};
+    j["xi0"] = log.metrics.front().truth.xi;
+  }
+  j["run"] = {{"min_pair_distance", finite_or_null(min_pair)},
+              {"max_collisions", collisions},
+              {"largest_xi_rise_between_logged_steps", worst_xi_rise}};
+  nlohmann::json errors = nlohmann::json::object();
+  for (std::size_t i = 0; i < log.agent_ids.size(); ++i) {
+    errors[std::to_string(log.agent_ids[i])] = log.controller_errors[i];
+  }
+  j["controller_errors"] = errors;
+
+  std::ofstream out(path);
+  if (!out) return "cannot write " + path;
+  out << j.dump(2) << '\n';
+  return out ? std::string() : "error while writing " + path;
+}
+
+}  // namespace dfcov::sim

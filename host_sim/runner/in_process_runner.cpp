@@ -1,0 +1,141 @@
+#include "runner/in_process_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "world/plant.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+
+struct SimAgent {
+  std::unique_ptr<ctrl::AgentController> controller;  // large: on the heap, made at start
+  Pose pose{};
+  bool dead = false;
+  const char* mode = "coverage";
+};
+
+std::string configure_agents(const Scenario& scenario, std::vector<SimAgent>& agents) {
+  for (const AgentSpec& spec : scenario.agents) {
+    SimAgent agent;
+    agent.controller = std::make_unique<ctrl::AgentController>();
+    agent.pose = spec.start;
+    Status s = agent.controller->configure(spec.config, scenario.grid);
+    if (is_ok(s)) s = agent.controller->set_mission(scenario.mission);
+    if (is_ok(s) && !scenario.density_raster.empty()) {
+      s = agent.controller->set_density_raster(
+          Span<const float>(scenario.density_raster.data(), scenario.density_raster.size()));
+    }
+    if (!is_ok(s)) {
+      return "agent " + std::to_string(spec.config.id) + ": " + status_name(s);
+    }
+    agents.push_back(std::move(agent));
+  }
+  return {};
+}
+
+std::int64_t step_of(double t_s, double period_s) {
+  return static_cast<std::int64_t>(std::llround(t_s / period_s));
+}
+
+}  // namespace
+
+InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  InProcessResult result;
+  RunLog& log = result.log;
+  log.mode = "in-process";
+
+  std::vector<SimAgent> agents;
+  result.error = configure_agents(scenario, agents);
+  if (!result.error.empty()) return result;
+  for (const AgentSpec& spec : scenario.agents) log.agent_ids.push_back(spec.config.id);
+  log.controller_errors.assign(agents.size(), 0);
+
+  GroundTruth truth(scenario.grid, scenario.mission, scenario.density_raster,
+                    scenario.agents.empty() ? 0.0 : scenario.agents.front().config.radii.safety_m);
+  std::vector<std::int64_t> map_steps;
+  for (double t : scenario.task_map_times_s) map_steps.push_back(step_of(t, scenario.period_s));
+
+  const std::int64_t total_steps = step_of(scenario.duration_s, scenario.period_s);
+  std::vector<ctrl::NeighbourState> neighbours;
+  neighbours.reserve(agents.size());
+  std::vector<ctrl::PlacedAdf> covering;
+  std::vector<Vec2> bodies;
+  std::vector<ctrl::Command> commands(agents.size());
+  double xi0 = 0.0;
+
+  for (std::int64_t step = 0; step <= total_steps; ++step) {
+    const double t_s = static_cast<double>(step) * scenario.period_s;
+    for (const FaultSpec& fault : scenario.faults) {
+      if (fault.kind != FaultKind::agent_stops || t_s < fault.at_s) continue;
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (scenario.agents[i].config.id == fault.agent_id) {
+          agents[i].dead = true;
+          agents[i].mode = "dead";
+        }
+      }
+    }
+
+    // Tell: the truth and the logs describe the state at t, before this step's commands.
+    const bool logged = step % scenario.log_every_steps == 0 || step == total_steps;
+    bool mapped = false;
+    for (std::int64_t s : map_steps) mapped = mapped || s == step;
+    if (logged || mapped) {
+      covering.clear();
+      bodies.clear();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        bodies.push_back(agents[i].pose.position());
+        if (!agents[i].dead) covering.push_back({scenario.agents[i].config.adf, agents[i].pose});
+      }
+      const TruthMetrics m = truth.update(covering, bodies);
+      if (step == 0) xi0 = m.xi;
+      if (logged) {
+        log.metrics.push_back({t_s, m, xi0 > 0.0 ? m.xi / xi0 : 0.0});
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode});
+        }
+      }
+      if (mapped) {
+        MapSnapshot snap{t_s, truth.desired_map(), truth.coverage(), {}};
+        for (const SimAgent& a : agents) snap.poses.push_back(a.pose);
+        log.maps.push_back(std::move(snap));
+      }
+    }
+    if (step == total_steps) break;
+
+    // Sense and decide: every controller sees the same snapshot of the others.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      commands[i] = ctrl::Command::stop(scenario.agents[i].config.dynamics);
+      if (agents[i].dead) continue;
+      neighbours.clear();
+      for (std::size_t j = 0; j < agents.size(); ++j) {
+        if (j == i) continue;
+        neighbours.push_back(
+            {scenario.agents[j].config.id, {scenario.agents[j].config.adf, agents[j].pose}, !agents[j].dead});
+      }
+      ctrl::TickReport report;
+      const Status s = agents[i].controller->tick(
+          {t_s, agents[i].pose, Span<const ctrl::NeighbourState>(neighbours.data(), neighbours.size())},
+          report);
+      if (!is_ok(s)) ++log.controller_errors[i];
+      agents[i].mode = report.mode == ctrl::Mode::coverage ? "coverage" : "stopped";
+      commands[i] = report.command;
+    }
+    // Act: the ideal plant holds each command for one period.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      agents[i].pose = integrate_pose(agents[i].pose, commands[i], scenario.period_s);
+    }
+    if (progress && step % 200 == 0) progress(t_s, scenario.duration_s);
+  }
+
+  log.steps = total_steps;
+  log.simulated_s = static_cast<double>(total_steps) * scenario.period_s;
+  log.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace dfcov::sim

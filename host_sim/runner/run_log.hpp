@@ -1,0 +1,44 @@
+#pragma once
+// Everything a run records, in memory, for the output writers. Shared by every run mode.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dfcov/common/geometry.hpp"
+#include "world/ground_truth.hpp"
+
+namespace dfcov::sim {
+
+struct MetricsRow {
+  double t_s = 0.0;
+  TruthMetrics truth{};
+  double xi_norm = 0.0;  // ξ/ξ(0)
+};
+
+struct AgentRow {
+  double t_s = 0.0;
+  std::uint16_t id = 0;
+  Pose pose{};
+  std::string mode;  // "coverage", "stopped", "dead"
+};
+
+struct MapSnapshot {
+  double t_s = 0.0;
+  std::vector<double> desired;   // d* per cell
+  std::vector<double> coverage;  // d per cell (true cTDF)
+  std::vector<Pose> poses;       // one per agent, scenario order
+};
+
+struct RunLog {
+  std::string mode;  // "in-process"
+  std::int64_t steps = 0;
+  double simulated_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<MetricsRow> metrics;
+  std::vector<AgentRow> agents;
+  std::vector<MapSnapshot> maps;
+  std::vector<std::uint16_t> agent_ids;          // scenario order
+  std::vector<std::int64_t> controller_errors;   // ticks that returned an error, per agent
+};
+
+}  // namespace dfcov::sim

@@ -1,0 +1,61 @@
+#include "world/ground_truth.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace dfcov::sim {
+
+GroundTruth::GroundTruth(const GridSpec& grid, const ctrl::Mission& mission,
+                         const std::vector<float>& raster, double safety_m)
+    : grid_(grid), cost_(mission.cost), safety_m_(safety_m),
+      task_(std::make_unique<ctrl::TaskField>()), coverage_(grid.cell_count(), 0.0) {
+  // The scenario loader has validated all of this; a failure here is a programming error.
+  (void)task_->configure(grid);
+  (void)task_->set_task(mission.task);
+  if (!raster.empty()) (void)task_->set_raster(Span<const float>(raster.data(), raster.size()));
+}
+
+TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
+                                 const std::vector<Vec2>& bodies) {
+  std::fill(coverage_.begin(), coverage_.end(), 0.0);
+  const Span<double> cells(coverage_.data(), coverage_.size());
+  for (const ctrl::PlacedAdf& adf : covering) ctrl::accumulate_adf(grid_, adf, cells);
+
+  TruthMetrics m;
+  std::size_t met = 0;
+  for (std::int32_t row = 0; row < grid_.rows; ++row) {
+    for (std::int32_t col = 0; col < grid_.cols; ++col) {
+      const std::size_t cell = grid_.index(col, row);
+      const double desired = task_->desired(cell, grid_.cell_centre(col, row));
+      const double cost = ctrl::cell_cost(cost_, desired, coverage_[cell]).cost;
+      m.xi += cost;
+      if (cost == 0.0) ++met;
+    }
+  }
+  m.xi *= grid_.cell_area_m2();
+  m.covered_fraction = static_cast<double>(met) / static_cast<double>(grid_.cell_count());
+
+  m.min_pair_distance_m = std::numeric_limits<double>::infinity();
+  m.min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+      const double d = (bodies[i] - bodies[j]).norm();
+      m.min_pair_distance_m = std::min(m.min_pair_distance_m, d);
+      if (d <= safety_m_) ++m.collisions;
+    }
+  }
+  return m;
+}
+
+std::vector<double> GroundTruth::desired_map() const {
+  std::vector<double> out(grid_.cell_count());
+  for (std::int32_t row = 0; row < grid_.rows; ++row) {
+    for (std::int32_t col = 0; col < grid_.cols; ++col) {
+      const std::size_t cell = grid_.index(col, row);
+      out[cell] = task_->desired(cell, grid_.cell_centre(col, row));
+    }
+  }
+  return out;
+}
+
+}  // namespace dfcov::sim

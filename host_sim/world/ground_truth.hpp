@@ -1,0 +1,43 @@
+#pragma once
+// What really happens: the team's cTDF over the whole map and the metrics of SYSTEM.md,
+// computed from true poses. The controllers never see this.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "dfcov/controller/adf/adf.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+
+namespace dfcov::sim {
+
+struct TruthMetrics {
+  double xi = 0.0;                // ξ from the true cTDF (1.17)
+  double covered_fraction = 0.0;  // share of weighted cells where the task is met (f(e) = 0)
+  double min_pair_distance_m = 0.0;  // +inf with fewer than two agents
+  double min_obstacle_distance_m = 0.0;  // +inf: the worlds have no obstacles yet
+  std::int32_t collisions = 0;    // pairs closer than the safety radius r
+};
+
+class GroundTruth {
+ public:
+  GroundTruth(const GridSpec& grid, const ctrl::Mission& mission, const std::vector<float>& raster,
+              double safety_m);
+
+  // Recomputes the cTDF from the ADFs that cover and the metrics from every body.
+  TruthMetrics update(const std::vector<ctrl::PlacedAdf>& covering,
+                      const std::vector<Vec2>& bodies);
+
+  const GridSpec& grid() const { return grid_; }
+  const std::vector<double>& coverage() const { return coverage_; }  // d per cell
+  // d* per cell at the last update.
+  std::vector<double> desired_map() const;
+
+ private:
+  GridSpec grid_;
+  ctrl::CostParams cost_;
+  double safety_m_;
+  std::unique_ptr<ctrl::TaskField> task_;  // large: kept off the stack
+  std::vector<double> coverage_;
+};
+
+}  // namespace dfcov::sim

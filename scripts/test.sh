@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs what is missing, then configures, builds and runs every test three ways:
+# natively (warnings as errors), under AddressSanitizer + UBSan, and cross-built for aarch64
+# under qemu-aarch64-static. Usage: scripts/test.sh [preset ...]  (default: host sanitize aarch64)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/install-deps.sh
+
+presets=("$@")
+[ "${#presets[@]}" -gt 0 ] || presets=(host sanitize aarch64)
+jobs=$(nproc)
+
+for preset in "${presets[@]}"; do
+  echo "=== ${preset}: configure, build, test ==="
+  cmake --preset "${preset}" >/dev/null
+  cmake --build --preset "${preset}" -j "${jobs}"
+  ctest --preset "${preset}" -j "${jobs}"
+done
+echo "=== all presets passed: ${presets[*]} ==="
