@@ -17,8 +17,9 @@ function(dfcov_add_test)
   dfcov_warnings(${T_NAME})
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})
   # CMocka's summary is what CI reads; keep it on stdout.
-  set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout"
-                                             LABELS "${T_LABELS}")
+  set_tests_properties(${T_NAME} PROPERTIES
+    ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp"
+    LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(unit)
