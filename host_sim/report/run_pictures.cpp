@@ -9,9 +9,15 @@ namespace dfcov::sim {
 
 namespace {
 
+// File names sort by time; titles read naturally.
 std::string time_tag(double t_s) {
   char text[32];
   std::snprintf(text, sizeof text, "%07.2fs", t_s);
+  return text;
+}
+std::string time_title(double t_s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "t = %.1f s", t_s);
   return text;
 }
 
@@ -98,11 +104,11 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
 
   for (const MapSnapshot& snap : log.maps) {
     const std::string tag = time_tag(snap.t_s);
-    MapPicture task = map_of(scenario, snap.desired, scenario.name + ": task map d* at t = " + tag, "d*");
+    MapPicture task = map_of(scenario, snap.desired, scenario.name + ": task map d* at " + time_title(snap.t_s), "d*");
     add_markers(task, scenario, snap.poses);
     const std::string task_path = out_dir + "/task_map_" + tag + ".png";
     keep(task_path, write_map_png(task_path, task));
-    MapPicture ctdf = map_of(scenario, snap.coverage, scenario.name + ": cTDF d at t = " + tag, "d");
+    MapPicture ctdf = map_of(scenario, snap.coverage, scenario.name + ": cTDF d at " + time_title(snap.t_s), "d");
     add_markers(ctdf, scenario, snap.poses);
     const std::string ctdf_path = out_dir + "/ctdf_" + tag + ".png";
     keep(ctdf_path, write_map_png(ctdf_path, ctdf));

@@ -1,0 +1,33 @@
+# The scenario file loader of the host simulator (docs/scenario-format.md).
+add_library(dfcov_sim_scenario STATIC
+  adf_table.cpp
+  agent_check.cpp
+  agent_fields.cpp
+  agents_section.cpp
+  collision_section.cpp
+  cost_section.cpp
+  diagnostics.cpp
+  faults_section.cpp
+  field_blame.cpp
+  file_text.cpp
+  key_suggestion.cpp
+  load_scenario.cpp
+  number_text.cpp
+  output_section.cpp
+  raster_csv.cpp
+  raster_value_check.cpp
+  scenario_error.cpp
+  table_view.cpp
+  task_section.cpp
+  time_section.cpp
+  toml_fields.cpp
+  world_section.cpp
+)
+# Users write #include "scenario/scenario.hpp".
+target_include_directories(dfcov_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# toml++ stays an implementation detail: no public header includes it. Its headers are
+# imported (hence SYSTEM) includes, so the strict warnings do not apply to them.
+target_link_libraries(dfcov_sim_scenario
+  PUBLIC dfcov_controller
+  PRIVATE tomlplusplus::tomlplusplus)
+dfcov_warnings(dfcov_sim_scenario)

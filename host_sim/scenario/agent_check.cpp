@@ -1,0 +1,102 @@
+#include "scenario/agent_check.hpp"
+
+#include <limits>
+#include <vector>
+
+#include "dfcov/controller/decide/step_guard.hpp"
+#include "scenario/field_blame.hpp"
+#include "scenario/number_text.hpp"
+
+namespace dfcov::sim::scenario_read {
+
+namespace {
+
+using ctrl::AgentConfig;
+
+std::size_t blame_limits(const AgentConfig& config, const FieldOrigins& origins, Diagnostics& diag) {
+  using P = Probe<ctrl::Limits>;
+  const std::vector<P> probes = {
+      {"limits.max_speed_mps",
+       [](const ctrl::Limits& f, ctrl::Limits& t) { t.max_speed_mps = f.max_speed_mps; }, "must be > 0"},
+      {"limits.max_turn_radps",
+       [](const ctrl::Limits& f, ctrl::Limits& t) { t.max_turn_radps = f.max_turn_radps; }, "must be > 0"},
+  };
+  return blame_fields(config.limits, ctrl::Limits{}, [](const ctrl::Limits& l) { return ctrl::validate(l); },
+                      probes, origins, diag);
+}
+
+std::size_t blame_guard_share(const AgentConfig& config, const FieldOrigins& origins, Diagnostics& diag) {
+  // The share alone, with the guard's own default radius and period.
+  ctrl::StepGuardParams actual;
+  actual.share = config.guard_share;
+  using P = Probe<ctrl::StepGuardParams>;
+  const std::vector<P> probes = {
+      {"guard_share", [](const ctrl::StepGuardParams& f, ctrl::StepGuardParams& t) { t.share = f.share; },
+       "must be in (0, 0.5): each of two approaching agents may close less than half their gap"}};
+  return blame_fields(actual, ctrl::StepGuardParams{},
+                      [](const ctrl::StepGuardParams& g) { return ctrl::validate(g); }, probes, origins, diag);
+}
+
+std::size_t blame_scalars(const AgentConfig& config, const FieldOrigins& origins, Diagnostics& diag) {
+  using P = Probe<AgentConfig>;
+  const std::vector<P> probes = {
+      {"look_ahead_m", [](const AgentConfig& f, AgentConfig& t) { t.look_ahead_m = f.look_ahead_m; },
+       "must be > 0"},
+      {"gains.coverage", [](const AgentConfig& f, AgentConfig& t) { t.gains.coverage = f.gains.coverage; },
+       "must be ≥ 0"},
+      {"gains.collision",
+       [](const AgentConfig& f, AgentConfig& t) { t.gains.collision = f.gains.collision; }, "must be ≥ 0"},
+  };
+  return blame_fields(config, AgentConfig{}, [](const AgentConfig& c) { return ctrl::validate(c); },
+                      probes, origins, diag);
+}
+
+void report_speed_rule(const AgentConfig& c, const FieldOrigins& origins,
+                       const AgentCheckContext& context, Diagnostics& diag) {
+  const Origin& speed = origins.at("limits.max_speed_mps");
+  // The limit is the controller's own number; the words only explain where it comes from.
+  const double largest_mps = ctrl::max_safe_speed_mps(c);
+  const std::string n = format_number(c.limits.max_speed_mps);
+  std::string message = speed.path + ": " + n + " m/s";
+  if (speed.omitted) message += " (the default)";
+  message += " is too fast for the collision guard: the guard sees neighbours only within "
+             "detection_m, so one period's step max_speed_mps·period_s = " +
+             n + " · " + format_number(c.period_s) + " = " +
+             format_number(c.limits.max_speed_mps * c.period_s) +
+             " m must not exceed the part of the gap to safety_m it may close, guard_share·(" +
+             "detection_m − safety_m) less a small margin = " +
+             format_number(largest_mps * c.period_s) + " m (guard_share " +
+             format_number(c.guard_share) + ", detection_m " + format_number(c.radii.detection_m) +
+             " m, safety_m " + format_number(c.radii.safety_m) +
+             " m); the largest allowed speed is " + format_upper_limit(largest_mps) +
+             " m/s (or shorten " + context.period_path + ", widen " + context.detection_path +
+             " − " + context.safety_path + ", or raise guard_share below 0.5)";
+  diag.error(speed.place, message);
+}
+
+}  // namespace
+
+void check_agent(const AgentConfig& config, const FieldOrigins& origins, bool adf_ok,
+                 const AgentCheckContext& context, Diagnostics& diag) {
+  // read_adf has reported a bad descriptor; the rest is judged with a valid one in its place.
+  AgentConfig judged = config;
+  if (!adf_ok) judged.adf = ctrl::AdfParams{};
+  if (is_ok(ctrl::validate(judged))) return;
+  std::size_t blamed = blame_limits(judged, origins, diag);
+  blamed += blame_guard_share(judged, origins, diag);
+  blamed += blame_scalars(judged, origins, diag);
+  if (blamed > 0 || !context.timing_known) return;
+
+  // Every part is valid on its own, so what is left is the rule that joins speed, period and
+  // radii. Confirm it is that one: a crawling agent must pass.
+  AgentConfig crawling = judged;
+  crawling.limits.max_speed_mps = std::numeric_limits<double>::min();
+  if (is_ok(ctrl::validate(crawling))) {
+    report_speed_rule(judged, origins, context, diag);
+    return;
+  }
+  diag.error(context.agent_place, context.agent_path + ": the controller rejects this agent (" +
+                                      status_name(ctrl::validate(judged)) + ')');
+}
+
+}  // namespace dfcov::sim::scenario_read

@@ -1,0 +1,55 @@
+#include "scenario/agent_fields.hpp"
+
+#include "scenario/toml_fields.hpp"
+
+namespace dfcov::sim::scenario_read {
+
+const std::vector<std::string_view>& shared_agent_keys() {
+  static const std::vector<std::string_view> keys = {
+      "dynamics", "adf", "steering", "look_ahead_m", "limits", "gains", "guard_share"};
+  return keys;
+}
+
+AgentFieldsRead read_agent_fields(const TableView& agent, AdfUse use, Diagnostics& diag) {
+  AgentFieldsRead out;
+  ctrl::AgentConfig& c = out.config;
+
+  const Field<std::size_t> dynamics =
+      get_choice(agent, "dynamics", {"single_integrator", "unicycle"}, Need::optional, diag);
+  if (dynamics.value) c.dynamics = static_cast<ctrl::DynamicsKind>(*dynamics.value);
+  const Field<std::size_t> steering =
+      get_choice(agent, "steering", {"automatic", "direct", "look_ahead"}, Need::optional, diag);
+  if (steering.value) c.steering = static_cast<ctrl::Steering>(*steering.value);
+  store(get_number(agent, "look_ahead_m", Need::optional, diag), c.look_ahead_m, out.origins,
+        "look_ahead_m");
+  store(get_number(agent, "guard_share", Need::optional, diag), c.guard_share, out.origins,
+        "guard_share");
+
+  // Inline tables merge key by key over [defaults]: an agent that sets only max_speed_mps
+  // keeps the default max_turn_radps.
+  const TableView limits = agent.sub("limits", diag);
+  check_keys(limits, {"max_speed_mps", "max_turn_radps"}, diag);
+  store(get_number(limits, "max_speed_mps", Need::optional, diag), c.limits.max_speed_mps,
+        out.origins, "limits.max_speed_mps");
+  store(get_number(limits, "max_turn_radps", Need::optional, diag), c.limits.max_turn_radps,
+        out.origins, "limits.max_turn_radps");
+
+  const TableView gains = agent.sub("gains", diag);
+  check_keys(gains, {"coverage", "collision"}, diag);
+  store(get_number(gains, "coverage", Need::optional, diag), c.gains.coverage, out.origins,
+        "gains.coverage");
+  store(get_number(gains, "collision", Need::optional, diag), c.gains.collision, out.origins,
+        "gains.collision");
+
+  const TableView adf_view = agent.sub("adf", diag);
+  if (use == AdfUse::complete && !adf_view.present() && agent.find("adf").node == nullptr) {
+    report_missing(agent, "adf", diag, "here or in [defaults]");
+  }
+  AdfRead adf = read_adf(adf_view, use, diag);
+  c.adf = adf.params;
+  out.adf_ok = adf.ok;
+  for (auto& [field, origin] : adf.origins) out.origins["adf." + field] = std::move(origin);
+  return out;
+}
+
+}  // namespace dfcov::sim::scenario_read

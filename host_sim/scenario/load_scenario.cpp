@@ -1,0 +1,146 @@
+// The entry points: parse the TOML, read every section in dependency order, and hand back
+// either a complete scenario or every problem found.
+#include <exception>
+#include <filesystem>
+
+#include "scenario/agents_section.hpp"
+#include "scenario/collision_section.hpp"
+#include "scenario/cost_section.hpp"
+#include "scenario/diagnostics.hpp"
+#include "scenario/faults_section.hpp"
+#include "scenario/file_text.hpp"
+#include "scenario/output_section.hpp"
+#include "scenario/scenario.hpp"
+#include "scenario/task_section.hpp"
+#include "scenario/time_section.hpp"
+#include "scenario/toml_fields.hpp"
+#include "scenario/world_section.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+
+using namespace scenario_read;
+
+const std::vector<std::string_view> kTopLevelKeys = {
+    "name", "description", "world", "time", "task", "cost", "collision", "defaults", "agents",
+    "faults", "output"};
+
+// A top-level table; a missing required one has no line to point at.
+TableView section(const TableView& root, std::string_view key, Need need, Diagnostics& diag) {
+  TableView view = root.sub(key, diag);
+  if (need == Need::required && root.find(key).node == nullptr) {
+    diag.error(Place{}, "missing required table [" + std::string(key) + ']');
+  }
+  return view;
+}
+
+// The name is used for output file names, so it is kept to characters safe everywhere.
+bool is_safe_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+void read_scenario(const toml::table& table, const std::filesystem::path& base_dir,
+                   Diagnostics& diag, Scenario& s) {
+  const TableView root(table, "");
+  check_keys(root, kTopLevelKeys, diag);
+
+  const Field<std::string> name = get_string(root, "name", Need::required, diag);
+  if (name.value) {
+    if (is_safe_name(*name.value)) {
+      s.name = *name.value;
+    } else {
+      diag.error(name.origin.place, "name: must be made of letters, digits, '_' and '-' only (it "
+                                    "names output files), got \"" + *name.value + '"');
+    }
+  }
+  const Field<std::string> description = get_string(root, "description", Need::optional, diag);
+  s.description = description.value.value_or("");
+
+  const TableView world = section(root, "world", Need::required, diag);
+  const std::optional<GridSpec> grid = world.present() ? read_world(world, diag) : std::nullopt;
+  const TableView time = section(root, "time", Need::required, diag);
+  const TimeRead timing = time.present() ? read_time(time, diag) : TimeRead{};
+  const std::optional<ctrl::CollisionRadii> radii = read_collision(root.sub("collision", diag), diag);
+  const std::optional<ctrl::CostParams> cost = read_cost(root.sub("cost", diag), diag);
+  const TableView task_view = section(root, "task", Need::required, diag);
+  const std::optional<TaskRead> task =
+      task_view.present() ? read_task(task_view, grid, base_dir, diag) : std::nullopt;
+
+  AgentsContext agents_context;
+  agents_context.grid = grid;
+  agents_context.period_s = timing.period_s;
+  agents_context.radii = radii;
+  const AgentsRead agents = read_agents(root, agents_context, diag);
+  std::vector<FaultSpec> faults = read_faults(root, agents, timing.duration_s, diag);
+  OutputRead output = read_output(root.sub("output", diag), timing.duration_s, diag);
+
+  // Only meaningful when nothing was reported; the caller then hands it out.
+  if (grid) s.grid = *grid;
+  if (timing.duration_s) s.duration_s = *timing.duration_s;
+  if (timing.period_s) s.period_s = *timing.period_s;
+  if (timing.log_every_steps) s.log_every_steps = *timing.log_every_steps;
+  if (task) {
+    s.mission.task = task->spec;
+    s.density_raster = task->raster;
+  }
+  if (cost) s.mission.cost = *cost;
+  s.agents = agents.agents;
+  s.faults = std::move(faults);
+  s.task_map_times_s = std::move(output.task_map_times_s);
+}
+
+ScenarioLoad single_error(const std::string& file, std::string message) {
+  ScenarioLoad load;
+  ScenarioError error;
+  error.file = file;
+  error.message = std::move(message);
+  load.errors.push_back(std::move(error));
+  return load;
+}
+
+}  // namespace
+
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name) {
+  // Host code may throw inside, but a caller of the loader only ever gets errors back.
+  try {
+    Diagnostics diag(source_name);
+    Scenario scenario;
+    scenario.source_path = source_name;
+    try {
+      const toml::table table = toml::parse(text, source_name);
+      read_scenario(table, std::filesystem::path(source_name).parent_path(), diag, scenario);
+    } catch (const toml::parse_error& e) {
+      diag.error(place_of(e.source()), "TOML syntax error: " + std::string(e.description()));
+    } catch (const std::exception& e) {
+      diag.error(Place{}, std::string("internal error while reading the scenario: ") + e.what());
+    }
+    ScenarioLoad load;
+    load.errors = diag.sorted();
+    if (load.errors.empty()) load.scenario = std::move(scenario);
+    return load;
+  } catch (const std::exception& e) {
+    return single_error(source_name, std::string("internal error while reading the scenario: ") + e.what());
+  } catch (...) {
+    return single_error(source_name, "internal error while reading the scenario");
+  }
+}
+
+ScenarioLoad load_scenario_file(const std::string& path) {
+  try {
+    std::string reason;
+    const std::optional<std::string> text = read_file_text(path, reason);
+    if (!text) return single_error(path, "cannot read the scenario file: " + reason);
+    return load_scenario_text(*text, path);
+  } catch (...) {
+    return single_error(path, "internal error while reading the scenario file");
+  }
+}
+
+}  // namespace dfcov::sim

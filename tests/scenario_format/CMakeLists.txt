@@ -1,0 +1,9 @@
+# The scenario file loader: valid files read to the expected values, broken files give errors
+# at the right file, line and column. Test files live in data/.
+dfcov_add_test(NAME test_scenario_format
+  SOURCES test_scenario_format.cpp
+  LIBS dfcov_sim_scenario)
+# The documentation's complete example is loaded too, so the document cannot drift.
+target_compile_definitions(test_scenario_format PRIVATE
+  DFCOV_SCENARIO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DFCOV_SCENARIO_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/scenario-format.md")
