@@ -1,0 +1,8 @@
+# Google Benchmark programs (docs/benchmarks.md). Figures are meaningful only in a Release
+# build; scripts/bench-controller.sh builds one in a private directory and runs it.
+# Not a test: nothing here is registered with ctest.
+find_package(benchmark REQUIRED)
+
+add_executable(bench_controller bench_controller.cpp)
+target_link_libraries(bench_controller PRIVATE dfcov_controller benchmark::benchmark)
+dfcov_warnings(bench_controller)

@@ -1,0 +1,55 @@
+# Unit tests of the restricted controller library (common + firmware/controller) and the proofs
+# that its rules hold. Every program here links only the controller library, CMocka and the
+# standard library, and touches no files and no threads, so it also runs cross-built under qemu
+# (CMAKE_CROSSCOMPILING_EMULATOR).
+
+dfcov_add_test(NAME test_adf_gradients SOURCES test_adf_gradients.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_coverage_term SOURCES test_coverage_term.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_collision_term SOURCES test_collision_term.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_input_mapping SOURCES test_input_mapping.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_step_guard SOURCES test_step_guard.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_agent_controller SOURCES test_agent_controller.cpp LIBS dfcov_controller LABELS unit)
+
+# Zero heap use in the run phase. The test replaces the process's allocation functions, so it
+# is its own program. DFCOV_ZERO_ALLOC_STEPS counts team steps of 8 agent ticks each; the
+# default is 10,000 agent ticks natively (~5–7 s) and 512 under qemu, where a tick is ~30×
+# slower. Raise it for a longer soak (10000 steps = 80,000 ticks ≈ 45–55 s of CPU natively).
+if(CMAKE_CROSSCOMPILING)
+  set(_dfcov_zero_alloc_default 64)
+else()
+  set(_dfcov_zero_alloc_default 1250)
+endif()
+set(DFCOV_ZERO_ALLOC_STEPS ${_dfcov_zero_alloc_default} CACHE STRING
+    "Team steps (8 agent ticks each) run by test_zero_allocation while the heap is watched")
+dfcov_add_test(NAME test_zero_allocation SOURCES test_zero_allocation.cpp counting_allocator.cpp
+               LIBS dfcov_controller LABELS unit)
+target_compile_definitions(test_zero_allocation PRIVATE DFCOV_ZERO_ALLOC_STEPS=${DFCOV_ZERO_ALLOC_STEPS})
+
+# Link-level proof of the restricted rules: nothing in the two libraries may need a symbol
+# outside libm, memcpy/memmove/memset and the libraries themselves (check_symbols.sh). An
+# instrumented build (-fsanitize=...) also references the sanitizer runtime, which is allowed
+# there and only there.
+set(_dfcov_symbol_check_options "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(_dfcov_symbol_check_options --allow-sanitizer-runtime)
+endif()
+add_test(NAME check_controller_symbols
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh ${_dfcov_symbol_check_options} ${CMAKE_NM}
+                 $<TARGET_FILE:dfcov_controller> $<TARGET_FILE:dfcov_common>)
+set_tests_properties(check_controller_symbols PROPERTIES LABELS "unit;rules")
+
+# The check must be able to fail: a two-object library that calls malloc/free (and uses a
+# symbol of its other object, which is allowed) is rejected, for the right reason.
+add_library(dfcov_symbol_check_fixture STATIC symbol_check_fixture/helper.cpp
+                                              symbol_check_fixture/allocates.cpp)
+add_test(NAME check_symbols_detects_malloc
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh ${_dfcov_symbol_check_options} ${CMAKE_NM}
+                 $<TARGET_FILE:dfcov_symbol_check_fixture>)
+set_tests_properties(check_symbols_detects_malloc PROPERTIES WILL_FAIL TRUE LABELS "unit;rules")
+add_test(NAME check_symbols_names_the_offenders
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh ${_dfcov_symbol_check_options} ${CMAKE_NM}
+                 $<TARGET_FILE:dfcov_symbol_check_fixture>)
+set_tests_properties(check_symbols_names_the_offenders PROPERTIES
+                     PASS_REGULAR_EXPRESSION "offender: malloc .*offender: free |offender: free .*offender: malloc "
+                     FAIL_REGULAR_EXPRESSION "offender: [^ ]*dfcov_fixture_helper"
+                     LABELS "unit;rules")

@@ -1,0 +1,234 @@
+// The controller never touches the heap in its run phase (JPL rule 3, AUTOSAR A18-5-1): the
+// thesis' deployment team (4 single-integrator Gaussian agents A = 3, σ = 3 and 4 unicycle
+// field-of-view agents k = 2, φ = π/2, a 40 m × 40 m square at 0.5 m, uniform task) runs
+// DFCOV_ZERO_ALLOC_STEPS steps of all eight agents, each seeing the other seven, with the
+// poses integrated exactly in between and one mission switch half-way, while every heap call
+// of the process is counted (counting_allocator.hpp). The count must be exactly zero. A control
+// case first proves the counter sees each kind of allocation.
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <vector>
+
+#include "counting_allocator.hpp"
+#include "dfcov/common/grid.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+#include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+
+#ifndef DFCOV_ZERO_ALLOC_STEPS
+#define DFCOV_ZERO_ALLOC_STEPS 10000  // team steps; each is 8 agent ticks
+#endif
+
+namespace {
+
+using dfcov::GridSpec;
+using dfcov::kPi;
+using dfcov::Pose;
+using dfcov::Span;
+using dfcov::Status;
+using dfcov::Vec2;
+using dfcov::ctrl::AdfKind;
+using dfcov::ctrl::AgentConfig;
+using dfcov::ctrl::AgentController;
+using dfcov::ctrl::Command;
+using dfcov::ctrl::DynamicsKind;
+using dfcov::ctrl::Mission;
+using dfcov::ctrl::NeighbourState;
+using dfcov::ctrl::TaskKind;
+using dfcov::ctrl::TickInput;
+using dfcov::ctrl::TickReport;
+namespace alloc = dfcov::test::alloc;
+
+constexpr int kAgents = 8;
+constexpr int kSteps = DFCOV_ZERO_ALLOC_STEPS;
+
+// ~600 KB each: static storage, as on a board.
+AgentController g_agents[kAgents];
+AgentConfig g_configs[kAgents];
+Pose g_poses[kAgents];
+NeighbourState g_neighbours[kAgents - 1];
+
+// The compiler may drop an allocation whose result is unused; publish every pointer here.
+void* volatile g_sink = nullptr;
+
+AgentConfig config_for(int i) {
+  AgentConfig c;
+  c.id = static_cast<std::uint16_t>(100 + i);
+  c.adf.amplitude = 3.0;
+  c.adf.sigma_x_m = c.adf.sigma_y_m = 3.0;
+  c.adf.window_sigmas = 4.0;
+  if (i < 4) {
+    c.adf.kind = AdfKind::gaussian;
+    c.dynamics = DynamicsKind::single_integrator;
+  } else {
+    c.adf.kind = AdfKind::field_of_view;
+    c.adf.fov_slope_per_m = 2.0;
+    c.adf.fov_angle_rad = kPi / 2.0;
+    c.dynamics = DynamicsKind::unicycle;
+  }
+  c.limits = dfcov::ctrl::Limits{1.0, 2.0};
+  c.radii = dfcov::ctrl::CollisionRadii{0.5, 1.0};
+  c.period_s = 0.05;
+  return c;
+}
+
+Mission uniform_mission() {
+  Mission m;
+  m.task.kind = TaskKind::uniform;
+  m.task.uniform_level = 1.0;
+  return m;
+}
+
+Mission targets_mission() {
+  Mission m;
+  m.task.kind = TaskKind::target_assignment;
+  dfcov::ctrl::Target t;
+  t.descriptor.amplitude = 5.0;
+  t.descriptor.sigma_x_m = t.descriptor.sigma_y_m = 5.0;
+  t.x_m = t.y_m = 10.0;
+  (void)m.task.targets.push_back(t);
+  t.x_m = t.y_m = 20.0;
+  (void)m.task.targets.push_back(t);
+  return m;
+}
+
+Pose integrate(const Pose& p, const Command& c, double t) {
+  if (c.dynamics == DynamicsKind::single_integrator) {
+    return Pose{p.x_m + c.velocity_mps.x() * t, p.y_m + c.velocity_mps.y() * t, p.theta_rad + c.turn_radps * t};
+  }
+  const double half = 0.5 * c.turn_radps * t;
+  const double sinc = half == 0.0 ? 1.0 : std::sin(half) / half;
+  const double chord = c.forward_mps * t * sinc;
+  return Pose{p.x_m + chord * std::cos(p.theta_rad + half), p.y_m + chord * std::sin(p.theta_rad + half),
+              dfcov::wrap_angle_rad(p.theta_rad + c.turn_radps * t)};
+}
+
+// The counter must see every kind of heap call, or a zero would prove nothing.
+void counter_sees_every_kind_of_allocation(void** /*state*/) {
+  print_message("counting with: %s\n", alloc::mechanism());
+  struct Probe {
+    const char* name;
+    void (*run)();
+  };
+  const Probe probes[] = {
+      {"malloc", [] { void* p = std::malloc(24); g_sink = p; std::free(p); }},
+      {"calloc", [] { void* p = std::calloc(3, 8); g_sink = p; std::free(p); }},
+      {"realloc", [] { void* p = std::realloc(nullptr, 40); g_sink = p; std::free(p); }},
+      {"aligned_alloc", [] { void* p = std::aligned_alloc(64, 128); g_sink = p; std::free(p); }},
+      {"posix_memalign", [] { void* p = nullptr; if (posix_memalign(&p, 64, 128) == 0) { g_sink = p; std::free(p); } }},
+      {"new", [] { int* p = new int(7); g_sink = p; delete p; }},
+      {"new[]", [] { int* p = new int[9]; g_sink = p; delete[] p; }},
+      {"nothrow new", [] { int* p = new (std::nothrow) int(3); g_sink = p; delete p; }},
+      {"aligned new", [] { struct alignas(128) Big { char c[128]; }; Big* p = new Big; g_sink = p; delete p; }},
+      {"std::vector", [] { std::vector<double> v(5, 1.0); g_sink = v.data(); }},
+      {"std::make_unique", [] { auto p = std::make_unique<long>(5); g_sink = p.get(); }},
+  };
+  for (const Probe& probe : probes) {
+    alloc::arm();
+    probe.run();
+    alloc::disarm();
+    if (alloc::allocations() < 1 || alloc::deallocations() < 1) {
+      print_error("%s: counter saw %zu allocations and %zu releases\n", probe.name, alloc::allocations(),
+                  alloc::deallocations());
+      fail();
+    }
+  }
+  // Exactly one, so the loop's zero is an exact count, not a rounded one.
+  alloc::arm();
+  void* p = std::malloc(16);
+  g_sink = p;
+  alloc::disarm();
+  std::free(p);
+  assert_int_equal(alloc::allocations(), 1);
+  assert_int_equal(alloc::deallocations(), 0);
+  // Nothing counted while disarmed.
+  void* q = std::malloc(16);
+  g_sink = q;
+  std::free(q);
+  assert_int_equal(alloc::allocations(), 1);
+}
+
+void team_runs_without_heap(void** /*state*/) {
+  const GridSpec grid{0.0, 0.0, 0.5, 80, 80};  // 40 m × 40 m
+  for (int i = 0; i < kAgents; ++i) {
+    g_configs[i] = config_for(i);
+    assert_status(g_agents[i].configure(g_configs[i], grid), Status::ok);
+    assert_status(g_agents[i].set_mission(uniform_mission()), Status::ok);
+    // Bunched in the lower-left corner, 2.5 m apart (beyond R).
+    g_poses[i] = Pose{4.0 + 2.5 * (i % 4), 4.0 + 2.5 * (i / 4), 0.3 * i};
+  }
+  const Mission second = targets_mission();  // built before arming: only set_mission is measured
+
+  int failures = 0;
+  Status first_failure = Status::ok;
+  int mission_failures = 0;
+  double min_distance = INFINITY;
+  double moved_m = 0.0;
+
+  alloc::arm();
+  for (int step = 0; step < kSteps; ++step) {
+    if (step == kSteps / 2) {
+      for (int i = 0; i < kAgents; ++i) {
+        if (!dfcov::is_ok(g_agents[i].set_mission(second))) ++mission_failures;
+      }
+    }
+    Command commands[kAgents];
+    for (int i = 0; i < kAgents; ++i) {
+      int m = 0;
+      for (int j = 0; j < kAgents; ++j) {
+        if (j == i) continue;
+        g_neighbours[m].id = g_configs[j].id;
+        g_neighbours[m].adf.params = g_configs[j].adf;
+        g_neighbours[m].adf.pose = g_poses[j];
+        ++m;
+      }
+      TickInput in;
+      in.time_s = step * 0.05;
+      in.pose = g_poses[i];
+      in.neighbours = Span<const NeighbourState>(g_neighbours, static_cast<std::size_t>(m));
+      TickReport report;
+      const Status s = g_agents[i].tick(in, report);
+      if (!dfcov::is_ok(s)) {
+        if (failures++ == 0) first_failure = s;
+      }
+      commands[i] = report.command;
+    }
+    for (int i = 0; i < kAgents; ++i) {
+      const Pose next = integrate(g_poses[i], commands[i], 0.05);
+      moved_m += (next.position() - g_poses[i].position()).norm();
+      g_poses[i] = next;
+    }
+    for (int i = 0; i < kAgents; ++i) {
+      for (int j = i + 1; j < kAgents; ++j) {
+        min_distance = std::fmin(min_distance, (g_poses[i].position() - g_poses[j].position()).norm());
+      }
+    }
+  }
+  alloc::disarm();
+
+  print_message("%d steps × %d agents: %zu heap allocations, %zu releases; moved %.1f m in total, "
+                "closest pair %.3f m\n",
+                kSteps, kAgents, alloc::allocations(), alloc::deallocations(), moved_m, min_distance);
+  assert_int_equal(alloc::allocations(), 0);
+  assert_int_equal(alloc::deallocations(), 0);
+  if (failures != 0) {
+    print_error("%d ticks failed, the first with '%s'\n", failures, dfcov::status_name(first_failure));
+    fail();
+  }
+  assert_int_equal(mission_failures, 0);
+  // The run did something: agents spread out and never came within r of each other.
+  assert_true(moved_m > 10.0);
+  assert_true(min_distance > 0.5);
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(counter_sees_every_kind_of_allocation),
+      cmocka_unit_test(team_runs_without_heap),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
