@@ -9,6 +9,7 @@ add_library(dfcov_controller STATIC
   src/task/task_spec.cpp
   src/decide/collision_term.cpp
   src/decide/coverage_term.cpp
+  src/decide/partial_ctdf.cpp
   src/decide/input_mapping.cpp
   src/decide/step_guard.cpp
   src/decide/motion_model.cpp

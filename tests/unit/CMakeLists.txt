@@ -8,16 +8,19 @@ dfcov_add_test(NAME test_coverage_term SOURCES test_coverage_term.cpp LIBS dfcov
 dfcov_add_test(NAME test_collision_term SOURCES test_collision_term.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_input_mapping SOURCES test_input_mapping.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_step_guard SOURCES test_step_guard.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_motion_model SOURCES test_motion_model.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_agent_controller SOURCES test_agent_controller.cpp LIBS dfcov_controller LABELS unit)
 
 # Zero heap use in the run phase. The test replaces the process's allocation functions, so it
-# is its own program. DFCOV_ZERO_ALLOC_STEPS counts team steps of 8 agent ticks each; the
-# default is 10,000 agent ticks natively (~5–7 s) and 512 under qemu, where a tick is ~30×
-# slower. Raise it for a longer soak (10000 steps = 80,000 ticks ≈ 45–55 s of CPU natively).
+# is its own program. DFCOV_ZERO_ALLOC_STEPS counts team steps of 8 agent ticks each: 10,000
+# steps (80,000 ticks) natively; under qemu (~30× slower) and the sanitizers (which own malloc
+# and only observe it) fewer, since the native run is the proof.
 if(CMAKE_CROSSCOMPILING)
-  set(_dfcov_zero_alloc_default 64)
-else()
+  set(_dfcov_zero_alloc_default 256)
+elseif(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   set(_dfcov_zero_alloc_default 1250)
+else()
+  set(_dfcov_zero_alloc_default 10000)
 endif()
 set(DFCOV_ZERO_ALLOC_STEPS ${_dfcov_zero_alloc_default} CACHE STRING
     "Team steps (8 agent ticks each) run by test_zero_allocation while the heap is watched")

@@ -15,6 +15,7 @@
 #   everything else is checked as usual.
 # exit: 0 clean, 1 offenders found, 2 usage or tool error (ctest reports both as failures).
 set -eu
+export LC_ALL=C  # one collation for sort and comm
 
 WHITELIST='
 acos acosf asin asinf atan atanf atan2 atan2f cbrt cbrtf ceil ceilf copysign copysignf

@@ -246,6 +246,10 @@ void window_contains_the_support(void** /*state*/) {
     assert_status(dfcov::ctrl::validate(p), Status::ok);
     const Pose pose = rng.pose(-20.0, 20.0);
     const dfcov::Box box = adf_window(p, pose);
+    // The prepared form used by the hot loops carries the same window.
+    const dfcov::ctrl::PreparedAdf prepared = dfcov::ctrl::prepare_adf(p, pose);
+    assert_true(prepared.window.min_x_m == box.min_x_m && prepared.window.max_x_m == box.max_x_m &&
+                prepared.window.min_y_m == box.min_y_m && prepared.window.max_y_m == box.max_y_m);
     // The window is centred on the agent.
     assert_close(0.5 * (box.min_x_m + box.max_x_m), pose.x_m, 1e-12, 0.0);
     assert_close(0.5 * (box.min_y_m + box.max_y_m), pose.y_m, 1e-12, 0.0);

@@ -241,6 +241,51 @@ void bad_neighbours_are_rejected_and_ignored(void** /*state*/) {
   assert_true(report.total_gradient == reference.total_gradient);
 }
 
+// A rejected entry must not hide a valid one: a corrupt sample of robot 2 followed by its good
+// sample must leave robot 2 in use (here it is 0.5 m away, inside R, so dropping it would also
+// drop it from the collision term and the step guard). Found at 2f5cb06, where
+// agent_controller.cpp compared each id with every earlier entry, rejected ones included.
+void rejected_entry_does_not_hide_a_valid_one_with_the_same_id(void** /*state*/) {
+  setup(gaussian_agent(1), uniform_mission());
+  const Pose pose{12.0, 12.0, 0.0};
+  const NeighbourState good = neighbour(2, 12.5, 12.0);
+  NeighbourState corrupt = good;
+  corrupt.adf.pose.x_m = std::nan("");
+  TickReport reference;
+  assert_status(tick(pose, Span<const NeighbourState>(&good, 1), reference), Status::ok);
+  const NeighbourState list[] = {corrupt, good};
+  TickReport report;
+  assert_status(tick(pose, Span<const NeighbourState>(list), report), Status::ok);
+  assert_int_equal(report.neighbours_rejected, 1);
+  assert_int_equal(report.neighbours_in_range, reference.neighbours_in_range);
+  assert_int_equal(report.neighbours_used, reference.neighbours_used);
+  assert_true(same_command(report.command, reference.command));
+}
+
+// A sensed body that does not cover (covering = false, e.g. a dead robot) is avoided like any
+// neighbour but adds nothing to the partial cTDF.
+void non_covering_neighbour_is_avoided_but_not_counted_as_coverage(void** /*state*/) {
+  setup(gaussian_agent(1), uniform_mission());
+  const Pose pose{12.0, 12.0, 0.0};
+  NeighbourState body = neighbour(2, 12.7, 12.0);
+  body.covering = false;
+  TickReport with_body;
+  assert_status(tick(pose, Span<const NeighbourState>(&body, 1), with_body), Status::ok);
+  assert_int_equal(with_body.neighbours_used, 0);
+  assert_int_equal(with_body.neighbours_in_range, 1);
+  TickReport alone;
+  assert_status(tick(pose, Span<const NeighbourState>(), alone), Status::ok);
+  // Same coverage term as alone; the difference is the collision push away from the body.
+  assert_true(with_body.xi_gradient == alone.xi_gradient);
+  assert_true(with_body.command.velocity_mps.x() < 0.0);
+  // The same body, covering, enters the cTDF.
+  body.covering = true;
+  TickReport covering;
+  assert_status(tick(pose, Span<const NeighbourState>(&body, 1), covering), Status::ok);
+  assert_int_equal(covering.neighbours_used, 1);
+  assert_false(covering.xi_gradient == alone.xi_gradient);
+}
+
 // The guard sees only neighbours within R, so validate() must refuse any configuration whose
 // fastest step could close share·(R − r_guard) of a gap to a neighbour it cannot see,
 // r_guard = r + 0.02 (R − r).
@@ -468,6 +513,8 @@ int main() {
       cmocka_unit_test(tick_before_configuration_or_mission_stops),
       cmocka_unit_test(non_finite_input_stops),
       cmocka_unit_test(bad_neighbours_are_rejected_and_ignored),
+      cmocka_unit_test(rejected_entry_does_not_hide_a_valid_one_with_the_same_id),
+      cmocka_unit_test(non_covering_neighbour_is_avoided_but_not_counted_as_coverage),
       cmocka_unit_test(speed_rule_is_enforced),
       cmocka_unit_test(new_mission_replaces_the_old_one),
       cmocka_unit_test(raster_mission_waits_for_its_raster),

@@ -183,10 +183,8 @@ void gradient_inside_safety_radius_is_finite_and_repulsive(void** /*state*/) {
 }
 
 // collision_term.hpp promises that a neighbour at or inside r "pushes with the value the barrier
-// has at 1.000001·r". LIBRARY BUG (reported, left failing on purpose): collision_term.cpp clamps
-// ρ² to the floor for the coefficient but still multiplies by the true offset q_i − q_j, so the
-// push shrinks in proportion to ρ: at 0.8·r it is 0.8× the floor push, and it vanishes as the
-// neighbour gets closer, the opposite of what a barrier should do.
+// has at 1.000001·r": the same push however deep the intrusion. (At 8f79913 the push shrank in
+// proportion to ρ, vanishing as the neighbour got closer; this test caught it.)
 void gradient_inside_safety_radius_equals_the_floor_push(void** /*state*/) {
   const CollisionRadii radii{0.5, 1.0};
   const Vec2 own(0.0, 0.0);
@@ -195,7 +193,6 @@ void gradient_inside_safety_radius_equals_the_floor_push(void** /*state*/) {
   for (double rho : {0.5, 0.4, 0.1, 1e-6}) {
     const Vec2 other(rho, 0.0);
     const double push = collision_gradient(radii, own, Span<const Vec2>(&other, 1)).norm();
-    print_message("neighbour at %.6g m (r = 0.5 m): push %.6g, floor push %.6g\n", rho, push, floor_push);
     assert_close(push, floor_push, 0.0, 1e-5);
   }
 }

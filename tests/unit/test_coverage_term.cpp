@@ -439,6 +439,57 @@ void decentralised_equals_centralised(void** /*state*/) {
   assert_true(strict_subsets >= 20);
 }
 
+// The partial cTDF must include a neighbour on exactly the cells where accumulate_adf puts it,
+// or local and global ξ no longer agree cell by cell. LIBRARY BUG at 2f5cb06 (reported; this
+// test fails until it is fixed): accumulate_adf takes the cells of GridSpec::window_of(box),
+// computed with ceil/floor of (edge − origin)/cell − ½, while coverage_term compares the cell
+// centre with the box edges directly (PreparedAdf::window_contains). When an edge falls on a
+// cell centre the two round differently: here (origin −1.3 m, 0.1 m cells, an ordinary
+// neighbour position x = 3.05 m, σ = 1, w = 4) the neighbour's window ends at 7.05 m, the centre
+// of column 83; window_of leaves column 83 out, the direct comparison puts it in, so the agent's
+// partial cTDF holds the neighbour's value (≈ A·e⁻⁸) on that column and its ξ and gradient are no
+// longer the centralised ones. Fix: keep the CellWindow of each overlapping neighbour and test
+// integer column/row ranges.
+void window_edge_on_a_cell_centre_counts_the_same_cells(void** /*state*/) {
+  const GridSpec grid{-1.3, 0.7, 0.1, 200, 200};
+  set_task(grid, TaskKind::uniform);
+  PlacedAdf team[2];
+  for (PlacedAdf& a : team) {
+    a.params.kind = AdfKind::gaussian;
+    a.params.amplitude = 2.0;
+    a.params.sigma_x_m = a.params.sigma_y_m = 1.0;
+    a.params.window_sigmas = 4.0;
+  }
+  team[0].pose = Pose{7.0, 10.7, 0.0};
+  team[1].pose = Pose{3.05, 10.7, 0.0};
+  // The premise: the neighbour's window edge is column 83's centre, and window_of excludes it.
+  const Box box = dfcov::ctrl::adf_window(team[1].params, team[1].pose);
+  assert_true(box.max_x_m == grid.cell_centre(83, 0).x());
+  assert_int_equal(grid.window_of(box).col_end, 83);
+
+  CostParams cost;
+  std::fill(g_coverage.begin(), g_coverage.begin() + static_cast<std::ptrdiff_t>(grid.cell_count()), 0.0);
+  for (const PlacedAdf& a : team) dfcov::ctrl::accumulate_adf(grid, a, Span<double>(g_coverage.data(), grid.cell_count()));
+  const CellWindow w = grid.window_of(dfcov::ctrl::adf_window(team[0].params, team[0].pose));
+  Vec3 central = Vec3::Zero();
+  double xi_window = 0.0;
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
+      const std::size_t cell = grid.index(col, row);
+      const Vec2 q = grid.cell_centre(col, row);
+      const dfcov::ctrl::CellCost cc = dfcov::ctrl::cell_cost(cost, g_task.desired(cell, q), g_coverage[cell]);
+      central += cc.dcost_dcoverage * dfcov::ctrl::adf_sample(team[0].params, team[0].pose, q).gradient;
+      xi_window += cc.cost;
+    }
+  }
+  central *= grid.cell_area_m2();
+  xi_window *= grid.cell_area_m2();
+  const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[0],
+                                                       Span<const PlacedAdf>(team + 1, 1));
+  assert_close(term.xi_local, xi_window, 1e-300, 1e-12);
+  assert_vec_close(term.gradient, central, 1e-300, 1e-12);
+}
+
 // xi_local integrates f(e)σ over the window only, so it equals the global ξ exactly when
 // σ = 0 everywhere outside the window, and when the window covers the whole map.
 void xi_local_equals_total_cost_when_window_covers_all_cost(void** /*state*/) {
@@ -492,6 +543,7 @@ int main() {
       cmocka_unit_test(gradient_matches_global_cost_with_weights),
       cmocka_unit_test(gradient_matches_untruncated_cost),
       cmocka_unit_test(decentralised_equals_centralised),
+      cmocka_unit_test(window_edge_on_a_cell_centre_counts_the_same_cells),
       cmocka_unit_test(xi_local_equals_total_cost_when_window_covers_all_cost),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -17,8 +17,10 @@
 #include "dfcov/controller/agent_controller.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
+// Team steps; each is 8 agent ticks. CMake sets it (1250 natively = 10,000 agent ticks, 64 under
+// qemu); the fallback is the long soak.
 #ifndef DFCOV_ZERO_ALLOC_STEPS
-#define DFCOV_ZERO_ALLOC_STEPS 10000  // team steps; each is 8 agent ticks
+#define DFCOV_ZERO_ALLOC_STEPS 10000
 #endif
 
 namespace {
@@ -151,7 +153,8 @@ void counter_sees_every_kind_of_allocation(void** /*state*/) {
 }
 
 void team_runs_without_heap(void** /*state*/) {
-  const GridSpec grid{0.0, 0.0, 0.5, 80, 80};  // 40 m × 40 m
+  // 40 m × 40 m at 1 m cells: the whole tick pipeline, cheap enough for 10,000 team steps.
+  const GridSpec grid{0.0, 0.0, 1.0, 40, 40};
   for (int i = 0; i < kAgents; ++i) {
     g_configs[i] = config_for(i);
     assert_status(g_agents[i].configure(g_configs[i], grid), Status::ok);
@@ -208,9 +211,10 @@ void team_runs_without_heap(void** /*state*/) {
   }
   alloc::disarm();
 
-  print_message("%d steps × %d agents: %zu heap allocations, %zu releases; moved %.1f m in total, "
-                "closest pair %.3f m\n",
-                kSteps, kAgents, alloc::allocations(), alloc::deallocations(), moved_m, min_distance);
+  print_message("%d steps × %d agents = %d ticks: %zu heap allocations, %zu releases; moved %.1f m in "
+                "total, closest pair %.3f m\n",
+                kSteps, kAgents, kSteps * kAgents, alloc::allocations(), alloc::deallocations(), moved_m,
+                min_distance);
   assert_int_equal(alloc::allocations(), 0);
   assert_int_equal(alloc::deallocations(), 0);
   if (failures != 0) {
@@ -218,8 +222,9 @@ void team_runs_without_heap(void** /*state*/) {
     fail();
   }
   assert_int_equal(mission_failures, 0);
-  // The run did something: agents spread out and never came within r of each other.
-  assert_true(moved_m > 10.0);
+  // The run did something (at least 1 % of the distance the 1 m/s speed limit allows), and no
+  // two agents ever came within r = 0.5 m of each other.
+  assert_true(moved_m > 0.01 * kSteps * kAgents * 0.05);
   assert_true(min_distance > 0.5);
 }
 

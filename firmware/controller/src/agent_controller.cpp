@@ -116,14 +116,17 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   nearby_positions_.clear();
   const Vec2 own = input.pose.position();
   const double detection_m = config_.radii.detection_m;
-  for (std::size_t i = 0; i < input.neighbours.size(); ++i) {
-    const NeighbourState& n = input.neighbours[i];
+  accepted_ids_.clear();
+  for (const NeighbourState& n : input.neighbours) {
     bool usable = n.id != config_.id && is_finite(n.adf.pose) && is_ok(validate(n.adf.params));
-    for (std::size_t k = 0; usable && k < i; ++k) usable = input.neighbours[k].id != n.id;
-    if (!usable || overlap_candidates_.full()) {
+    // Duplicates are judged against accepted entries only: a broken sample must not hide a
+    // good one that carries the same id.
+    for (std::uint16_t id : accepted_ids_) usable = usable && id != n.id;
+    if (!usable || accepted_ids_.full()) {
       ++report.neighbours_rejected;
       continue;
     }
+    (void)accepted_ids_.push_back(n.id);
     if (n.covering) (void)overlap_candidates_.push_back(n.adf);
     if ((n.adf.pose.position() - own).norm() < detection_m) {
       (void)nearby_positions_.push_back(n.adf.pose.position());

@@ -1,6 +1,6 @@
 #include "dfcov/controller/decide/coverage_term.hpp"
 
-#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/controller/decide/partial_ctdf.hpp"
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/task/task_field.hpp"
@@ -13,11 +13,8 @@ CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<c
   const PreparedAdf mine_adf = prepare_adf(own.params, own.pose);
   const Box own_box = mine_adf.window;
 
-  FixedVector<PreparedAdf, kMaxNeighbours> overlapping;
-  for (const PlacedAdf& other : neighbours) {
-    const PreparedAdf prepared = prepare_adf(other.params, other.pose);
-    if (prepared.window.overlaps(own_box)) (void)overlapping.push_back(prepared);
-  }
+  OverlappingAdfs overlapping;
+  collect_overlapping(grid, neighbours, own_box, overlapping);
 
   CoverageTerm term;
   term.neighbours_overlapping = overlapping.size();
@@ -29,11 +26,7 @@ CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<c
       if (weight == 0.0) continue;
       const Vec2 q = grid.cell_centre(col, row);
       const AdfSample mine = adf_sample(mine_adf, q);
-      double coverage = mine.value;
-      for (const PreparedAdf& other : overlapping) {
-        // The same window rule as accumulate_adf, so local and global ξ agree cell by cell.
-        if (other.window_contains(q)) coverage += adf_value(other, q);
-      }
+      const double coverage = mine.value + others_coverage(overlapping, col, row, q);
       const CellCost c = cell_cost(cost, task.desired(cell, q), coverage);
       term.xi_local += weight * c.cost;
       term.gradient += (weight * c.dcost_dcoverage) * mine.gradient;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/controller/decide/partial_ctdf.hpp"
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/task/task_field.hpp"
@@ -23,18 +23,15 @@ PotentialChange potential_change(const TaskField& task, const CostParams& cost, 
                         const CollisionRadii& radii, double coverage_gain, double collision_gain,
                         double penalty_curvature) {
   const GridSpec& grid = task.grid();
-  const PreparedAdf own_now = prepare_adf(own, now);
-  const PreparedAdf own_next = prepare_adf(own, next);
-  const Box& box_now = own_now.window;
-  const Box& box_next = own_next.window;
+  const WindowedAdf own_now = window_on(grid, prepare_adf(own, now));
+  const WindowedAdf own_next = window_on(grid, prepare_adf(own, next));
+  const Box& box_now = own_now.adf.window;
+  const Box& box_next = own_next.adf.window;
   const Box both{std::min(box_now.min_x_m, box_next.min_x_m), std::min(box_now.min_y_m, box_next.min_y_m),
                  std::max(box_now.max_x_m, box_next.max_x_m), std::max(box_now.max_y_m, box_next.max_y_m)};
 
-  FixedVector<PreparedAdf, kMaxNeighbours> overlapping;
-  for (const PlacedAdf& n : neighbours) {
-    const PreparedAdf prepared = prepare_adf(n.params, n.pose);
-    if (prepared.window.overlaps(both)) (void)overlapping.push_back(prepared);
-  }
+  OverlappingAdfs overlapping;
+  collect_overlapping(grid, neighbours, both, overlapping);
 
   double xi_change = 0.0;
   double squared_change = 0.0;
@@ -45,13 +42,10 @@ PotentialChange potential_change(const TaskField& task, const CostParams& cost, 
       const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
       if (weight == 0.0) continue;
       const Vec2 q = grid.cell_centre(col, row);
-      const double mine_now = own_now.window_contains(q) ? adf_value(own_now, q) : 0.0;
-      const double mine_next = own_next.window_contains(q) ? adf_value(own_next, q) : 0.0;
+      const double mine_now = own_now.value_at(col, row, q);
+      const double mine_next = own_next.value_at(col, row, q);
       if (mine_now == mine_next) continue;
-      double others = 0.0;
-      for (const PreparedAdf& n : overlapping) {
-        if (n.window_contains(q)) others += adf_value(n, q);
-      }
+      const double others = others_coverage(overlapping, col, row, q);
       const double delta = mine_next - mine_now;
       squared_change += weight * delta * delta;
       const double desired = task.desired(cell, q);

@@ -114,6 +114,7 @@ class AgentController {
   // Scratch of one tick, kept as members so a tick touches no stack arrays of unknown size.
   FixedVector<PlacedAdf, kMaxNeighbours> overlap_candidates_{};
   FixedVector<Vec2, kMaxNeighbours> nearby_positions_{};
+  FixedVector<std::uint16_t, kMaxNeighbours> accepted_ids_{};
 };
 
 }  // namespace dfcov::ctrl

@@ -32,11 +32,6 @@ struct PreparedAdf {
   double inv_sigma_y2 = 1.0;  // 1/σy² (FoV: the same)
   double cos_half_fov = 1.0;  // cos(φ/2)
   double sin_half_fov = 0.0;  // sin(φ/2)
-
-  bool window_contains(const Vec2& q) const {
-    return q.x() >= window.min_x_m && q.x() <= window.max_x_m && q.y() >= window.min_y_m &&
-           q.y() <= window.max_y_m;
-  }
 };
 
 PreparedAdf prepare_adf(const AdfParams& params, const Pose& pose);
