@@ -16,6 +16,7 @@
 //   cells_per_s window cells visited per second of CPU time
 //   shortened   fraction of ticks whose step the controller's descent check shortened (each
 //               costs one more pass over the window); for the team, shortened ticks per step
+//   speed       mean commanded linear speed, m/s (shows the pose does evolve)
 //
 // Instruction counts (repeatable whatever the load): run under
 //   valgrind --tool=callgrind --collect-atstart=no ... --dfcov_fixed_iterations=N
@@ -165,6 +166,7 @@ struct Work {
   double cells = 0.0;
   double neighbour_evals = 0.0;
   double shortened = 0.0;
+  double speed_mps = 0.0;
 };
 Work work_of(const GridSpec& grid, const ctrl::PlacedAdf& self,
              Span<const ctrl::NeighbourState> neighbours) {
@@ -247,6 +249,7 @@ void set_counters(benchmark::State& state, const Work& work) {
   state.counters["cells"] = work.cells;
   state.counters["nb_evals"] = work.neighbour_evals;
   state.counters["shortened"] = work.shortened;
+  state.counters["speed"] = work.speed_mps;
   state.counters["cells_per_s"] =
       benchmark::Counter(work.cells * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
@@ -279,6 +282,7 @@ void agent_tick(benchmark::State& state, const char* name, const ctrl::AdfParams
     work.neighbour_evals += w.neighbour_evals / kResetEvery;
     if (failed(state, controller->tick(input, report), "tick")) return;
     work.shortened += shortened(report, 0) / kResetEvery;
+    work.speed_mps += report.command.linear_speed_mps() / kResetEvery;
     if (report.neighbours_used != neighbour_count) {
       state.SkipWithError("a neighbour's window does not overlap the agent's");
       return;
@@ -407,6 +411,7 @@ void BM_TeamStep(benchmark::State& state, Start start) {
     for (const ctrl::TickReport& r : team.reports) {
       used += r.neighbours_used;
       work.shortened += shortened(r, 0) / kTeamResetEvery;
+      work.speed_mps += r.command.linear_speed_mps() / kTeamResetEvery / kTeam;
     }
   }
 

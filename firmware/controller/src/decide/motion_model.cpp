@@ -13,16 +13,15 @@ Pose predict_pose(const Pose& pose, const Command& command, double period_s) {
     next.y_m += command.velocity_mps.y() * period_s;
     return next;
   }
+  // The arc's chord has length v·T·sin(ωT/2)/(ωT/2) and points along θ + ωT/2. Written this
+  // way it needs no division by ω and loses no precision for small turns.
   const double distance_m = command.forward_mps * period_s;
-  if (std::fabs(turn_rad) < 1e-9) {
-    // The arc formula below divides by ω·T; for a straight step use its limit.
-    next.x_m += distance_m * std::cos(pose.theta_rad + 0.5 * turn_rad);
-    next.y_m += distance_m * std::sin(pose.theta_rad + 0.5 * turn_rad);
-    return next;
-  }
-  const double radius_m = distance_m / turn_rad;
-  next.x_m += radius_m * (std::sin(pose.theta_rad + turn_rad) - std::sin(pose.theta_rad));
-  next.y_m += radius_m * (std::cos(pose.theta_rad) - std::cos(pose.theta_rad + turn_rad));
+  const double half_turn_rad = 0.5 * turn_rad;
+  const double chord_factor = std::fabs(half_turn_rad) < 1e-4
+                                  ? 1.0 - half_turn_rad * half_turn_rad / 6.0
+                                  : std::sin(half_turn_rad) / half_turn_rad;
+  next.x_m += distance_m * chord_factor * std::cos(pose.theta_rad + half_turn_rad);
+  next.y_m += distance_m * chord_factor * std::sin(pose.theta_rad + half_turn_rad);
   return next;
 }
 
