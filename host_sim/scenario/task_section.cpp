@@ -15,8 +15,8 @@ namespace {
 using ctrl::TaskKind;
 using ctrl::TaskSpec;
 
-const std::vector<std::string_view> kAllTaskKeys = {"kind", "level", "density", "sinusoid", "raster",
-                                                    "targets"};
+const std::vector<std::string_view> kAllTaskKeys = {
+    "kind", "level", "density", "sinusoid", "raster", "targets", "required_coverage", "decay_rate_per_s"};
 
 std::string unused_note(std::string_view kind) {
   return "not used when kind = \"" + std::string(kind) + '"';
@@ -74,6 +74,36 @@ void read_raster(const TableView& task, const std::optional<GridSpec>& grid,
   }
 }
 
+// effective and persistent coverage: C*, and δ for persistent coverage only.
+void read_coverage(const TableView& task, Diagnostics& diag, TaskSpec& spec) {
+  const bool persistent = spec.kind == TaskKind::persistent;
+  if (persistent) {
+    check_keys(task, {"kind", "required_coverage", "decay_rate_per_s"}, diag, kAllTaskKeys,
+               unused_note("persistent"));
+  } else {
+    check_keys(task, {"kind", "required_coverage"}, diag, kAllTaskKeys, unused_note("effective"));
+  }
+  FieldOrigins origins;
+  store(get_number(task, "required_coverage", Need::optional, diag), spec.required_coverage, origins,
+        "required_coverage");
+  TaskSpec baseline;
+  baseline.kind = spec.kind;
+  using P = Probe<TaskSpec>;
+  std::vector<P> probes = {{"required_coverage",
+                            [](const TaskSpec& f, TaskSpec& t) { t.required_coverage = f.required_coverage; },
+                            "must be > 0"}};
+  if (persistent) {
+    // Required, so there is no default to blame: a missing or mistyped δ is already reported.
+    const Field<double> decay = get_number(task, "decay_rate_per_s", Need::required, diag);
+    if (decay.value) store(decay, spec.decay_rate_per_s, origins, "decay_rate_per_s");
+    baseline.decay_rate_per_s = -1.0;
+    probes.push_back({"decay_rate_per_s",
+                      [](const TaskSpec& f, TaskSpec& t) { t.decay_rate_per_s = f.decay_rate_per_s; },
+                      "must be < 0 (coverage decays)"});
+  }
+  blame_fields(spec, baseline, [](const TaskSpec& t) { return ctrl::validate(t); }, probes, origins, diag);
+}
+
 void read_targets(const TableView& task, Diagnostics& diag, TaskSpec& spec) {
   check_keys(task, {"kind", "targets"}, diag, kAllTaskKeys, unused_note("targets"));
   const TableView::Found found = task.find("targets");
@@ -126,12 +156,13 @@ std::optional<TaskRead> read_task(const TableView& task, const std::optional<Gri
   const std::size_t errors_before = diag.count();
   TaskRead out;
   const Field<std::size_t> kind =
-      get_choice(task, "kind", {"uniform", "static", "targets"}, Need::required, diag);
+      get_choice(task, "kind", {"uniform", "static", "targets", "effective", "persistent"},
+                 Need::required, diag);
   if (!kind.value) {
     check_keys(task, kAllTaskKeys, diag);
     return std::nullopt;
   }
-  out.spec.kind = static_cast<TaskKind>(*kind.value);
+  out.spec.kind = static_cast<TaskKind>(*kind.value);  // the names are in TaskKind order
   switch (out.spec.kind) {
     case TaskKind::uniform:
       read_uniform(task, diag, out.spec);
@@ -153,6 +184,10 @@ std::optional<TaskRead> read_task(const TableView& task, const std::optional<Gri
     }
     case TaskKind::target_assignment:
       read_targets(task, diag, out.spec);
+      break;
+    case TaskKind::effective:
+    case TaskKind::persistent:
+      read_coverage(task, diag, out.spec);
       break;
   }
   if (diag.count() != errors_before) return std::nullopt;

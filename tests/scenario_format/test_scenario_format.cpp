@@ -343,6 +343,34 @@ adf = { kind = "field_of_view", amplitude = 1.5, sigma_m = 2.0, angle_rad = 1.0 
   assert_near(fov.window_sigmas, 4.0);
 }
 
+void test_coverage_tasks(void** /*state*/) {
+  // Effective coverage: C* defaults to 1 and δ stays 0.
+  ScenarioLoad load = load_text(replace_line(kMinimal, 10, "kind = \"effective\""));
+  assert_valid(load);
+  const ctrl::TaskSpec& e = load.scenario->mission.task;
+  assert_int_equal(e.kind, ctrl::TaskKind::effective);
+  assert_near(e.required_coverage, 1.0);
+  assert_near(e.decay_rate_per_s, 0.0);
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\nrequired_coverage = 2.5"));
+  assert_valid(load);
+  assert_near(load.scenario->mission.task.required_coverage, 2.5);
+
+  // Persistent coverage carries its δ; an integer is a number like any other.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = -0.01"));
+  assert_valid(load);
+  const ctrl::TaskSpec& p = load.scenario->mission.task;
+  assert_int_equal(p.kind, ctrl::TaskKind::persistent);
+  assert_near(p.required_coverage, 1.0);
+  assert_near(p.decay_rate_per_s, -0.01);
+
+  load = load_text(
+      replace_line(kMinimal, 10, "kind = \"persistent\"\nrequired_coverage = 3\ndecay_rate_per_s = -1"));
+  assert_valid(load);
+  assert_near(load.scenario->mission.task.required_coverage, 3.0);
+  assert_near(load.scenario->mission.task.decay_rate_per_s, -1.0);
+}
+
 void test_documented_example_is_valid(void** /*state*/) {
   std::ifstream doc(DFCOV_SCENARIO_FORMAT_DOC);
   assert_true(doc.good());
@@ -409,7 +437,8 @@ void test_wrong_types(void** /*state*/) {
 
   load = load_text(replace_line(kMinimal, 10, "kind = \"uniformly\""));
   assert_error(load, kInline, 10, 8,
-               "task.kind: must be one of \"uniform\", \"static\", \"targets\", got \"uniformly\"");
+               "task.kind: must be one of \"uniform\", \"static\", \"targets\", \"effective\", "
+               "\"persistent\", got \"uniformly\"");
 
   load = load_text(replace_line(kMinimal, 14, "adf = 3"));
   assert_error(load, kInline, 14, 7, "agents[0].adf: expected a table, got an integer");
@@ -522,6 +551,85 @@ void test_out_of_range_values(void** /*state*/) {
 
   load = load_text(replace_line(kMinimal, 8, "period_s = 0.05\n[collision]\nsafety_m = 1.0\ndetection_m = 0.8"));
   assert_error(load, kInline, 11, 15, "collision.detection_m: must be greater than safety_m (1 m), got 0.8");
+}
+
+void test_coverage_task_errors(void** /*state*/) {
+  // δ is required for persistent coverage: the error points at [task].
+  ScenarioLoad load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\""));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 9, 1, "missing required key 'decay_rate_per_s' in task");
+
+  // With a bad C* as well, both are reported.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\nrequired_coverage = 0"));
+  assert_error_count(load, 2);
+  assert_error(load, kInline, 9, 1, "missing required key 'decay_rate_per_s' in task");
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be > 0, got 0");
+
+  // δ must be < 0: positive and zero are both errors naming the key at its value.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = 0.5"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 20, "task.decay_rate_per_s: must be < 0 (coverage decays), got 0.5");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = 0.0"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 20, "task.decay_rate_per_s: must be < 0 (coverage decays), got 0");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = \"-0.1\""));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 20, "task.decay_rate_per_s: expected a number, got a string");
+
+  // Both wrong: each key is named on its own line.
+  load = load_text(replace_line(
+      kMinimal, 10, "kind = \"persistent\"\nrequired_coverage = -1\ndecay_rate_per_s = 1"));
+  assert_error_count(load, 2);
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be > 0, got -1");
+  assert_error(load, kInline, 12, 20, "task.decay_rate_per_s: must be < 0 (coverage decays), got 1");
+
+  // Effective coverage has no δ.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\ndecay_rate_per_s = -0.01"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 1,
+               "unknown key 'decay_rate_per_s' in task: not used when kind = \"effective\"");
+
+  // C* must be > 0 and finite, for either kind.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\nrequired_coverage = 0.0"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be > 0, got 0");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\nrequired_coverage = -2"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be > 0, got -2");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\nrequired_coverage = nan"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be a finite number, got nan");
+
+  load = load_text(
+      replace_line(kMinimal, 10, "kind = \"persistent\"\nrequired_coverage = inf\ndecay_rate_per_s = -0.1"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 21, "task.required_coverage: must be a finite number, got inf");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = -nan"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 20, "task.decay_rate_per_s: must be a finite number");
+
+  // The keys of one kind are errors in the others.
+  load = load_text(replace_line(kMinimal, 10, "kind = \"effective\"\nlevel = 2.0"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 1, "unknown key 'level' in task: not used when kind = \"effective\"");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"persistent\"\ndecay_rate_per_s = -0.1\nlevel = 2.0"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 12, 1, "unknown key 'level' in task: not used when kind = \"persistent\"");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"uniform\"\nrequired_coverage = 1.0"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 11, 1,
+               "unknown key 'required_coverage' in task: not used when kind = \"uniform\"");
+
+  load = load_text(replace_line(kMinimal, 10, "kind = \"static\"\ndensity = \"sinusoid\"\ndecay_rate_per_s = -1"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 12, 1, "unknown key 'decay_rate_per_s' in task: not used when kind = \"static\"");
 }
 
 void test_world_size_must_be_whole_cells_and_fit(void** /*state*/) {
@@ -709,6 +817,7 @@ int main(void) {
       cmocka_unit_test(test_minimal_file_gets_the_defaults),
       cmocka_unit_test(test_sinusoid_density),
       cmocka_unit_test(test_targets_and_adf_kinds),
+      cmocka_unit_test(test_coverage_tasks),
       cmocka_unit_test(test_documented_example_is_valid),
       cmocka_unit_test(test_world_of_whole_cells_within_rounding),
       cmocka_unit_test(test_syntax_error),
@@ -717,6 +826,7 @@ int main(void) {
       cmocka_unit_test(test_unknown_keys),
       cmocka_unit_test(test_nan_and_inf_are_rejected),
       cmocka_unit_test(test_out_of_range_values),
+      cmocka_unit_test(test_coverage_task_errors),
       cmocka_unit_test(test_world_size_must_be_whole_cells_and_fit),
       cmocka_unit_test(test_duplicate_agent_id_points_at_the_second),
       cmocka_unit_test(test_start_outside_the_world),
