@@ -12,8 +12,12 @@ add_library(dfcov_controller STATIC
   src/decide/partial_ctdf.cpp
   src/decide/input_mapping.cpp
   src/decide/step_guard.cpp
+  src/decide/switching_policy.cpp
+  src/decide/waypoint_term.cpp
   src/decide/motion_model.cpp
   src/decide/descent_check.cpp
+  src/estimate/coverage_estimate.cpp
+  src/estimate/coverage_tile.cpp
   src/agent_controller.cpp
 )
 target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

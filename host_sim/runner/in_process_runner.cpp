@@ -66,6 +66,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   std::vector<Vec2> bodies;
   std::vector<ctrl::Command> commands(agents.size());
   double xi0 = 0.0;
+  const bool coverage_task = ctrl::is_time_varying(scenario.mission.task.kind);
+  std::vector<ctrl::CoverageSample> samples;
+  std::vector<ctrl::CoverageTile> tiles(agents.size());
 
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
@@ -77,6 +80,17 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
           agents[i].mode = "dead";
         }
       }
+    }
+
+    // The true information I: every covering agent's pose at t, held since the last step.
+    if (coverage_task) {
+      samples.clear();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (agents[i].dead) continue;
+        samples.push_back({scenario.agents[i].config.id, t_s, scenario.period_s,
+                           {scenario.agents[i].config.adf, agents[i].pose}});
+      }
+      truth.integrate(t_s, samples);
     }
 
     // Tell: the truth and the logs describe the state at t, before this step's commands.
@@ -121,9 +135,25 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
           {t_s, agents[i].pose, Span<const ctrl::NeighbourState>(neighbours.data(), neighbours.size())},
           report);
       if (!is_ok(s)) ++log.controller_errors[i];
-      agents[i].mode = report.mode == ctrl::Mode::coverage ? "coverage" : "stopped";
+      agents[i].mode = ctrl::mode_name(report.mode);
       commands[i] = report.command;
     }
+    // Tell: every live agent's pose sample and one tile of its estimate reach the others,
+    // to be used from their next tick on (one period of delay).
+    if (coverage_task) {
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (agents[i].dead || !is_ok(agents[i].controller->next_tile(tiles[i]))) continue;
+        const ctrl::CoverageSample& sample = agents[i].controller->own_sample();
+        const ctrl::WaypointClaim claim = agents[i].controller->own_claim();
+        for (std::size_t j = 0; j < agents.size(); ++j) {
+          if (j == i || agents[j].dead) continue;
+          (void)agents[j].controller->receive_sample(sample);
+          (void)agents[j].controller->receive_tile(tiles[i]);
+          (void)agents[j].controller->receive_claim(claim);
+        }
+      }
+    }
+
     // Act: the ideal plant holds each command for one period.
     for (std::size_t i = 0; i < agents.size(); ++i) {
       agents[i].pose = integrate_pose(agents[i].pose, commands[i], scenario.period_s);

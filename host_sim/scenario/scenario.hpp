@@ -26,6 +26,15 @@ struct FaultSpec {
   double at_s = 0.0;
 };
 
+// How messages travel between agents in the simulator (pose samples, waypoint claims, tiles).
+struct CommsSpec {
+  double range_m = 0.0;           // R_com; 0 means unlimited
+  double delay_s = 0.0;           // added to every delivery, ≥ 0 (delivery also waits for the next tick)
+  double loss_probability = 0.0;  // each message independently, in [0, 1)
+  std::uint64_t seed = 1;         // of the loss draws, so runs repeat exactly
+  std::int32_t tiles_per_tick = 1;  // tiles each agent sends per tick, ≥ 0
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -41,6 +50,7 @@ struct Scenario {
 
   std::vector<AgentSpec> agents;
   std::vector<FaultSpec> faults;
+  CommsSpec comms{};
 
   std::vector<double> task_map_times_s;  // when to draw the task map picture
 };

@@ -13,6 +13,25 @@ GroundTruth::GroundTruth(const GridSpec& grid, const ctrl::Mission& mission,
   (void)task_->configure(grid);
   (void)task_->set_task(mission.task);
   if (!raster.empty()) (void)task_->set_raster(Span<const float>(raster.data(), raster.size()));
+  if (ctrl::is_time_varying(mission.task.kind)) {
+    information_ = std::make_unique<ctrl::CoverageEstimate>();
+    (void)information_->configure(grid, mission.task.decay_rate_per_s, mission.task.required_coverage);
+    task_->attach_estimate(information_.get());
+  }
+}
+
+void GroundTruth::integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples) {
+  if (!information_) return;
+  (void)information_->advance_to(t_s);
+  for (const ctrl::CoverageSample& sample : samples) (void)information_->add_sample(sample);
+}
+
+std::vector<double> GroundTruth::information_map() const {
+  std::vector<double> out;
+  if (!information_) return out;
+  out.resize(grid_.cell_count());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = information_->value(i);
+  return out;
 }
 
 TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
@@ -29,7 +48,8 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
       const double desired = task_->desired(cell, grid_.cell_centre(col, row));
       const double cost = ctrl::cell_cost(cost_, desired, coverage_[cell]).cost;
       m.xi += cost;
-      if (cost == 0.0) ++met;
+      // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
+      if (information_ ? desired == 0.0 : cost == 0.0) ++met;
     }
   }
   m.xi *= grid_.cell_area_m2();

@@ -23,6 +23,13 @@ class GroundTruth {
   GroundTruth(const GridSpec& grid, const ctrl::Mission& mission, const std::vector<float>& raster,
               double safety_m);
 
+  // Time-varying tasks: advances the true information I to t_s and credits every covering
+  // agent's sample (its pose at t_s held since the last step), exactly as (1.10)/(1.13).
+  void integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples);
+  // The true I per cell (time-varying tasks; empty otherwise).
+  std::vector<double> information_map() const;
+  bool time_varying() const { return information_ != nullptr; }
+
   // Recomputes the cTDF from the ADFs that cover and the metrics from every body.
   TruthMetrics update(const std::vector<ctrl::PlacedAdf>& covering,
                       const std::vector<Vec2>& bodies);
@@ -37,6 +44,7 @@ class GroundTruth {
   ctrl::CostParams cost_;
   double safety_m_;
   std::unique_ptr<ctrl::TaskField> task_;  // large: kept off the stack
+  std::unique_ptr<ctrl::CoverageEstimate> information_;  // the true I, fed with every sample
   std::vector<double> coverage_;
 };
 

@@ -33,13 +33,15 @@ Status validate(const AgentConfig& config) {
   Status s = validate(config.adf);
   if (is_ok(s)) s = validate(config.limits);
   if (is_ok(s)) s = validate(config.radii);
+  if (is_ok(s)) s = validate(config.switching);
   if (is_ok(s)) s = validate(StepGuardParams{config.radii.safety_m, config.period_s, config.guard_share});
   if (!is_ok(s)) return s;
   if (!std::isfinite(config.look_ahead_m) || !std::isfinite(config.gains.coverage) ||
-      !std::isfinite(config.gains.collision)) {
+      !std::isfinite(config.gains.collision) || !std::isfinite(config.gains.waypoint)) {
     return Status::not_finite;
   }
-  if (config.look_ahead_m <= 0.0 || config.gains.coverage < 0.0 || config.gains.collision < 0.0) {
+  if (config.look_ahead_m <= 0.0 || config.gains.coverage < 0.0 || config.gains.collision < 0.0 ||
+      config.gains.waypoint < 0.0) {
     return Status::invalid_argument;
   }
   if (config.dynamics != DynamicsKind::single_integrator && config.dynamics != DynamicsKind::unicycle) {
@@ -57,6 +59,7 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   if (!is_ok(s)) return s;
   config_ = config;
   grid_ = grid;
+  task_.attach_estimate(&estimate_);
   for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
   configured_ = true;
   return Status::ok;
@@ -66,12 +69,23 @@ Status AgentController::set_mission(const Mission& mission) {
   if (!configured_) return Status::not_configured;
   Status s = validate(mission.cost);
   if (is_ok(s)) s = task_.set_task(mission.task);
+  // A time-varying task keeps what is known of the coverage when only its gains change;
+  // a different C*, δ or kind starts the estimate anew.
+  const TaskSpec& old_task = mission_.task;
+  const bool same_coverage_task = has_mission_ && old_task.kind == mission.task.kind &&
+                                  old_task.required_coverage == mission.task.required_coverage &&
+                                  old_task.decay_rate_per_s == mission.task.decay_rate_per_s;
+  if (is_ok(s) && is_time_varying(mission.task.kind) && !same_coverage_task) {
+    s = estimate_.configure(grid_, mission.task.decay_rate_per_s, mission.task.required_coverage);
+    next_tile_index_ = 0;
+  }
   if (!is_ok(s)) {
     has_mission_ = false;
     return s;
   }
   mission_ = mission;
   has_mission_ = true;
+  mode_ = Mode::coverage;
   penalty_curvature_ = penalty_curvature_bound(mission_.cost, task_.max_desired());
   return Status::ok;
 }
@@ -97,6 +111,89 @@ Status AgentController::move_target(std::size_t index, double x_m, double y_m) {
   return task_.move_target(index, x_m, y_m);
 }
 
+SampleOutcome AgentController::receive_sample(const CoverageSample& sample) {
+  if (!has_mission_ || !is_time_varying(mission_.task.kind) || sample.source_id == config_.id) {
+    return SampleOutcome::rejected;
+  }
+  return estimate_.add_sample(sample);
+}
+
+Status AgentController::receive_tile(const CoverageTile& tile) {
+  if (!has_mission_ || !is_time_varying(mission_.task.kind)) return Status::not_configured;
+  if (tile.source_id == config_.id) return Status::invalid_argument;
+  return estimate_.merge_tile(tile);
+}
+
+Status AgentController::next_tile(CoverageTile& tile) {
+  if (!has_mission_ || !is_time_varying(mission_.task.kind)) return Status::not_configured;
+  const std::int32_t count = estimate_.tile_cols() * estimate_.tile_rows();
+  const std::int32_t index = next_tile_index_;
+  next_tile_index_ = (next_tile_index_ + 1) % count;
+  return estimate_.make_tile(config_.id, index % estimate_.tile_cols(), index / estimate_.tile_cols(), tile);
+}
+
+Status AgentController::receive_claim(const WaypointClaim& claim) {
+  if (claim.source_id == config_.id) return Status::invalid_argument;
+  if (!std::isfinite(claim.time_s) || !std::isfinite(claim.x_m) || !std::isfinite(claim.y_m)) {
+    return Status::not_finite;
+  }
+  for (WaypointClaim& known : claims_) {
+    if (known.source_id != claim.source_id) continue;
+    if (claim.time_s > known.time_s) known = claim;  // late or repeated claims change nothing
+    return Status::ok;
+  }
+  return claims_.push_back(claim);
+}
+
+WaypointClaim AgentController::own_claim() const {
+  return WaypointClaim{config_.id, last_time_s_, waypoint_.x(), waypoint_.y(), mode_ == Mode::waypoint};
+}
+
+Vec3 AgentController::switch_and_guide(const TickInput& input, const Vec3& coverage_gradient) {
+  const SwitchingParams& sw = config_.switching;
+  const double threshold = sw.uncovered_share * mission_.task.required_coverage;
+  SwitchingInput in;
+  in.mode = mode_;
+  in.gradient_norm = config_.gains.coverage * coverage_gradient.norm();
+  in.crowded = !nearby_positions_.empty();
+  const Vec2 own = input.pose.position();
+  if (mode_ == Mode::waypoint) {
+    in.waypoint_reached = (own - waypoint_).norm() < sw.reach_m;
+    const GridSpec& grid = task_.grid();
+    if (grid.contains(waypoint_)) {
+      const auto col = static_cast<std::int32_t>((waypoint_.x() - grid.origin_x_m) / grid.cell_m);
+      const auto row = static_cast<std::int32_t>((waypoint_.y() - grid.origin_y_m) / grid.cell_m);
+      in.waypoint_covered = !(task_.desired(grid.index(col, row), waypoint_) > threshold);
+    }
+  }
+  in.recheck_due = input.time_s - last_search_s_ >= sw.idle_recheck_s;
+
+  const Switch decision = decide_switch(sw, in);
+  if (decision == Switch::to_coverage) mode_ = Mode::coverage;
+  if (decision == Switch::find_waypoint) {
+    claimed_points_.clear();
+    for (const WaypointClaim& c : claims_) {
+      if (c.active && input.time_s - c.time_s <= sw.claim_timeout_s) {
+        (void)claimed_points_.push_back(Vec2(c.x_m, c.y_m));
+      }
+    }
+    last_search_s_ = input.time_s;
+    const bool found = find_waypoint(task_, own, threshold, claimed_points_.view(), sw.claim_exclusion_m, waypoint_);
+    mode_ = found ? Mode::waypoint : Mode::idle;
+  }
+  if (mode_ == Mode::waypoint) {
+    // A unicycle steers its look-ahead point p̃ = q + l[cos θ, sin θ], so p̃ is what must reach w.
+    Pose guided = input.pose;
+    if (config_.dynamics == DynamicsKind::unicycle) {
+      guided.x_m += config_.look_ahead_m * std::cos(input.pose.theta_rad);
+      guided.y_m += config_.look_ahead_m * std::sin(input.pose.theta_rad);
+    }
+    return waypoint_gradient(guided, waypoint_, config_.gains.waypoint);
+  }
+  if (mode_ == Mode::idle) return Vec3::Zero();
+  return config_.gains.coverage * coverage_gradient;
+}
+
 Steering AgentController::effective_steering() const {
   if (config_.steering != Steering::automatic) return config_.steering;
   if (config_.dynamics == DynamicsKind::unicycle && is_heading_invariant(config_.adf)) {
@@ -110,6 +207,15 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   report.command = Command::stop(config_.dynamics);
   if (!configured_ || !has_mission_ || !task_.ready()) return Status::not_configured;
   if (!is_finite(input.pose) || !std::isfinite(input.time_s)) return Status::not_finite;
+
+  // Estimate: bring Î to now and credit the agent's own pose of the last period.
+  last_time_s_ = input.time_s;
+  if (is_time_varying(mission_.task.kind)) {
+    const Status s = estimate_.advance_to(input.time_s);
+    if (!is_ok(s)) return s;
+    own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
+    (void)estimate_.add_sample(own_sample_);
+  }
 
   // Sense: keep the neighbours that can be used, once each.
   overlap_candidates_.clear();
@@ -137,11 +243,15 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   const PlacedAdf self{config_.adf, input.pose};
   const CoverageTerm coverage = coverage_term(task_, mission_.cost, weights(), self,
                                               overlap_candidates_.view());
-  Vec3 total = config_.gains.coverage * coverage.gradient;
+  const bool switching = is_time_varying(mission_.task.kind);
+  if (!switching) mode_ = Mode::coverage;
+  Vec3 total = switching ? switch_and_guide(input, coverage.gradient) : config_.gains.coverage * coverage.gradient;
   const Vec2 avoid = collision_gradient(config_.radii, own, nearby_positions_.view());
   total.head<2>() += config_.gains.collision * avoid;
 
-  Command command = map_gradient_to_command(config_.dynamics, effective_steering(),
+  // A waypoint is a point to reach: a unicycle steers its look-ahead point onto it.
+  const Steering steering = mode_ == Mode::waypoint ? Steering::look_ahead : effective_steering();
+  Command command = map_gradient_to_command(config_.dynamics, steering,
                                             config_.look_ahead_m, input.pose, total);
   report.saturation_scale = saturate(config_.limits, command);
   const StepGuardParams guard{guarded_radius_m(config_.radii), config_.period_s, config_.guard_share};
@@ -149,10 +259,11 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   command.scale(report.guard_scale);
 
   // Discrete-time descent: shorten the step until the charged potential change is ≤ 0.
+  // Only in coverage mode: elsewhere the command does not descend ξ by design.
   // A quadratic model through the linear prediction ∇Φ·Δp and the failed trial picks the
   // next length, so a tick costs one or two extra window passes, not a long halving chain.
   report.descent_scale = 1.0;
-  for (std::int32_t attempt = 0;; ++attempt) {
+  for (std::int32_t attempt = 0; mode_ == Mode::coverage; ++attempt) {
     const Pose next = predict_pose(input.pose, command, config_.period_s);
     const PotentialChange change = potential_change(
         task_, mission_.cost, weights(), config_.adf, input.pose, next, overlap_candidates_.view(),
@@ -186,7 +297,7 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
     return Status::not_finite;  // report.command is still the stop command
   }
   report.command = command;
-  report.mode = Mode::coverage;
+  report.mode = mode_;
   return Status::ok;
 }
 

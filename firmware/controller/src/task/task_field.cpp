@@ -24,6 +24,7 @@ Status TaskField::set_task(const TaskSpec& task) {
   ready_ = true;
   max_desired_ = 0.0;
   if (task_.kind == TaskKind::uniform) max_desired_ = task_.uniform_level;
+  if (is_time_varying(task_.kind)) max_desired_ = task_.required_coverage;
   if (task_.kind == TaskKind::target_assignment) {
     for (const Target& target : task_.targets) max_desired_ += target.descriptor.amplitude;
   }
@@ -95,6 +96,12 @@ double TaskField::desired(std::size_t cell, const Vec2& q) const {
       double sum = 0.0;
       for (const PreparedAdf& target : prepared_targets_) sum += adf_value(target, q);
       return sum;
+    }
+    case TaskKind::effective:
+    case TaskKind::persistent: {
+      // Without an estimate nothing is known to be covered yet.
+      const double attained = estimate_ != nullptr ? estimate_->value(cell) : 0.0;
+      return attained < task_.required_coverage ? task_.required_coverage - attained : 0.0;
     }
   }
   return 0.0;

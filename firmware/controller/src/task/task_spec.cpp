@@ -29,6 +29,16 @@ Status validate(const TaskSpec& task) {
         if (!is_ok(s)) return s;
       }
       return Status::ok;
+    case TaskKind::effective:
+    case TaskKind::persistent: {
+      if (!std::isfinite(task.required_coverage) || !std::isfinite(task.decay_rate_per_s)) {
+        return Status::not_finite;
+      }
+      if (task.required_coverage <= 0.0) return Status::invalid_argument;
+      const bool decay_fits = task.kind == TaskKind::effective ? task.decay_rate_per_s == 0.0
+                                                                : task.decay_rate_per_s < 0.0;
+      return decay_fits ? Status::ok : Status::invalid_argument;
+    }
   }
   return Status::invalid_argument;
 }

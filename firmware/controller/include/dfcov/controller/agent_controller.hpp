@@ -13,6 +13,9 @@
 #include "dfcov/controller/decide/collision_term.hpp"
 #include "dfcov/controller/decide/input_mapping.hpp"
 #include "dfcov/controller/decide/step_guard.hpp"
+#include "dfcov/controller/decide/switching_policy.hpp"
+#include "dfcov/controller/decide/waypoint_term.hpp"
+#include "dfcov/controller/estimate/coverage_estimate.hpp"
 #include "dfcov/controller/task/cost.hpp"
 #include "dfcov/controller/task/task_field.hpp"
 
@@ -21,6 +24,7 @@ namespace dfcov::ctrl {
 struct Gains {
   double coverage = 1.0;   // β
   double collision = 1.0;  // γ
+  double waypoint = 1.0;   // α
 };
 
 struct AgentConfig {
@@ -34,6 +38,7 @@ struct AgentConfig {
   CollisionRadii radii{};
   double period_s = 0.05;
   double guard_share = 0.45;
+  SwitchingParams switching{};  // used by effective and persistent tasks
 };
 
 Status validate(const AgentConfig& config);
@@ -54,11 +59,6 @@ struct NeighbourState {
   // False for a body that is sensed but does not cover (a dead robot): it is avoided, but it
   // adds nothing to the partial cTDF.
   bool covering = true;
-};
-
-enum class Mode : std::uint8_t {
-  coverage = 0,  // descending ξ
-  stopped = 1,   // no usable input or no mission: commands zero
 };
 
 struct TickInput {
@@ -92,6 +92,20 @@ class AgentController {
   Status set_cell_weight(std::size_t cell, float weight);
   Status move_target(std::size_t index, double x_m, double y_m);
 
+  // Messages of the time-varying tasks (effective, persistent). The link layer builds samples
+  // from neighbours' pose broadcasts and their ADF parameters; tiles arrive as sent.
+  SampleOutcome receive_sample(const CoverageSample& sample);
+  Status receive_claim(const WaypointClaim& claim);
+  // This agent's waypoint as of its last tick, to broadcast.
+  WaypointClaim own_claim() const;
+  Mode mode() const { return mode_; }
+  Status receive_tile(const CoverageTile& tile);
+  // This agent's pose sample of its last tick, to broadcast.
+  const CoverageSample& own_sample() const { return own_sample_; }
+  // The next tile of its estimate to broadcast (round robin over the map).
+  Status next_tile(CoverageTile& tile);
+  const CoverageEstimate& estimate() const { return estimate_; }
+
   // Computes the command for the coming period. On bad input it returns the error and a stop
   // command in `report`, so the caller can always send report.command.
   Status tick(const TickInput& input, TickReport& report);
@@ -102,6 +116,8 @@ class AgentController {
 
  private:
   Steering effective_steering() const;
+  // Applies the switching policy; returns the pose gradient of the mode's own control term.
+  Vec3 switch_and_guide(const TickInput& input, const Vec3& coverage_gradient);
 
   AgentConfig config_{};
   GridSpec grid_{};
@@ -110,6 +126,15 @@ class AgentController {
   bool has_mission_ = false;
   double penalty_curvature_ = 0.0;  // bound of f'' for the descent check
   TaskField task_{};
+  CoverageEstimate estimate_{};
+  CoverageSample own_sample_{};
+  std::int32_t next_tile_index_ = 0;
+  Mode mode_ = Mode::coverage;
+  Vec2 waypoint_ = Vec2::Zero();
+  double last_search_s_ = 0.0;
+  double last_time_s_ = 0.0;
+  FixedVector<WaypointClaim, kMaxNeighbours> claims_{};
+  FixedVector<Vec2, kMaxNeighbours> claimed_points_{};
   std::array<float, kMaxMapCells> weights_{};
   // Scratch of one tick, kept as members so a tick touches no stack arrays of unknown size.
   FixedVector<PlacedAdf, kMaxNeighbours> overlap_candidates_{};

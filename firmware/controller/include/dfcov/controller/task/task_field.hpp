@@ -8,6 +8,7 @@
 #include "dfcov/common/span.hpp"
 #include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/estimate/coverage_estimate.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
 
 namespace dfcov::ctrl {
@@ -20,6 +21,8 @@ class TaskField {
   // One value per map cell, row-major; every value finite and ≥ 0.
   Status set_raster(Span<const float> values);
   Status move_target(std::size_t index, double x_m, double y_m);
+  // Effective and persistent tasks read I from this estimate (not owned; must outlive the field).
+  void attach_estimate(const CoverageEstimate* estimate) { estimate_ = estimate; }
 
   const GridSpec& grid() const { return grid_; }
   const TaskSpec& task() const { return task_; }
@@ -40,6 +43,7 @@ class TaskField {
   bool configured_ = false;
   bool ready_ = false;
   double max_desired_ = 0.0;
+  const CoverageEstimate* estimate_ = nullptr;
   std::array<float, kMaxMapCells> raster_{};
   FixedVector<PreparedAdf, kMaxTargets> prepared_targets_{};  // targets' descriptors, ready to evaluate
 };

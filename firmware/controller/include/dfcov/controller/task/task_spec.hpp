@@ -14,7 +14,14 @@ enum class TaskKind : std::uint8_t {
   uniform = 0,            // d* = level > 0
   static_density = 1,     // d*(q) from a formula or a raster, fixed in time
   target_assignment = 2,  // d*(q) = Σ_j d_j(q_wj, q) (1.14)
+  effective = 3,          // d* = max(0, C* − I(t, q)), I = ∫ d dτ (1.10)–(1.11)
+  persistent = 4,         // d* = max(0, C* − I), İ = δI + d with δ < 0 (1.12)–(1.13)
 };
+
+// True for the tasks whose d* follows the attained coverage I.
+constexpr bool is_time_varying(TaskKind kind) {
+  return kind == TaskKind::effective || kind == TaskKind::persistent;
+}
 
 enum class DensitySource : std::uint8_t {
   sinusoid = 0,  // offset + amplitude·(sin(k(x + y)) + cos(k(x − y))), (1.35) by default
@@ -41,6 +48,8 @@ struct TaskSpec {
   DensitySource density_source = DensitySource::sinusoid;
   SinusoidDensity sinusoid{};
   FixedVector<Target, kMaxTargets> targets{};
+  double required_coverage = 1.0;  // C* of effective and persistent coverage, > 0
+  double decay_rate_per_s = 0.0;   // δ of persistent coverage, < 0 (effective: 0)
 };
 
 Status validate(const TaskSpec& task);

@@ -1,0 +1,87 @@
+#pragma once
+// Each agent's own estimate Î of the attained coverage I on its fixed-size map (§7).
+//
+// Two layers, both never above the truth:
+//  - direct: what this agent can integrate itself: its own ADF and every neighbour's, from
+//    time-stamped pose samples held for one sample period each (zero-order hold). A sample that
+//    is late, duplicated or out of order adds nothing: each source's time only moves forward.
+//    A gap longer than the source's hold time (lost samples) is credited only for the hold time,
+//    so the estimate misses coverage rather than inventing it;
+//  - merged: the maximum of the tiles received from neighbours, each decayed to the present.
+// Î = max(direct, merged). Adding on top of the merged layer could count a contribution twice
+// (the tile may already hold it); the maximum of two under-estimates cannot.
+#include <array>
+#include <cstdint>
+
+#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/common/grid.hpp"
+#include "dfcov/controller/adf/adf.hpp"
+#include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/estimate/coverage_tile.hpp"
+
+namespace dfcov::ctrl {
+
+// One time-stamped pose sample of an agent (own or neighbour).
+struct CoverageSample {
+  std::uint16_t source_id = 0;
+  double time_s = 0.0;  // when the pose was measured
+  double hold_s = 0.0;  // how long the sender holds it: its broadcast period, > 0
+  PlacedAdf adf{};
+};
+
+enum class SampleOutcome : std::uint8_t {
+  integrated = 0,  // the previous sample's pose was credited up to this sample's time
+  first = 1,       // first sample of this source: remembered, nothing to credit yet
+  stale = 2,       // not newer than the last one of this source: ignored
+  rejected = 3,    // non-finite, bad parameters, a time after the estimate's, or no room
+};
+
+class CoverageEstimate {
+ public:
+  // decay_rate_per_s = δ ≤ 0 (0 for effective coverage). Clears everything.
+  Status configure(const GridSpec& grid, double decay_rate_per_s, double required_coverage);
+  void clear();
+
+  // Brings both layers to time_s (decay for persistent tasks). Time never goes back.
+  Status advance_to(double time_s);
+
+  SampleOutcome add_sample(const CoverageSample& sample);
+  Status merge_tile(const CoverageTile& tile);
+  // Fills `tile` with Î over tile (tile_col, tile_row), quantised down, stamped now.
+  Status make_tile(std::uint16_t source_id, std::int32_t tile_col, std::int32_t tile_row,
+                   CoverageTile& tile) const;
+
+  double value(std::size_t cell) const {
+    const double d = direct_[cell];
+    const double m = merged_[cell];
+    return d > m ? d : m;
+  }
+  const GridSpec& grid() const { return grid_; }
+  double time_s() const { return time_s_; }
+  std::int32_t tile_cols() const { return (grid_.cols + kTileSideCells - 1) / kTileSideCells; }
+  std::int32_t tile_rows() const { return (grid_.rows + kTileSideCells - 1) / kTileSideCells; }
+
+ private:
+  struct SourceTrack {
+    std::uint16_t id = 0;
+    double time_s = 0.0;
+    double hold_s = 0.0;
+    PlacedAdf adf{};
+  };
+  // Coverage gained at a cell over `duration_s` from an ADF value, decayed over the age of the
+  // interval's end: d·(1 − e^{δΔ})/(−δ)·e^{δ·age} (d·Δ for δ = 0), the exact closed form (1.13).
+  double credit(double duration_s, double age_s) const;
+  void add_adf(const PlacedAdf& adf, double gain);
+
+  GridSpec grid_{};
+  double decay_rate_per_s_ = 0.0;
+  double tile_step_ = 1.0;
+  double time_s_ = 0.0;
+  bool configured_ = false;
+  FixedVector<SourceTrack, kMaxNeighbours + 1> sources_{};
+  // Doubles: a float would round a long sum of small credits above the truth.
+  std::array<double, kMaxMapCells> direct_{};
+  std::array<double, kMaxMapCells> merged_{};
+};
+
+}  // namespace dfcov::ctrl

@@ -1,0 +1,33 @@
+#pragma once
+// A coverage summary as it travels between agents (DF_FRAMEWORK.md §7): a square block of the
+// sender's estimate Î, quantised down to 16 bits so that the receiver never learns more
+// coverage than there was.
+#include <array>
+#include <cstdint>
+
+namespace dfcov::ctrl {
+
+inline constexpr std::int32_t kTileSideCells = 16;
+inline constexpr std::int32_t kTileCells = kTileSideCells * kTileSideCells;
+inline constexpr std::uint16_t kTileMaxCount = 65535;
+
+struct CoverageTile {
+  std::uint16_t source_id = 0;
+  double time_s = 0.0;             // when the sender's estimate had these values
+  std::int32_t tile_col = 0;       // tile coordinates: cells [16·tile_col, 16·tile_col + 16)
+  std::int32_t tile_row = 0;
+  double coverage_per_count = 0.0;  // value of one quantisation step, > 0
+  std::array<std::uint16_t, kTileCells> counts{};  // row-major within the tile, row 0 at the bottom
+};
+
+// The quantisation step for a task needing C*: values up to 2·C* are represented, higher
+// ones are clamped down (they are covered either way).
+constexpr double tile_step_for(double required_coverage) {
+  return 2.0 * required_coverage / kTileMaxCount;
+}
+
+// floor(value/step), clamped to [0, kTileMaxCount]: the decoded value never exceeds `value`,
+// and falls short of it by less than one step (below the clamp).
+std::uint16_t quantise_down(double value, double step);
+
+}  // namespace dfcov::ctrl

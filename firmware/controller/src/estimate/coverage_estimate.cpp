@@ -1,0 +1,136 @@
+#include "dfcov/controller/estimate/coverage_estimate.hpp"
+
+#include <cmath>
+
+namespace dfcov::ctrl {
+
+Status CoverageEstimate::configure(const GridSpec& grid, double decay_rate_per_s,
+                                   double required_coverage) {
+  configured_ = false;
+  const Status s = grid.validate(kMaxMapCells);
+  if (!is_ok(s)) return s;
+  if (!std::isfinite(decay_rate_per_s) || !std::isfinite(required_coverage)) return Status::not_finite;
+  if (decay_rate_per_s > 0.0 || required_coverage <= 0.0) return Status::invalid_argument;
+  grid_ = grid;
+  decay_rate_per_s_ = decay_rate_per_s;
+  tile_step_ = tile_step_for(required_coverage);
+  configured_ = true;
+  clear();
+  return Status::ok;
+}
+
+void CoverageEstimate::clear() {
+  const std::size_t n = grid_.cell_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    direct_[i] = 0.0;
+    merged_[i] = 0.0;
+  }
+  sources_.clear();
+  time_s_ = 0.0;
+}
+
+Status CoverageEstimate::advance_to(double time_s) {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(time_s)) return Status::not_finite;
+  if (time_s < time_s_) return Status::invalid_argument;
+  if (decay_rate_per_s_ < 0.0 && time_s > time_s_) {
+    const double factor = std::exp(decay_rate_per_s_ * (time_s - time_s_));
+    const std::size_t n = grid_.cell_count();
+    for (std::size_t i = 0; i < n; ++i) {
+      direct_[i] *= factor;
+      merged_[i] *= factor;
+    }
+  }
+  time_s_ = time_s;
+  return Status::ok;
+}
+
+double CoverageEstimate::credit(double duration_s, double age_s) const {
+  if (decay_rate_per_s_ == 0.0) return duration_s;
+  return (1.0 - std::exp(decay_rate_per_s_ * duration_s)) / -decay_rate_per_s_ *
+         std::exp(decay_rate_per_s_ * age_s);
+}
+
+void CoverageEstimate::add_adf(const PlacedAdf& placed, double gain) {
+  const PreparedAdf adf = prepare_adf(placed.params, placed.pose);
+  const CellWindow w = grid_.window_of(adf.window);
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
+      direct_[grid_.index(col, row)] += gain * adf_value(adf, grid_.cell_centre(col, row));
+    }
+  }
+}
+
+SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample) {
+  if (!configured_ || !std::isfinite(sample.time_s) || !std::isfinite(sample.hold_s) ||
+      !(sample.hold_s > 0.0) || !is_finite(sample.adf.pose) || !is_ok(validate(sample.adf.params)) ||
+      sample.time_s > time_s_) {
+    return SampleOutcome::rejected;
+  }
+  SourceTrack* track = nullptr;
+  for (SourceTrack& t : sources_) {
+    if (t.id == sample.source_id) track = &t;
+  }
+  if (track == nullptr) {
+    if (!is_ok(sources_.push_back(SourceTrack{sample.source_id, sample.time_s, sample.hold_s, sample.adf}))) {
+      return SampleOutcome::rejected;
+    }
+    return SampleOutcome::first;
+  }
+  if (sample.time_s <= track->time_s) return SampleOutcome::stale;
+  // The previous pose is known to have been held for at most its hold time.
+  const double held_s = std::fmin(sample.time_s - track->time_s, track->hold_s);
+  const double age_s = time_s_ - (track->time_s + held_s);
+  add_adf(track->adf, credit(held_s, age_s));
+  *track = SourceTrack{sample.source_id, sample.time_s, sample.hold_s, sample.adf};
+  return SampleOutcome::integrated;
+}
+
+Status CoverageEstimate::merge_tile(const CoverageTile& tile) {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(tile.time_s) || !std::isfinite(tile.coverage_per_count)) return Status::not_finite;
+  if (!(tile.coverage_per_count > 0.0) || tile.time_s > time_s_) return Status::invalid_argument;
+  if (tile.tile_col < 0 || tile.tile_row < 0 || tile.tile_col >= tile_cols() || tile.tile_row >= tile_rows()) {
+    return Status::out_of_range;
+  }
+  // A tile from the past is decayed to the present: what it says can only have faded since.
+  const double age_factor = decay_rate_per_s_ < 0.0 ? std::exp(decay_rate_per_s_ * (time_s_ - tile.time_s)) : 1.0;
+  for (std::int32_t r = 0; r < kTileSideCells; ++r) {
+    const std::int32_t row = tile.tile_row * kTileSideCells + r;
+    if (row >= grid_.rows) break;
+    for (std::int32_t c = 0; c < kTileSideCells; ++c) {
+      const std::int32_t col = tile.tile_col * kTileSideCells + c;
+      if (col >= grid_.cols) break;
+      const double value = tile.counts[static_cast<std::size_t>(r * kTileSideCells + c)] *
+                           tile.coverage_per_count * age_factor;
+      double& merged = merged_[grid_.index(col, row)];
+      if (value > merged) merged = value;
+    }
+  }
+  return Status::ok;
+}
+
+Status CoverageEstimate::make_tile(std::uint16_t source_id, std::int32_t tile_col, std::int32_t tile_row,
+                                   CoverageTile& tile) const {
+  if (!configured_) return Status::not_configured;
+  if (tile_col < 0 || tile_row < 0 || tile_col >= tile_cols() || tile_row >= tile_rows()) {
+    return Status::out_of_range;
+  }
+  tile.source_id = source_id;
+  tile.time_s = time_s_;
+  tile.tile_col = tile_col;
+  tile.tile_row = tile_row;
+  tile.coverage_per_count = tile_step_;
+  for (std::int32_t r = 0; r < kTileSideCells; ++r) {
+    for (std::int32_t c = 0; c < kTileSideCells; ++c) {
+      const std::int32_t row = tile_row * kTileSideCells + r;
+      const std::int32_t col = tile_col * kTileSideCells + c;
+      const bool inside = row < grid_.rows && col < grid_.cols;
+      tile.counts[static_cast<std::size_t>(r * kTileSideCells + c)] =
+          inside ? quantise_down(value(grid_.index(col, row)), tile_step_) : 0;
+    }
+  }
+  return Status::ok;
+}
+
+}  // namespace dfcov::ctrl
