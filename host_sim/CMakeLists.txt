@@ -11,6 +11,7 @@ add_subdirectory(output)
 add_library(dfcov_sim STATIC
   world/ground_truth.cpp
   runner/in_process_runner.cpp
+  runner/message_bus.cpp
   report/csv_outputs.cpp
   report/summary_json.cpp
   report/run_pictures.cpp

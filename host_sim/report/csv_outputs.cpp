@@ -29,10 +29,11 @@ std::string write_metrics_csv(const RunLog& log, const std::string& path) {
 std::string write_agents_csv(const RunLog& log, const std::string& path) {
   std::ofstream out(path);
   if (!out) return "cannot write " + path;
-  out << "t,id,x,y,theta,mode\n";
+  out << "t,id,x,y,theta,mode,estimate_error\n";
   for (const AgentRow& row : log.agents) {
     out << number(row.t_s) << ',' << row.id << ',' << number(row.pose.x_m) << ','
-        << number(row.pose.y_m) << ',' << number(row.pose.theta_rad) << ',' << row.mode << '\n';
+        << number(row.pose.y_m) << ',' << number(row.pose.theta_rad) << ',' << row.mode << ','
+        << number(row.estimate_error) << '\n';
   }
   return out ? std::string() : "error while writing " + path;
 }

@@ -90,6 +90,23 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
   }
   keep(out_dir + "/pair_distances.png", write_line_plot_png(out_dir + "/pair_distances.png", pairs));
 
+  if (ctrl::is_time_varying(scenario.mission.task.kind)) {
+    LinePlot errors;
+    errors.title = scenario.name + ": coverage estimation error";
+    errors.x_label = "t [s]";
+    errors.y_label = "max |I_hat - I| / C*";
+    errors.y_from_zero = true;
+    for (const auto& [id, rows] : by_agent) {
+      PlotSeries s{"agent " + std::to_string(id), {}, {}};
+      for (const AgentRow* row : rows) {
+        s.x.push_back(row->t_s);
+        s.y.push_back(row->estimate_error);
+      }
+      errors.series.push_back(std::move(s));
+    }
+    keep(out_dir + "/estimate_error.png", write_line_plot_png(out_dir + "/estimate_error.png", errors));
+  }
+
   if (!log.maps.empty()) {
     MapPicture traj = map_of(scenario, log.maps.front().desired, scenario.name + ": trajectories over d*",
                              "d*");

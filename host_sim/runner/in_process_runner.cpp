@@ -1,9 +1,11 @@
 #include "runner/in_process_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
+#include "runner/message_bus.hpp"
 #include "world/plant.hpp"
 
 namespace dfcov::sim {
@@ -68,7 +70,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   double xi0 = 0.0;
   const bool coverage_task = ctrl::is_time_varying(scenario.mission.task.kind);
   std::vector<ctrl::CoverageSample> samples;
-  std::vector<ctrl::CoverageTile> tiles(agents.size());
+  MessageBus bus(scenario.comms);
+  std::vector<Vec2> positions(agents.size());
+  std::vector<bool> alive(agents.size());
 
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
@@ -108,8 +112,19 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       if (step == 0) xi0 = m.xi;
       if (logged) {
         log.metrics.push_back({t_s, m, xi0 > 0.0 ? m.xi / xi0 : 0.0});
+        const std::vector<double> information = truth.information_map();
         for (std::size_t i = 0; i < agents.size(); ++i) {
-          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode});
+          double error = 0.0;
+          if (coverage_task) {
+            const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();
+            for (std::size_t cell = 0; cell < information.size(); ++cell) {
+              const double difference = estimate.value(cell) - information[cell];
+              error = std::max(error, std::fabs(difference));
+              log.estimate_max_excess = std::max(log.estimate_max_excess, difference);
+            }
+            error /= scenario.mission.task.required_coverage;
+          }
+          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode, error});
         }
       }
       if (mapped) {
@@ -138,20 +153,34 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       agents[i].mode = ctrl::mode_name(report.mode);
       commands[i] = report.command;
     }
-    // Tell: every live agent's pose sample and one tile of its estimate reach the others,
-    // to be used from their next tick on (one period of delay).
+    // Tell: pose samples, waypoint claims and tiles go out over the simulated radio; what is
+    // due is delivered after the ticks, for the receivers' next tick (at least one period late).
     if (coverage_task) {
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        if (agents[i].dead || !is_ok(agents[i].controller->next_tile(tiles[i]))) continue;
-        const ctrl::CoverageSample& sample = agents[i].controller->own_sample();
-        const ctrl::WaypointClaim claim = agents[i].controller->own_claim();
-        for (std::size_t j = 0; j < agents.size(); ++j) {
-          if (j == i || agents[j].dead) continue;
-          (void)agents[j].controller->receive_sample(sample);
-          (void)agents[j].controller->receive_tile(tiles[i]);
-          (void)agents[j].controller->receive_claim(claim);
+        positions[i] = agents[i].pose.position();
+        alive[i] = !agents[i].dead;
+      }
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (agents[i].dead) continue;
+        Message m;
+        m.kind = Message::Kind::sample;
+        m.sample = agents[i].controller->own_sample();
+        bus.broadcast(m, i, t_s, positions, alive);
+        m.kind = Message::Kind::claim;
+        m.claim = agents[i].controller->own_claim();
+        bus.broadcast(m, i, t_s, positions, alive);
+        m.kind = Message::Kind::tile;
+        for (std::int32_t k = 0; k < scenario.comms.tiles_per_tick; ++k) {
+          if (is_ok(agents[i].controller->next_tile(m.tile))) bus.broadcast(m, i, t_s, positions, alive);
         }
       }
+      bus.deliver_due(t_s, [&](const Message& m) {
+        ctrl::AgentController& to = *agents[m.receiver].controller;
+        if (agents[m.receiver].dead) return;
+        if (m.kind == Message::Kind::sample) (void)to.receive_sample(m.sample);
+        if (m.kind == Message::Kind::claim) (void)to.receive_claim(m.claim);
+        if (m.kind == Message::Kind::tile) (void)to.receive_tile(m.tile);
+      });
     }
 
     // Act: the ideal plant holds each command for one period.
@@ -161,6 +190,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     if (progress && step % 200 == 0) progress(t_s, scenario.duration_s);
   }
 
+  log.messages_sent = bus.sent();
+  log.messages_lost = bus.lost();
+  log.messages_out_of_range = bus.out_of_range();
   log.steps = total_steps;
   log.simulated_s = static_cast<double>(total_steps) * scenario.period_s;
   log.wall_time_s =

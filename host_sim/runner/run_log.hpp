@@ -19,7 +19,8 @@ struct AgentRow {
   double t_s = 0.0;
   std::uint16_t id = 0;
   Pose pose{};
-  std::string mode;  // "coverage", "stopped", "dead"
+  std::string mode;  // "coverage", "waypoint", "idle", "stopped", "dead"
+  double estimate_error = 0.0;  // max_q |Î − I|/C* of this agent's own estimate (coverage tasks)
 };
 
 struct MapSnapshot {
@@ -39,6 +40,10 @@ struct RunLog {
   std::vector<MapSnapshot> maps;
   std::vector<std::uint16_t> agent_ids;          // scenario order
   std::vector<std::int64_t> controller_errors;   // ticks that returned an error, per agent
+  double estimate_max_excess = 0.0;  // largest Î − I over agents, cells and logged steps (must stay ≤ 0)
+  std::int64_t messages_sent = 0;
+  std::int64_t messages_lost = 0;
+  std::int64_t messages_out_of_range = 0;
 };
 
 }  // namespace dfcov::sim

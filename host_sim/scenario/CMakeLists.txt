@@ -5,6 +5,7 @@ add_library(dfcov_sim_scenario STATIC
   agent_fields.cpp
   agents_section.cpp
   collision_section.cpp
+  comms_section.cpp
   cost_section.cpp
   diagnostics.cpp
   faults_section.cpp

@@ -46,9 +46,49 @@ std::size_t blame_scalars(const AgentConfig& config, const FieldOrigins& origins
        "must be ≥ 0"},
       {"gains.collision",
        [](const AgentConfig& f, AgentConfig& t) { t.gains.collision = f.gains.collision; }, "must be ≥ 0"},
+      {"gains.waypoint", [](const AgentConfig& f, AgentConfig& t) { t.gains.waypoint = f.gains.waypoint; },
+       "must be ≥ 0"},
   };
   return blame_fields(config, AgentConfig{}, [](const AgentConfig& c) { return ctrl::validate(c); },
                       probes, origins, diag);
+}
+
+std::size_t blame_switching(const AgentConfig& config, const FieldOrigins& origins, Diagnostics& diag) {
+  using S = ctrl::SwitchingParams;
+  using P = Probe<S>;
+  // A baseline with the lowest stall and the highest recovery threshold, so each field alone
+  // is judged on its own range and only their order is left for the combined message.
+  S baseline;
+  baseline.stall_gradient = 0.0;
+  baseline.recover_gradient = std::numeric_limits<double>::max();
+  const std::vector<P> probes = {
+      {"switching.stall_gradient", [](const S& f, S& t) { t.stall_gradient = f.stall_gradient; },
+       "must be ≥ 0"},
+      {"switching.recover_gradient", [](const S& f, S& t) { t.recover_gradient = f.recover_gradient; },
+       "must be > 0 (and > stall_gradient)"},
+      {"switching.reach_m", [](const S& f, S& t) { t.reach_m = f.reach_m; }, "must be > 0"},
+      {"switching.uncovered_share", [](const S& f, S& t) { t.uncovered_share = f.uncovered_share; },
+       "must be in [0, 1)"},
+      {"switching.claim_exclusion_m", [](const S& f, S& t) { t.claim_exclusion_m = f.claim_exclusion_m; },
+       "must be ≥ 0"},
+      {"switching.claim_timeout_s", [](const S& f, S& t) { t.claim_timeout_s = f.claim_timeout_s; },
+       "must be ≥ 0"},
+      {"switching.idle_recheck_s", [](const S& f, S& t) { t.idle_recheck_s = f.idle_recheck_s; },
+       "must be ≥ 0"},
+  };
+  const auto validate = [](const S& s) { return ctrl::validate(s); };
+  const std::size_t blamed = blame_fields(config.switching, baseline, validate, probes, origins, diag);
+  if (blamed > 0 || is_ok(ctrl::validate(config.switching))) return blamed;
+  // Each threshold is fine alone: the recovery threshold is not above the stall threshold
+  // (the hysteresis that keeps the mode from chattering).
+  const auto recover = origins.find("switching.recover_gradient");
+  const auto stall = origins.find("switching.stall_gradient");
+  if (recover == origins.end() || stall == origins.end()) return 0;
+  report_field(recover->second,
+               "must be > stall_gradient (" + stall->second.value_text +
+                   ") so that leaving a waypoint needs a clearly larger gradient than entering it",
+               Status::invalid_argument, diag);
+  return 1;
 }
 
 void report_speed_rule(const AgentConfig& c, const FieldOrigins& origins,
@@ -85,6 +125,7 @@ void check_agent(const AgentConfig& config, const FieldOrigins& origins, bool ad
   std::size_t blamed = blame_limits(judged, origins, diag);
   blamed += blame_guard_share(judged, origins, diag);
   blamed += blame_scalars(judged, origins, diag);
+  blamed += blame_switching(judged, origins, diag);
   if (blamed > 0 || !context.timing_known) return;
 
   // Every part is valid on its own, so what is left is the rule that joins speed, period and

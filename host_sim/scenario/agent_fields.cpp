@@ -6,7 +6,8 @@ namespace dfcov::sim::scenario_read {
 
 const std::vector<std::string_view>& shared_agent_keys() {
   static const std::vector<std::string_view> keys = {
-      "dynamics", "adf", "steering", "look_ahead_m", "limits", "gains", "guard_share"};
+      "dynamics", "adf", "steering", "look_ahead_m", "limits", "gains", "guard_share",
+      "switching"};
   return keys;
 }
 
@@ -35,11 +36,35 @@ AgentFieldsRead read_agent_fields(const TableView& agent, AdfUse use, Diagnostic
         out.origins, "limits.max_turn_radps");
 
   const TableView gains = agent.sub("gains", diag);
-  check_keys(gains, {"coverage", "collision"}, diag);
+  check_keys(gains, {"coverage", "collision", "waypoint"}, diag);
   store(get_number(gains, "coverage", Need::optional, diag), c.gains.coverage, out.origins,
         "gains.coverage");
   store(get_number(gains, "collision", Need::optional, diag), c.gains.collision, out.origins,
         "gains.collision");
+  store(get_number(gains, "waypoint", Need::optional, diag), c.gains.waypoint, out.origins,
+        "gains.waypoint");
+
+  // The switching policy of the effective and persistent tasks, merged key by key as well.
+  const TableView switching = agent.sub("switching", diag);
+  ctrl::SwitchingParams& sw = c.switching;
+  check_keys(switching,
+             {"stall_gradient", "recover_gradient", "reach_m", "uncovered_share", "claim_exclusion_m",
+              "claim_timeout_s", "idle_recheck_s"},
+             diag);
+  store(get_number(switching, "stall_gradient", Need::optional, diag), sw.stall_gradient, out.origins,
+        "switching.stall_gradient");
+  store(get_number(switching, "recover_gradient", Need::optional, diag), sw.recover_gradient,
+        out.origins, "switching.recover_gradient");
+  store(get_number(switching, "reach_m", Need::optional, diag), sw.reach_m, out.origins,
+        "switching.reach_m");
+  store(get_number(switching, "uncovered_share", Need::optional, diag), sw.uncovered_share,
+        out.origins, "switching.uncovered_share");
+  store(get_number(switching, "claim_exclusion_m", Need::optional, diag), sw.claim_exclusion_m,
+        out.origins, "switching.claim_exclusion_m");
+  store(get_number(switching, "claim_timeout_s", Need::optional, diag), sw.claim_timeout_s,
+        out.origins, "switching.claim_timeout_s");
+  store(get_number(switching, "idle_recheck_s", Need::optional, diag), sw.idle_recheck_s,
+        out.origins, "switching.idle_recheck_s");
 
   const TableView adf_view = agent.sub("adf", diag);
   if (use == AdfUse::complete && !adf_view.present() && agent.find("adf").node == nullptr) {

@@ -5,6 +5,7 @@
 
 #include "scenario/agents_section.hpp"
 #include "scenario/collision_section.hpp"
+#include "scenario/comms_section.hpp"
 #include "scenario/cost_section.hpp"
 #include "scenario/diagnostics.hpp"
 #include "scenario/faults_section.hpp"
@@ -24,7 +25,7 @@ using namespace scenario_read;
 
 const std::vector<std::string_view> kTopLevelKeys = {
     "name", "description", "world", "time", "task", "cost", "collision", "defaults", "agents",
-    "faults", "output"};
+    "faults", "comms", "output"};
 
 // A top-level table; a missing required one has no line to point at.
 TableView section(const TableView& root, std::string_view key, Need need, Diagnostics& diag) {
@@ -79,6 +80,7 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   agents_context.radii = radii;
   const AgentsRead agents = read_agents(root, agents_context, diag);
   std::vector<FaultSpec> faults = read_faults(root, agents, timing.duration_s, diag);
+  const std::optional<CommsSpec> comms = read_comms(root.sub("comms", diag), diag);
   OutputRead output = read_output(root.sub("output", diag), timing.duration_s, diag);
 
   // Only meaningful when nothing was reported; the caller then hands it out.
@@ -93,6 +95,7 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   if (cost) s.mission.cost = *cost;
   s.agents = agents.agents;
   s.faults = std::move(faults);
+  if (comms) s.comms = *comms;
   s.task_map_times_s = std::move(output.task_map_times_s);
 }
 

@@ -270,6 +270,22 @@ void test_minimal_file_gets_the_defaults(void** /*state*/) {
   assert_near(c.radii.detection_m, 1.0);
   assert_near(c.period_s, 0.05);
   assert_near(c.adf.window_sigmas, 4.0);
+  assert_near(c.gains.waypoint, 1.0);
+  const ctrl::SwitchingParams switching;
+  assert_near(c.switching.stall_gradient, switching.stall_gradient);
+  assert_near(c.switching.recover_gradient, switching.recover_gradient);
+  assert_near(c.switching.reach_m, switching.reach_m);
+  assert_near(c.switching.uncovered_share, switching.uncovered_share);
+  assert_near(c.switching.claim_exclusion_m, switching.claim_exclusion_m);
+  assert_near(c.switching.claim_timeout_s, switching.claim_timeout_s);
+  assert_near(c.switching.idle_recheck_s, switching.idle_recheck_s);
+
+  // No [comms]: unlimited range (0), no delay, no loss, seed 1, one tile a tick.
+  assert_near(s.comms.range_m, 0.0);
+  assert_near(s.comms.delay_s, 0.0);
+  assert_near(s.comms.loss_probability, 0.0);
+  assert_int_equal(s.comms.seed, 1);
+  assert_int_equal(s.comms.tiles_per_tick, 1);
 }
 
 void test_sinusoid_density(void** /*state*/) {
@@ -397,6 +413,8 @@ void test_documented_example_is_valid(void** /*state*/) {
   assert_near(s.agents[3].config.adf.sigma_x_m, 4.0);
   assert_near(s.agents[3].config.adf.sigma_y_m, 2.0);
   assert_int_equal(s.faults.size(), 1);
+  assert_near(s.comms.range_m, 30.0);
+  assert_near(s.agents[0].config.gains.waypoint, 1.0);
 }
 
 void test_world_of_whole_cells_within_rounding(void** /*state*/) {
@@ -809,6 +827,231 @@ void test_error_to_string(void** /*state*/) {
   assert_string_equal(e.to_string().c_str(), "a.toml: bad");
 }
 
+// ---------------------------------------------------------------------------------------
+// [comms], gains.waypoint and switching
+
+// kMinimal followed by `extra` (its first line is line 15).
+std::string with_tail(const std::string& extra) { return std::string(kMinimal) + extra; }
+
+void test_comms_table_reads_every_value(void** /*state*/) {
+  ScenarioLoad load = load_text(with_tail("[comms]\n"
+                                          "range_m = 30.0\n"
+                                          "delay_s = 0.1\n"
+                                          "loss_probability = 0.05\n"
+                                          "seed = 7\n"
+                                          "tiles_per_tick = 3\n"));
+  assert_valid(load);
+  assert_near(load.scenario->comms.range_m, 30.0);
+  assert_near(load.scenario->comms.delay_s, 0.1);
+  assert_near(load.scenario->comms.loss_probability, 0.05);
+  assert_int_equal(load.scenario->comms.seed, 7);
+  assert_int_equal(load.scenario->comms.tiles_per_tick, 3);
+
+  // Partial: the others keep their defaults; integers are numbers; the boundaries are valid.
+  load = load_text(with_tail("[comms]\nrange_m = 5\nloss_probability = 0\nseed = 0\ntiles_per_tick = 0\n"));
+  assert_valid(load);
+  assert_near(load.scenario->comms.range_m, 5.0);
+  assert_near(load.scenario->comms.delay_s, 0.0);
+  assert_near(load.scenario->comms.loss_probability, 0.0);
+  assert_int_equal(load.scenario->comms.seed, 0);
+  assert_int_equal(load.scenario->comms.tiles_per_tick, 0);
+
+  // An empty [comms] is the same as none.
+  load = load_text(with_tail("[comms]\n"));
+  assert_valid(load);
+  assert_near(load.scenario->comms.range_m, 0.0);
+  assert_int_equal(load.scenario->comms.seed, 1);
+  assert_int_equal(load.scenario->comms.tiles_per_tick, 1);
+}
+
+void test_comms_errors(void** /*state*/) {
+  // Each out-of-range value is reported at its value, line 16.
+  ScenarioLoad load = load_text(with_tail("[comms]\nrange_m = 0.0\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 11, "comms.range_m: must be > 0 (omit it for an unlimited range), got 0");
+
+  load = load_text(with_tail("[comms]\nrange_m = -5\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 11, "comms.range_m: must be > 0");
+
+  load = load_text(with_tail("[comms]\ndelay_s = -0.1\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 11, "comms.delay_s: must be ≥ 0, got -0.1");
+
+  load = load_text(with_tail("[comms]\nloss_probability = 1.0\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 20, "comms.loss_probability: must be in [0, 1)");
+  assert_error(load, kInline, 16, 20, "got 1");
+
+  load = load_text(with_tail("[comms]\nloss_probability = -0.01\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 20, "comms.loss_probability: must be in [0, 1)");
+
+  load = load_text(with_tail("[comms]\nseed = -3\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 8, "comms.seed: must be an integer ≥ 0, got -3");
+
+  load = load_text(with_tail("[comms]\nseed = 1.0\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 8, "comms.seed: expected an integer, got a floating-point number");
+
+  load = load_text(with_tail("[comms]\ntiles_per_tick = 1.5\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 18, "comms.tiles_per_tick: expected an integer, got a floating-point number");
+
+  load = load_text(with_tail("[comms]\ntiles_per_tick = -1\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 18, "comms.tiles_per_tick: must be an integer ≥ 0, got -1");
+
+  load = load_text(with_tail("[comms]\ndelay_s = nan\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 11, "comms.delay_s: must be a finite number");
+
+  // Several at once, each at its own line; a typo is suggested.
+  load = load_text(with_tail("[comms]\nrange_m = 0\ndelay_s = -1\nrang_m = 3.0\n"));
+  assert_error_count(load, 3);
+  assert_error(load, kInline, 16, 11, "comms.range_m: must be > 0");
+  assert_error(load, kInline, 17, 11, "comms.delay_s: must be ≥ 0");
+  assert_error(load, kInline, 18, 1, "unknown key 'rang_m' in comms (did you mean 'range_m'?)");
+
+  // [comms] is a top-level table; written inside [[agents]] it is an unknown agent key.
+  load = load_text(replace_line(kMinimal, 1, "name = \"minimal\"\ncomms = 3"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 2, 9, "comms: expected a table, got an integer");
+  load = load_text(with_tail("comms = { range_m = 3.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 1, "unknown key 'comms' in agents[0]");
+}
+
+void test_waypoint_gain_merges_with_defaults(void** /*state*/) {
+  const std::string text = with_tail(
+      "gains = { waypoint = 3.0 }\n"                                        // 15: agents[0]
+      "[defaults]\n"                                                        // 16
+      "gains = { coverage = 2.0, waypoint = 0.5 }\n"                        // 17
+      "[[agents]]\n"                                                        // 18
+      "id = 2\n"
+      "start = [7.0, 5.0, 0.0]\n"
+      "adf = { kind = \"polynomial\", amplitude = 1.0, radius_m = 1.0 }\n");
+  ScenarioLoad load = load_text(text);
+  assert_valid(load);
+  const ctrl::Gains& a = load.scenario->agents[0].config.gains;
+  assert_near(a.waypoint, 3.0);
+  assert_near(a.coverage, 2.0);  // from defaults.gains, key by key
+  assert_near(a.collision, 1.0);
+  const ctrl::Gains& b = load.scenario->agents[1].config.gains;
+  assert_near(b.waypoint, 0.5);
+  assert_near(b.coverage, 2.0);
+
+  // α must be ≥ 0; in [defaults] it is reported once, there.
+  load = load_text(with_tail("gains = { waypoint = -1.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 22, "agents[0].gains.waypoint: must be ≥ 0, got -1");
+
+  load = load_text(replace_line(text, 17, "gains = { waypoint = -0.5 }"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 17, 22, "defaults.gains.waypoint: must be ≥ 0, got -0.5");
+
+  load = load_text(with_tail("gains = { waypiont = 1.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 11, "unknown key 'waypiont' in agents[0].gains (did you mean 'waypoint'?)");
+}
+
+void test_switching_merges_with_defaults(void** /*state*/) {
+  const std::string text = replace_line(kMinimal, 10,
+                                        "kind = \"effective\"\n"  // 10
+                                        "[defaults]\n"            // 11
+                                        "switching = { stall_gradient = 0.2, reach_m = 2.0, "
+                                        "uncovered_share = 0.1, idle_recheck_s = 3 }") +  // 12
+                           "switching = { reach_m = 0.5, claim_timeout_s = 8, claim_exclusion_m = 4.0 }\n"
+                           "[[agents]]\n"
+                           "id = 2\n"
+                           "start = [7.0, 5.0, 0.0]\n"
+                           "adf = { kind = \"polynomial\", amplitude = 1.0, radius_m = 1.0 }\n"
+                           "switching = { recover_gradient = 1.0 }\n";
+  const ScenarioLoad load = load_text(text);
+  assert_valid(load);
+  const ctrl::SwitchingParams defaults;
+  const ctrl::SwitchingParams& a = load.scenario->agents[0].config.switching;
+  assert_near(a.stall_gradient, 0.2);                        // defaults.switching
+  assert_near(a.recover_gradient, defaults.recover_gradient);  // nobody sets it
+  assert_near(a.reach_m, 0.5);                               // its own over the default's
+  assert_near(a.uncovered_share, 0.1);
+  assert_near(a.claim_exclusion_m, 4.0);
+  assert_near(a.claim_timeout_s, 8.0);
+  assert_near(a.idle_recheck_s, 3.0);
+  const ctrl::SwitchingParams& b = load.scenario->agents[1].config.switching;
+  assert_near(b.stall_gradient, 0.2);
+  assert_near(b.recover_gradient, 1.0);
+  assert_near(b.reach_m, 2.0);
+  assert_near(b.uncovered_share, 0.1);
+  assert_near(b.claim_exclusion_m, defaults.claim_exclusion_m);
+  assert_near(b.claim_timeout_s, defaults.claim_timeout_s);
+  assert_near(b.idle_recheck_s, 3.0);
+}
+
+void test_switching_errors_name_the_field(void** /*state*/) {
+  // The second agent's recovery threshold is below the stall threshold it inherits.
+  const std::string two_agents =
+      with_tail("[[agents]]\n"                                                          // 15
+                "id = 2\n"                                                              // 16
+                "start = [7.0, 5.0, 0.0]\n"                                             // 17
+                "adf = { kind = \"polynomial\", amplitude = 1.0, radius_m = 1.0 }\n"    // 18
+                "switching = { recover_gradient = 0.3 }\n");                            // 19
+  ScenarioLoad load = load_text(two_agents);
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 19, 34, "agents[1].switching.recover_gradient: must be > stall_gradient (0.5)");
+  assert_error(load, kInline, 19, 34, "got 0.3");
+
+  // Equal thresholds leave no hysteresis: rejected too.
+  load = load_text(replace_line(two_agents, 19, "switching = { stall_gradient = 1.0, recover_gradient = 1.0 }"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 19, 56, "agents[1].switching.recover_gradient: must be > stall_gradient (1)");
+
+  // A stall threshold above the default recovery one names the key to add.
+  load = load_text(replace_line(two_agents, 19, "switching = { stall_gradient = 3.0 }"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 19, 13, "agents[1].switching.recover_gradient: must be > stall_gradient (3)");
+  assert_error(load, kInline, 19, 13, "got 2 (the default)");
+
+  // Ranges of single fields.
+  load = load_text(with_tail("switching = { reach_m = 0.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 25, "agents[0].switching.reach_m: must be > 0, got 0");
+
+  load = load_text(with_tail("switching = { uncovered_share = 1.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 33, "agents[0].switching.uncovered_share: must be in [0, 1), got 1");
+
+  load = load_text(with_tail("switching = { claim_timeout_s = -1, stall_gradient = -0.1 }\n"));
+  assert_error_count(load, 2);
+  assert_error(load, kInline, 15, 33, "agents[0].switching.claim_timeout_s: must be ≥ 0, got -1");
+  assert_error(load, kInline, 15, 54, "agents[0].switching.stall_gradient: must be ≥ 0, got -0.1");
+
+  // In [defaults]: reported once, at the default.
+  load = load_text(with_tail("[defaults]\n"                                  // 15
+                             "switching = { idle_recheck_s = -5 }\n"         // 16
+                             "[[agents]]\n"
+                             "id = 2\n"
+                             "start = [7.0, 5.0, 0.0]\n"
+                             "adf = { kind = \"polynomial\", amplitude = 1.0, radius_m = 1.0 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 16, 32, "defaults.switching.idle_recheck_s: must be ≥ 0, got -5");
+
+  // Typos and types.
+  load = load_text(with_tail("switching = { stall_gradiant = 0.1 }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 15,
+               "unknown key 'stall_gradiant' in agents[0].switching (did you mean 'stall_gradient'?)");
+
+  load = load_text(with_tail("switching = { reach_m = \"1\" }\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 25, "agents[0].switching.reach_m: expected a number, got a string");
+
+  load = load_text(with_tail("switching = 0.5\n"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 15, 13, "agents[0].switching: expected a table, got a floating-point number");
+}
+
 }  // namespace
 
 int main(void) {
@@ -839,6 +1082,11 @@ int main(void) {
       cmocka_unit_test(test_raster_file_missing),
       cmocka_unit_test(test_loader_never_throws),
       cmocka_unit_test(test_error_to_string),
+      cmocka_unit_test(test_comms_table_reads_every_value),
+      cmocka_unit_test(test_comms_errors),
+      cmocka_unit_test(test_waypoint_gain_merges_with_defaults),
+      cmocka_unit_test(test_switching_merges_with_defaults),
+      cmocka_unit_test(test_switching_errors_name_the_field),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
