@@ -112,19 +112,8 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       if (step == 0) xi0 = m.xi;
       if (logged) {
         log.metrics.push_back({t_s, m, xi0 > 0.0 ? m.xi / xi0 : 0.0});
-        const std::vector<double> information = truth.information_map();
         for (std::size_t i = 0; i < agents.size(); ++i) {
-          double error = 0.0;
-          if (coverage_task) {
-            const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();
-            for (std::size_t cell = 0; cell < information.size(); ++cell) {
-              const double difference = estimate.value(cell) - information[cell];
-              error = std::max(error, std::fabs(difference));
-              log.estimate_max_excess = std::max(log.estimate_max_excess, difference);
-            }
-            error /= scenario.mission.task.required_coverage;
-          }
-          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode, error});
+          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode, 0.0});
         }
       }
       if (mapped) {
@@ -181,6 +170,23 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         if (m.kind == Message::Kind::claim) (void)to.receive_claim(m.claim);
         if (m.kind == Message::Kind::tile) (void)to.receive_tile(m.tile);
       });
+    }
+
+    // Each estimate against the truth, both at t: after the tick (which brings an estimate to
+    // t) and after the deliveries (which complete what it can know of t).
+    if (coverage_task && logged) {
+      const std::vector<double> information = truth.information_map();
+      const std::size_t first_row = log.agents.size() - agents.size();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();
+        double error = 0.0;
+        for (std::size_t cell = 0; cell < information.size(); ++cell) {
+          const double difference = estimate.value(cell) - information[cell];
+          error = std::max(error, std::fabs(difference));
+          log.estimate_max_excess = std::max(log.estimate_max_excess, difference);
+        }
+        log.agents[first_row + i].estimate_error = error / scenario.mission.task.required_coverage;
+      }
     }
 
     // Act: the ideal plant holds each command for one period.

@@ -12,6 +12,9 @@ dfcov_add_test(NAME test_motion_model SOURCES test_motion_model.cpp LIBS dfcov_c
 dfcov_add_test(NAME test_agent_controller SOURCES test_agent_controller.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_coverage_estimate SOURCES test_coverage_estimate.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_coverage_tile SOURCES test_coverage_tile.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_switching_policy SOURCES test_switching_policy.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_waypoint_term SOURCES test_waypoint_term.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_effective_tick SOURCES test_effective_tick.cpp LIBS dfcov_controller LABELS unit)
 
 # Zero heap use in the run phase. The test replaces the process's allocation functions, so it
 # is its own program. DFCOV_ZERO_ALLOC_STEPS counts team steps of 8 agent ticks each: 10,000
