@@ -94,7 +94,7 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
     LinePlot errors;
     errors.title = scenario.name + ": coverage estimation error";
     errors.x_label = "t [s]";
-    errors.y_label = "max |I_hat - I| / C*";
+    errors.y_label = "max |min(I_hat,C*) - min(I,C*)| / C*";
     errors.y_from_zero = true;
     for (const auto& [id, rows] : by_agent) {
       PlotSeries s{"agent " + std::to_string(id), {}, {}};

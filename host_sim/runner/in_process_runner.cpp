@@ -122,7 +122,16 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         log.maps.push_back(std::move(snap));
       }
     }
-    if (step == total_steps) break;
+    if (step == total_steps) {
+      // No tick follows the last logged state: its estimates are those of the step before.
+      const std::size_t n = agents.size();
+      if (coverage_task && log.agents.size() >= 2 * n) {
+        for (std::size_t i = 0; i < n; ++i) {
+          log.agents[log.agents.size() - n + i].estimate_error = log.agents[log.agents.size() - 2 * n + i].estimate_error;
+        }
+      }
+      break;
+    }
 
     // Sense and decide: every controller sees the same snapshot of the others.
     for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -175,17 +184,20 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     // Each estimate against the truth, both at t: after the tick (which brings an estimate to
     // t) and after the deliveries (which complete what it can know of t).
     if (coverage_task && logged) {
+      // The error that matters is in the task map the agent works from, d̂* = max(0, C* − Î):
+      // coverage beyond C* changes nothing, so both sides are clipped at C* for the error.
+      const double required = scenario.mission.task.required_coverage;
       const std::vector<double> information = truth.information_map();
       const std::size_t first_row = log.agents.size() - agents.size();
       for (std::size_t i = 0; i < agents.size(); ++i) {
         const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();
         double error = 0.0;
         for (std::size_t cell = 0; cell < information.size(); ++cell) {
-          const double difference = estimate.value(cell) - information[cell];
-          error = std::max(error, std::fabs(difference));
-          log.estimate_max_excess = std::max(log.estimate_max_excess, difference);
+          const double estimated = estimate.value(cell);
+          log.estimate_max_excess = std::max(log.estimate_max_excess, estimated - information[cell]);
+          error = std::max(error, std::fabs(std::min(estimated, required) - std::min(information[cell], required)));
         }
-        log.agents[first_row + i].estimate_error = error / scenario.mission.task.required_coverage;
+        log.agents[first_row + i].estimate_error = error / required;
       }
     }
 

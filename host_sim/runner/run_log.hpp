@@ -20,7 +20,7 @@ struct AgentRow {
   std::uint16_t id = 0;
   Pose pose{};
   std::string mode;  // "coverage", "waypoint", "idle", "stopped", "dead"
-  double estimate_error = 0.0;  // max_q |Î − I|/C* of this agent's own estimate (coverage tasks)
+  double estimate_error = 0.0;  // max_q |min(Î, C*) − min(I, C*)|/C*: the agent's task-map error
 };
 
 struct MapSnapshot {

@@ -32,6 +32,18 @@ set(DFCOV_ZERO_ALLOC_STEPS ${_dfcov_zero_alloc_default} CACHE STRING
 dfcov_add_test(NAME test_zero_allocation SOURCES test_zero_allocation.cpp counting_allocator.cpp
                LIBS dfcov_controller LABELS unit)
 target_compile_definitions(test_zero_allocation PRIVATE DFCOV_ZERO_ALLOC_STEPS=${DFCOV_ZERO_ALLOC_STEPS})
+# Its time-varying case (5 agents on a 100 m × 100 m map, effective then persistent coverage,
+# with every sample, claim and tile exchanged): team steps of 5 ticks each, scaled the same way.
+if(CMAKE_CROSSCOMPILING)
+  set(_dfcov_zero_alloc_tv_default 128)
+elseif(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(_dfcov_zero_alloc_tv_default 500)
+else()
+  set(_dfcov_zero_alloc_tv_default 2000)
+endif()
+set(DFCOV_ZERO_ALLOC_TV_STEPS ${_dfcov_zero_alloc_tv_default} CACHE STRING
+    "Team steps (5 agent ticks each) of test_zero_allocation's time-varying case")
+target_compile_definitions(test_zero_allocation PRIVATE DFCOV_ZERO_ALLOC_TV_STEPS=${DFCOV_ZERO_ALLOC_TV_STEPS})
 
 # Link-level proof of the restricted rules: nothing in the two libraries may need a symbol
 # outside libm, memcpy/memmove/memset and the libraries themselves (check_symbols.sh). An

@@ -4,7 +4,10 @@
 // DFCOV_ZERO_ALLOC_STEPS steps of all eight agents, each seeing the other seven, with the
 // poses integrated exactly in between and one mission switch half-way, while every heap call
 // of the process is counted (counting_allocator.hpp). The count must be exactly zero. A control
-// case first proves the counter sees each kind of allocation.
+// case first proves the counter sees each kind of allocation. A third case runs the
+// time-varying tasks: 5 agents on a 100 m × 100 m map at 1 m, effective coverage then
+// persistent coverage from half-way, DFCOV_ZERO_ALLOC_TV_STEPS steps, and every step each agent
+// also receives every other agent's pose sample, waypoint claim and one coverage tile.
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -21,6 +24,10 @@
 // qemu); the fallback is the long soak.
 #ifndef DFCOV_ZERO_ALLOC_STEPS
 #define DFCOV_ZERO_ALLOC_STEPS 10000
+#endif
+// Team steps of the time-varying case; each is 5 agent ticks plus the message exchange.
+#ifndef DFCOV_ZERO_ALLOC_TV_STEPS
+#define DFCOV_ZERO_ALLOC_TV_STEPS 2000
 #endif
 
 namespace {
@@ -228,12 +235,137 @@ void team_runs_without_heap(void** /*state*/) {
   assert_true(min_distance > 0.5);
 }
 
+// Time-varying tasks: the estimate, the samples, claims and tiles of §7 and the switching of §6.
+constexpr int kTvAgents = 5;
+constexpr int kTvSteps = DFCOV_ZERO_ALLOC_TV_STEPS;
+AgentConfig g_tv_configs[kTvAgents];
+Pose g_tv_poses[kTvAgents];
+NeighbourState g_tv_neighbours[kTvAgents - 1];
+dfcov::ctrl::CoverageSample g_tv_samples[kTvAgents];
+dfcov::ctrl::WaypointClaim g_tv_claims[kTvAgents];
+dfcov::ctrl::CoverageTile g_tv_tiles[kTvAgents];  // ~0.5 KB each: static too
+
+void time_varying_team_runs_without_heap(void** /*state*/) {
+  const GridSpec grid{0.0, 0.0, 1.0, 100, 100};
+  Mission effective;
+  effective.task.kind = TaskKind::effective;
+  effective.task.required_coverage = 2.0;
+  Mission persistent;
+  persistent.task.kind = TaskKind::persistent;
+  persistent.task.required_coverage = 2.0;
+  persistent.task.decay_rate_per_s = -0.02;
+  for (int i = 0; i < kTvAgents; ++i) {
+    g_tv_configs[i] = config_for(i < 3 ? i : i + 1);  // 3 Gaussian integrators, 2 FoV unicycles
+    g_tv_configs[i].id = static_cast<std::uint16_t>(200 + i);
+    g_tv_configs[i].switching.idle_recheck_s = 2.0;
+    assert_status(g_agents[i].configure(g_tv_configs[i], grid), Status::ok);
+    assert_status(g_agents[i].set_mission(effective), Status::ok);
+    g_tv_poses[i] = Pose{15.0 + 17.5 * i, 20.0 + 12.0 * (i % 2), 0.7 * i};
+  }
+
+  int failures = 0;
+  Status first_failure = Status::ok;
+  int mission_failures = 0;
+  int message_failures = 0;
+  int samples_integrated = 0;
+  int tiles_merged = 0;
+  int mode_ticks[4] = {0, 0, 0, 0};
+  int active_claims = 0;
+  double min_distance = INFINITY;
+  double moved_m = 0.0;
+
+  alloc::arm();
+  for (int step = 0; step < kTvSteps; ++step) {
+    if (step == kTvSteps / 2) {
+      for (int i = 0; i < kTvAgents; ++i) {
+        if (!dfcov::is_ok(g_agents[i].set_mission(persistent))) ++mission_failures;
+      }
+    }
+    const double now = 0.05 * (step + 1);
+    Command commands[kTvAgents];
+    for (int i = 0; i < kTvAgents; ++i) {
+      int m = 0;
+      for (int j = 0; j < kTvAgents; ++j) {
+        if (j == i) continue;
+        g_tv_neighbours[m].id = g_tv_configs[j].id;
+        g_tv_neighbours[m].adf.params = g_tv_configs[j].adf;
+        g_tv_neighbours[m].adf.pose = g_tv_poses[j];
+        ++m;
+      }
+      TickInput in;
+      in.time_s = now;
+      in.pose = g_tv_poses[i];
+      in.neighbours = Span<const NeighbourState>(g_tv_neighbours, static_cast<std::size_t>(m));
+      TickReport report;
+      const Status s = g_agents[i].tick(in, report);
+      if (!dfcov::is_ok(s)) {
+        if (failures++ == 0) first_failure = s;
+      }
+      ++mode_ticks[static_cast<int>(report.mode) & 3];
+      commands[i] = report.command;
+    }
+    // Broadcast after every agent has ticked, so no message is newer than its receiver.
+    for (int j = 0; j < kTvAgents; ++j) {
+      g_tv_samples[j] = g_agents[j].own_sample();
+      g_tv_claims[j] = g_agents[j].own_claim();
+      if (g_tv_claims[j].active) ++active_claims;
+      if (!dfcov::is_ok(g_agents[j].next_tile(g_tv_tiles[j]))) ++message_failures;
+    }
+    for (int i = 0; i < kTvAgents; ++i) {
+      for (int j = 0; j < kTvAgents; ++j) {
+        if (j == i) continue;
+        const dfcov::ctrl::SampleOutcome o = g_agents[i].receive_sample(g_tv_samples[j]);
+        if (o == dfcov::ctrl::SampleOutcome::integrated) ++samples_integrated;
+        if (o == dfcov::ctrl::SampleOutcome::rejected) ++message_failures;
+        if (!dfcov::is_ok(g_agents[i].receive_claim(g_tv_claims[j]))) ++message_failures;
+        if (dfcov::is_ok(g_agents[i].receive_tile(g_tv_tiles[j]))) {
+          ++tiles_merged;
+        } else {
+          ++message_failures;
+        }
+      }
+    }
+    for (int i = 0; i < kTvAgents; ++i) {
+      const Pose next = integrate(g_tv_poses[i], commands[i], 0.05);
+      moved_m += (next.position() - g_tv_poses[i].position()).norm();
+      g_tv_poses[i] = next;
+    }
+    for (int i = 0; i < kTvAgents; ++i) {
+      for (int j = i + 1; j < kTvAgents; ++j) {
+        min_distance = std::fmin(min_distance, (g_tv_poses[i].position() - g_tv_poses[j].position()).norm());
+      }
+    }
+  }
+  alloc::disarm();
+
+  print_message("%d steps × %d agents = %d ticks (modes: %d coverage, %d stopped, %d waypoint, %d idle; "
+                "%d active claims sent), %d samples integrated, %d tiles merged: %zu heap allocations, "
+                "%zu releases; moved %.1f m in total, closest pair %.3f m\n",
+                kTvSteps, kTvAgents, kTvSteps * kTvAgents, mode_ticks[0], mode_ticks[1], mode_ticks[2],
+                mode_ticks[3], active_claims, samples_integrated, tiles_merged, alloc::allocations(),
+                alloc::deallocations(), moved_m, min_distance);
+  assert_int_equal(alloc::allocations(), 0);
+  assert_int_equal(alloc::deallocations(), 0);
+  if (failures != 0) {
+    print_error("%d ticks failed, the first with '%s'\n", failures, dfcov::status_name(first_failure));
+    fail();
+  }
+  assert_int_equal(mission_failures, 0);
+  assert_int_equal(message_failures, 0);
+  // The messages were used, and the agents moved and never collided.
+  assert_true(samples_integrated > 0);
+  assert_int_equal(tiles_merged, kTvSteps * kTvAgents * (kTvAgents - 1));
+  assert_true(moved_m > 0.01 * kTvSteps * kTvAgents * 0.05);
+  assert_true(min_distance > 0.5);
+}
+
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(counter_sees_every_kind_of_allocation),
       cmocka_unit_test(team_runs_without_heap),
+      cmocka_unit_test(time_varying_team_runs_without_heap),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
