@@ -81,12 +81,41 @@ void head_on_at_full_speed_stops_short_of_r(void** /*state*/) {
   }
 }
 
+// Waypoint guidance −α(p − w) is fast far from the waypoint and modes switch every few
+// seconds: the guard must hold under both. The five agents of the effective-coverage experiment
+// start packed 0.55–0.8 m apart in the middle of a 40 m square, at full speed, with perturbed
+// starts.
+void effective_coverage_from_crowded_starts_never_crosses_r(void** /*state*/) {
+  dfcov::test::Rng rng(42);
+  for (int trial = 0; trial < 4; ++trial) {
+    Scenario s = dfcov::test::load_shipped("effective_coverage.toml");
+    s.grid.cols = s.grid.rows = 40;  // a 40 m square, so the team soon needs waypoints
+    s.duration_s = 60.0;
+    s.task_map_times_s.clear();
+    make_fast(s, trial % 2 == 0 ? 1.0 : 0.0);
+    const double spacing_m = 0.55 + 0.08 * trial;
+    for (std::size_t i = 0; i < s.agents.size(); ++i) {
+      s.agents[i].start.x_m = 20.0 + spacing_m * static_cast<double>(i % 3) + rng.uniform(-0.02, 0.02);
+      s.agents[i].start.y_m = 20.0 + spacing_m * static_cast<double>(i / 3) + rng.uniform(-0.02, 0.02);
+      s.agents[i].start.theta_rad = rng.angle();
+    }
+    const double r = s.agents.front().config.radii.safety_m;
+    const dfcov::sim::RunLog log = dfcov::test::run_or_die(s);
+    const double closest = min_pair_distance(log);
+    if (!(closest > r)) fail_msg("trial %d: pair at %.4f m <= r = %.2f m", trial, closest, r);
+    bool waypoints_used = false;
+    for (const auto& row : log.agents) waypoints_used = waypoints_used || row.mode == "waypoint";
+    assert_true(waypoints_used);  // the run exercised the waypoint law and its switches
+  }
+}
+
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(crowded_perturbed_starts_never_cross_r),
       cmocka_unit_test(head_on_at_full_speed_stops_short_of_r),
+      cmocka_unit_test(effective_coverage_from_crowded_starts_never_crosses_r),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
