@@ -202,27 +202,13 @@ Steering AgentController::effective_steering() const {
   return Steering::direct;
 }
 
-Status AgentController::tick(const TickInput& input, TickReport& report) {
-  report = TickReport{};
-  report.command = Command::stop(config_.dynamics);
-  if (!configured_ || !has_mission_ || !task_.ready()) return Status::not_configured;
-  if (!is_finite(input.pose) || !std::isfinite(input.time_s)) return Status::not_finite;
-
-  // Estimate: bring Î to now and credit the agent's own pose of the last period.
-  last_time_s_ = input.time_s;
-  if (is_time_varying(mission_.task.kind)) {
-    const Status s = estimate_.advance_to(input.time_s);
-    if (!is_ok(s)) return s;
-    own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
-    (void)estimate_.add_sample(own_sample_);
-  }
-
-  // Sense: keep the neighbours that can be used, once each.
+void AgentController::sense_neighbours(const TickInput& input, TickReport& report) {
+  // Keep the neighbours that can be used, once each.
   overlap_candidates_.clear();
   nearby_positions_.clear();
+  accepted_ids_.clear();
   const Vec2 own = input.pose.position();
   const double detection_m = config_.radii.detection_m;
-  accepted_ids_.clear();
   for (const NeighbourState& n : input.neighbours) {
     bool usable = n.id != config_.id && is_finite(n.adf.pose) && is_ok(validate(n.adf.params));
     // Duplicates are judged against accepted entries only: a broken sample must not hide a
@@ -238,6 +224,53 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
       (void)nearby_positions_.push_back(n.adf.pose.position());
     }
   }
+}
+
+double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, Command& command) const {
+  // Shorten the step until the charged potential change is ≤ 0. A quadratic model through the
+  // linear prediction ∇Φ·Δp and the failed trial picks the next length, so a tick costs one or
+  // two extra window passes, not a long halving chain.
+  double scale = 1.0;
+  for (std::int32_t attempt = 0;; ++attempt) {
+    const Pose next = predict_pose(pose, command, config_.period_s);
+    const PotentialChange change = potential_change(
+        task_, mission_.cost, weights(), config_.adf, pose, next, overlap_candidates_.view(),
+        nearby_positions_.view(), config_.radii, config_.gains.coverage, config_.gains.collision,
+        penalty_curvature_);
+    if (change.charged() <= 0.0) return scale;
+    const Vec3 step(next.x_m - pose.x_m, next.y_m - pose.y_m, wrap_angle_rad(next.theta_rad - pose.theta_rad));
+    const double linear = total.dot(step);  // < 0 along a descent direction
+    const double curvature = change.charged() - linear;
+    double shrink = kMinDescentShrink;
+    if (linear < 0.0 && curvature > 0.0) {
+      shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, -linear / (2.0 * curvature)));
+    }
+    scale *= shrink;
+    if (attempt == kMaxDescentAttempts || scale < kSmallestDescentScale) {
+      command.scale(0.0);
+      return 0.0;
+    }
+    command.scale(shrink);
+  }
+}
+
+Status AgentController::tick(const TickInput& input, TickReport& report) {
+  report = TickReport{};
+  report.command = Command::stop(config_.dynamics);
+  if (!configured_ || !has_mission_ || !task_.ready()) return Status::not_configured;
+  if (!is_finite(input.pose) || !std::isfinite(input.time_s)) return Status::not_finite;
+
+  // Estimate: bring Î to now and credit the agent's own pose of the last period.
+  last_time_s_ = input.time_s;
+  if (is_time_varying(mission_.task.kind)) {
+    const Status s = estimate_.advance_to(input.time_s);
+    if (!is_ok(s)) return s;
+    own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
+    (void)estimate_.add_sample(own_sample_);
+  }
+
+  sense_neighbours(input, report);
+  const Vec2 own = input.pose.position();
 
   // Decide: weighted sum of the terms' pose gradients, mapped through the dynamics.
   const PlacedAdf self{config_.adf, input.pose};
@@ -258,34 +291,8 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   report.guard_scale = step_guard_scale(guard, input.pose, command, nearby_positions_.view());
   command.scale(report.guard_scale);
 
-  // Discrete-time descent: shorten the step until the charged potential change is ≤ 0.
-  // Only in coverage mode: elsewhere the command does not descend ξ by design.
-  // A quadratic model through the linear prediction ∇Φ·Δp and the failed trial picks the
-  // next length, so a tick costs one or two extra window passes, not a long halving chain.
-  report.descent_scale = 1.0;
-  for (std::int32_t attempt = 0; mode_ == Mode::coverage; ++attempt) {
-    const Pose next = predict_pose(input.pose, command, config_.period_s);
-    const PotentialChange change = potential_change(
-        task_, mission_.cost, weights(), config_.adf, input.pose, next, overlap_candidates_.view(),
-        nearby_positions_.view(), config_.radii, config_.gains.coverage, config_.gains.collision,
-        penalty_curvature_);
-    if (change.charged() <= 0.0) break;
-    const Vec3 step(next.x_m - input.pose.x_m, next.y_m - input.pose.y_m,
-                    wrap_angle_rad(next.theta_rad - input.pose.theta_rad));
-    const double linear = total.dot(step);  // < 0 along a descent direction
-    const double curvature = change.charged() - linear;
-    double shrink = kMinDescentShrink;
-    if (linear < 0.0 && curvature > 0.0) {
-      shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, -linear / (2.0 * curvature)));
-    }
-    report.descent_scale *= shrink;
-    if (attempt == kMaxDescentAttempts || report.descent_scale < kSmallestDescentScale) {
-      report.descent_scale = 0.0;
-      command.scale(0.0);
-      break;
-    }
-    command.scale(shrink);
-  }
+  // Only coverage mode descends ξ; the waypoint law does not, by design.
+  if (mode_ == Mode::coverage) report.descent_scale = limit_to_descent(input.pose, total, command);
 
   report.xi_local = coverage.xi_local;
   report.xi_gradient = coverage.gradient;

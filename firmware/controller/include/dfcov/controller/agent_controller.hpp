@@ -116,6 +116,11 @@ class AgentController {
 
  private:
   Steering effective_steering() const;
+  // Fills the tick's neighbour scratch (cTDF candidates, bodies within R); counts rejections.
+  void sense_neighbours(const TickInput& input, TickReport& report);
+  // Discrete-time descent (descent_check.hpp): shortens `command` until the agent's charged
+  // potential change is ≤ 0; returns the factor applied (0: the agent waits this tick).
+  double limit_to_descent(const Pose& pose, const Vec3& total, Command& command) const;
   // Applies the switching policy; returns the pose gradient of the mode's own control term.
   Vec3 switch_and_guide(const TickInput& input, const Vec3& coverage_gradient);
 
