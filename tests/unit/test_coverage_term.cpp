@@ -461,11 +461,13 @@ void window_edge_on_a_cell_centre_counts_the_same_cells(void** /*state*/) {
     a.params.window_sigmas = 4.0;
   }
   team[0].pose = Pose{7.0, 10.7, 0.0};
-  team[1].pose = Pose{3.05, 10.7, 0.0};
-  // The premise: the neighbour's window edge is column 83's centre, and window_of excludes it.
+  // The premise: the neighbour's window edge is exactly column 83's centre, as this machine
+  // computes that centre (aarch64 fuses the multiply-add of cell_centre, x86-64 does not), so
+  // whether window_of takes column 83 is decided by rounding alone.
+  const double edge_x = grid.cell_centre(83, 0).x();
+  team[1].pose = Pose{edge_x - 4.0, 10.7, 0.0};  // exact: Sterbenz, and 4σ = 4 m
   const Box box = dfcov::ctrl::adf_window(team[1].params, team[1].pose);
-  assert_true(box.max_x_m == grid.cell_centre(83, 0).x());
-  assert_int_equal(grid.window_of(box).col_end, 83);
+  assert_true(box.max_x_m == edge_x);
 
   CostParams cost;
   std::fill(g_coverage.begin(), g_coverage.begin() + static_cast<std::ptrdiff_t>(grid.cell_count()), 0.0);

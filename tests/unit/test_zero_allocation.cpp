@@ -20,7 +20,7 @@
 #include "dfcov/controller/agent_controller.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
-// Team steps; each is 8 agent ticks. CMake sets it (1250 natively = 10,000 agent ticks, 64 under
+// Team steps; each is 8 agent ticks. CMake sets it (10,000 natively = 80,000 agent ticks, 256 under
 // qemu); the fallback is the long soak.
 #ifndef DFCOV_ZERO_ALLOC_STEPS
 #define DFCOV_ZERO_ALLOC_STEPS 10000

@@ -59,6 +59,8 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   if (!is_ok(s)) return s;
   config_ = config;
   grid_ = grid;
+  claims_.clear();
+  mode_ = Mode::coverage;
   task_.attach_estimate(&estimate_);
   for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
   configured_ = true;
@@ -86,6 +88,7 @@ Status AgentController::set_mission(const Mission& mission) {
   mission_ = mission;
   has_mission_ = true;
   mode_ = Mode::coverage;
+  claims_.clear();  // claims belong to the task they were made for
   penalty_curvature_ = penalty_curvature_bound(mission_.cost, task_.max_desired());
   return Status::ok;
 }
@@ -173,7 +176,8 @@ Vec3 AgentController::switch_and_guide(const TickInput& input, const Vec3& cover
   if (decision == Switch::find_waypoint) {
     claimed_points_.clear();
     for (const WaypointClaim& c : claims_) {
-      if (c.active && input.time_s - c.time_s <= sw.claim_timeout_s) {
+      // A claim stamped later than now (a clock that restarted) is as doubtful as an old one.
+      if (c.active && std::fabs(input.time_s - c.time_s) <= sw.claim_timeout_s) {
         (void)claimed_points_.push_back(Vec2(c.x_m, c.y_m));
       }
     }
