@@ -3,6 +3,6 @@
 # Not a test: nothing here is registered with ctest.
 find_package(benchmark REQUIRED)
 
-add_executable(bench_controller bench_controller.cpp)
+add_executable(bench_controller bench_controller.cpp bench_effective.cpp)
 target_link_libraries(bench_controller PRIVATE dfcov_controller benchmark::benchmark)
 dfcov_warnings(bench_controller)
