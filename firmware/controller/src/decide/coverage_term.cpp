@@ -4,6 +4,7 @@
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/task/task_field.hpp"
+#include "dfcov/controller/task/weighted_cells.hpp"
 
 namespace dfcov::ctrl {
 
@@ -19,19 +20,14 @@ CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<c
   CoverageTerm term;
   term.neighbours_overlapping = overlapping.size();
   const CellWindow w = grid.window_of(own_box);
-  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-    for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
-      const std::size_t cell = grid.index(col, row);
-      const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
-      if (weight == 0.0) continue;
-      const Vec2 q = grid.cell_centre(col, row);
-      const AdfSample mine = adf_sample(mine_adf, q);
-      const double coverage = mine.value + others_coverage(overlapping, col, row, q);
-      const CellCost c = cell_cost(cost, task.desired(cell, q), coverage);
-      term.xi_local += weight * c.cost;
-      term.gradient += (weight * c.dcost_dcoverage) * mine.gradient;
-    }
-  }
+  for_each_weighted_cell(grid, w, weights, [&](std::int32_t col, std::int32_t row, std::size_t cell, const Vec2& q,
+                                              double weight) {
+    const AdfSample mine = adf_sample(mine_adf, q);
+    const double coverage = mine.value + others_coverage(overlapping, col, row, q);
+    const CellCost c = cell_cost(cost, task.desired(cell, q), coverage);
+    term.xi_local += weight * c.cost;
+    term.gradient += (weight * c.dcost_dcoverage) * mine.gradient;
+  });
   term.cells = w.cell_count();
   term.xi_local *= grid.cell_area_m2();
   term.gradient *= grid.cell_area_m2();

@@ -6,6 +6,7 @@
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/task/task_field.hpp"
+#include "dfcov/controller/task/weighted_cells.hpp"
 
 namespace dfcov::ctrl {
 
@@ -36,23 +37,18 @@ PotentialChange potential_change(const TaskField& task, const CostParams& cost, 
   double xi_change = 0.0;
   double squared_change = 0.0;
   const CellWindow w = grid.window_of(both);
-  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-    for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
-      const std::size_t cell = grid.index(col, row);
-      const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
-      if (weight == 0.0) continue;
-      const Vec2 q = grid.cell_centre(col, row);
-      const double mine_now = own_now.value_at(col, row, q);
-      const double mine_next = own_next.value_at(col, row, q);
-      if (mine_now == mine_next) continue;
-      const double others = others_coverage(overlapping, col, row, q);
-      const double delta = mine_next - mine_now;
-      squared_change += weight * delta * delta;
-      const double desired = task.desired(cell, q);
-      xi_change += weight * (cell_cost(cost, desired, others + mine_next).cost -
-                             cell_cost(cost, desired, others + mine_now).cost);
-    }
-  }
+  for_each_weighted_cell(grid, w, weights, [&](std::int32_t col, std::int32_t row, std::size_t cell, const Vec2& q,
+                                              double weight) {
+    const double mine_now = own_now.value_at(col, row, q);
+    const double mine_next = own_next.value_at(col, row, q);
+    if (mine_now == mine_next) return;
+    const double others = others_coverage(overlapping, col, row, q);
+    const double delta = mine_next - mine_now;
+    squared_change += weight * delta * delta;
+    const double desired = task.desired(cell, q);
+    xi_change += weight * (cell_cost(cost, desired, others + mine_next).cost -
+                           cell_cost(cost, desired, others + mine_now).cost);
+  });
   xi_change *= grid.cell_area_m2();
   squared_change *= grid.cell_area_m2();
   const double v_change =

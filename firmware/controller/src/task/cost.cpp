@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dfcov/controller/task/task_field.hpp"
+#include "dfcov/controller/task/weighted_cells.hpp"
 
 namespace dfcov::ctrl {
 
@@ -67,15 +68,10 @@ double total_cost(const TaskField& task, const CostParams& params, Span<const do
                   Span<const float> weights) {
   const GridSpec& grid = task.grid();
   double sum = 0.0;
-  for (std::int32_t row = 0; row < grid.rows; ++row) {
-    for (std::int32_t col = 0; col < grid.cols; ++col) {
-      const std::size_t cell = grid.index(col, row);
-      const double weight = weights.empty() ? 1.0 : static_cast<double>(weights[cell]);
-      if (weight == 0.0) continue;
-      const double desired = task.desired(cell, grid.cell_centre(col, row));
-      sum += weight * cell_cost(params, desired, coverage[cell]).cost;
-    }
-  }
+  for_each_weighted_cell(grid, grid.whole(), weights, [&](std::int32_t, std::int32_t, std::size_t cell, const Vec2& q,
+                                                         double weight) {
+    sum += weight * cell_cost(params, task.desired(cell, q), coverage[cell]).cost;
+  });
   return sum * grid.cell_area_m2();
 }
 
