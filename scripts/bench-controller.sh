@@ -3,7 +3,8 @@
 # (docs/benchmarks.md, "Controller tick (in-process)").
 #
 #   scripts/bench-controller.sh                 wall-clock figures: 5 repetitions, aggregates
-#   scripts/bench-controller.sh --callgrind     instructions per tick under valgrind (repeatable)
+#   scripts/bench-controller.sh --callgrind     instructions per tick under valgrind (repeatable;
+#                                               by default only the benchmarks that support it)
 #   scripts/bench-controller.sh [...] -- ARGS   extra arguments for bench_controller, e.g.
 #                                               -- --benchmark_filter='BM_AgentTick/'
 #
@@ -22,7 +23,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --callgrind) mode=callgrind ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "unknown option: $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -61,6 +62,11 @@ fi
 
 command -v valgrind >/dev/null || { echo "valgrind is not installed" >&2; exit 1; }
 rm -f "$out"/callgrind.out.*
+# Only the benchmarks of bench_controller.cpp bracket their loops for callgrind (and honour
+# --dfcov_fixed_iterations); the others would run for seconds under valgrind and dump nothing.
+if [ ${#extra[@]} -eq 0 ]; then
+  extra=(--benchmark_filter='^BM_(AgentTick|AgentTickSinusoid|FovAgentTick|TeamStep)/')
+fi
 # Nothing is collected outside the benchmarks' timed loops: the program brackets each loop
 # with callgrind client requests and dumps once per benchmark.
 valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$out/callgrind.out" \

@@ -66,7 +66,7 @@ void no_pair_comes_closer_than_r(void** /*state*/) {
   }
 }
 
-// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.685 uniform, 0.623 static, 0.179 targets
+// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.661 uniform, 0.622 static, 0.179 targets
 // (thesis: ≈ 0.3, 0.2, 0.1; docs/design.md explains the difference).
 void final_cost_matches_recorded_results(void** /*state*/) {
   const double bound[] = {0.70, 0.64, 0.20};

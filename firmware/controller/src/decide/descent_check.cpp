@@ -43,8 +43,9 @@ PotentialChange potential_change(const TaskField& task, const CostParams& cost, 
     const double mine_next = own_next.value_at(col, row, q);
     if (mine_now == mine_next) return;
     const double others = others_coverage(overlapping, col, row, q);
+    // Only the neighbours whose windows hold this cell can add a cross term here.
     const double delta = mine_next - mine_now;
-    squared_change += weight * delta * delta;
+    squared_change += weight * delta * delta * covering_count(overlapping, col, row);
     const double desired = task.desired(cell, q);
     xi_change += weight * (cell_cost(cost, desired, others + mine_next).cost -
                            cell_cost(cost, desired, others + mine_now).cost);
@@ -55,8 +56,7 @@ PotentialChange potential_change(const TaskField& task, const CostParams& cost, 
       barrier_sum(radii, next.position(), nearby) - barrier_sum(radii, now.position(), nearby);
   PotentialChange change;
   change.own = coverage_gain * xi_change + collision_gain * v_change;
-  change.interaction = coverage_gain * 0.5 * penalty_curvature *
-                       static_cast<double>(overlapping.size()) * squared_change;
+  change.interaction = coverage_gain * 0.5 * penalty_curvature * squared_change;
   return change;
 }
 

@@ -15,6 +15,12 @@ void collect_overlapping(const GridSpec& grid, Span<const PlacedAdf> neighbours,
   }
 }
 
+std::int32_t covering_count(const OverlappingAdfs& overlapping, std::int32_t col, std::int32_t row) {
+  std::int32_t count = 0;
+  for (const WindowedAdf& other : overlapping) count += other.covers(col, row) ? 1 : 0;
+  return count;
+}
+
 double others_coverage(const OverlappingAdfs& overlapping, std::int32_t col, std::int32_t row, const Vec2& q) {
   double sum = 0.0;
   for (const WindowedAdf& other : overlapping) sum += other.value_at(col, row, q);

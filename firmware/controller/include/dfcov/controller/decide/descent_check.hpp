@@ -15,12 +15,12 @@ class TaskField;
 
 // Neighbours move in the same tick, so agent i's own change Δ_i is not the whole story: for a
 // pair (i, j) whose ADFs change a cell by δ_i and δ_j, ξ changes by Δ_i + Δ_j plus a cross term
-// of at most L·|δ_i||δ_j| ≤ (L/2)(δ_i² + δ_j²), L bounding f''. Each agent therefore charges
-// itself (L/2)·n·Σδ_i² for its n overlapping neighbours; when every agent's charged change is
-// ≤ 0, ξ of the whole team cannot rise.
+// of at most L·|δ_i||δ_j| ≤ (L/2)(δ_i² + δ_j²) at each cell both windows hold, L bounding f''.
+// Each agent therefore charges itself (L/2)·Σ_c n_c·δ_i(c)², n_c the neighbours whose windows
+// hold cell c; when every agent's charged change is ≤ 0, ξ of the whole team cannot rise.
 struct PotentialChange {
   double own = 0.0;         // β Δξ_i + γ Δv_i with the neighbours held still
-  double interaction = 0.0;  // β (L/2)·n·Σ σ δ_i² A: the bound on the cross terms
+  double interaction = 0.0;  // β (L/2)·Σ n_c σ δ_i² A: the bound on the cross terms
   double charged() const { return own + interaction; }
 };
 

@@ -32,6 +32,9 @@ using OverlappingAdfs = FixedVector<WindowedAdf, kMaxNeighbours>;
 void collect_overlapping(const GridSpec& grid, Span<const PlacedAdf> neighbours, const Box& region,
                          OverlappingAdfs& out);
 
+// How many of the overlapping neighbours' windows hold cell (col, row).
+std::int32_t covering_count(const OverlappingAdfs& overlapping, std::int32_t col, std::int32_t row);
+
 // Σ_j d_j at cell (col, row), centre q, over the overlapping neighbours that cover it.
 double others_coverage(const OverlappingAdfs& overlapping, std::int32_t col, std::int32_t row, const Vec2& q);
 
