@@ -84,7 +84,7 @@ struct TickReport {
 class AgentController {
  public:
   Status configure(const AgentConfig& config, const GridSpec& grid);
-  // A new mission replaces the current one at once.
+  // A mission replaces the current one at once.
   Status set_mission(const Mission& mission);
   // Values of a raster density, one per cell, after a mission with DensitySource::raster.
   Status set_density_raster(Span<const float> values);
