@@ -73,3 +73,4 @@ set_tests_properties(check_symbols_names_the_offenders PROPERTIES
                      PASS_REGULAR_EXPRESSION "offender: malloc .*offender: free |offender: free .*offender: malloc "
                      FAIL_REGULAR_EXPRESSION "offender: [^ ]*dfcov_fixture_helper"
                      LABELS "unit;rules")
+dfcov_add_test(NAME test_odrive_can SOURCES test_odrive_can.cpp LIBS dfcov_common LABELS unit)

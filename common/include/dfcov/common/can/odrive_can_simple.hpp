@@ -1,0 +1,77 @@
+#pragma once
+// Codec for the subset of the ODrive "CAN Simple" protocol the robots use (SYSTEM.md, "Motor
+// drivers over CAN"): 11-bit id = node_id << 5 | cmd_id, little-endian payloads, float32.
+// Allocation-free and strict: a frame of the wrong length, an unknown command, a node id above
+// 63 or a NaN is an error value, never a guess.
+#include <array>
+#include <cstdint>
+
+#include "dfcov/common/status.hpp"
+
+namespace dfcov::can {
+
+inline constexpr std::uint8_t kMaxNodeId = 63;
+
+// A classic CAN data frame as SocketCAN carries it (standard 11-bit id).
+struct Frame {
+  std::uint32_t id = 0;
+  std::uint8_t length = 0;
+  std::array<std::uint8_t, 8> data{};
+};
+
+enum class CommandId : std::uint8_t {
+  heartbeat = 0x01,              // drive → robot, 10 Hz
+  estop = 0x02,                  // robot → drive
+  set_axis_state = 0x07,         // robot → drive
+  get_encoder_estimates = 0x09,  // drive → robot, 100 Hz
+  set_controller_mode = 0x0B,    // robot → drive
+  set_input_vel = 0x0D,          // robot → drive
+  set_input_torque = 0x0E,       // robot → drive
+  clear_errors = 0x18,           // robot → drive
+};
+
+// Axis states and modes used by the firmware (ODrive's numbering).
+inline constexpr std::uint32_t kAxisStateIdle = 1;
+inline constexpr std::uint32_t kAxisStateClosedLoop = 8;
+inline constexpr std::uint32_t kControlModeTorque = 1;
+inline constexpr std::uint32_t kControlModeVelocity = 2;
+inline constexpr std::uint32_t kInputModePassthrough = 1;
+inline constexpr std::uint32_t kInputModeVelocityRamp = 2;
+inline constexpr std::uint32_t kAxisErrorWatchdogExpired = 0x01000000;
+
+// One decoded message: the fields of its command are meaningful, the others stay zero.
+struct Message {
+  std::uint8_t node_id = 0;
+  CommandId command = CommandId::heartbeat;
+  // heartbeat
+  std::uint32_t axis_error = 0;
+  std::uint8_t axis_state = 0;
+  std::uint8_t procedure_result = 0;
+  std::uint8_t flags = 0;
+  // set_axis_state
+  std::uint32_t requested_state = 0;
+  // get_encoder_estimates
+  float position_rev = 0.0f;
+  float velocity_revps = 0.0f;
+  // set_controller_mode
+  std::uint32_t control_mode = 0;
+  std::uint32_t input_mode = 0;
+  // set_input_vel
+  float input_velocity_revps = 0.0f;
+  float torque_feedforward_nm = 0.0f;
+  // set_input_torque
+  float input_torque_nm = 0.0f;
+};
+
+constexpr std::uint32_t frame_id(std::uint8_t node_id, CommandId command) {
+  return (static_cast<std::uint32_t>(node_id) << 5) | static_cast<std::uint32_t>(command);
+}
+
+// The payload length every command must have.
+std::uint8_t payload_length(CommandId command);
+bool is_known_command(std::uint8_t command_id);
+
+Status encode(const Message& message, Frame& frame);
+Status decode(const Frame& frame, Message& message);
+
+}  // namespace dfcov::can
