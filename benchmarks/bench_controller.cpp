@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/controller/decide/motion_model.hpp"
 
 #if defined(__has_include)
 #if __has_include(<valgrind/callgrind.h>)
@@ -135,30 +136,6 @@ ctrl::Mission mission(Task task) {
   m.cost.error_kind = ctrl::ErrorKind::absolute;
   m.cost.penalty_exponent = 2;
   return m;
-}
-
-// Exact integration over one period: p += u·dt for a single integrator, the circular arc for
-// a unicycle (straight line when ω·dt is negligible).
-Pose integrate(const Pose& pose, const ctrl::Command& command, double dt_s) {
-  Pose next = pose;
-  if (command.dynamics == ctrl::DynamicsKind::single_integrator) {
-    next.x_m += command.velocity_mps.x() * dt_s;
-    next.y_m += command.velocity_mps.y() * dt_s;
-    next.theta_rad = dfcov::wrap_angle_rad(pose.theta_rad + command.turn_radps * dt_s);
-    return next;
-  }
-  const double v = command.forward_mps;
-  const double w = command.turn_radps;
-  const double theta_end = pose.theta_rad + w * dt_s;
-  if (std::fabs(w * dt_s) < 1e-9) {
-    next.x_m += v * dt_s * std::cos(pose.theta_rad);
-    next.y_m += v * dt_s * std::sin(pose.theta_rad);
-  } else {
-    next.x_m += v / w * (std::sin(theta_end) - std::sin(pose.theta_rad));
-    next.y_m -= v / w * (std::cos(theta_end) - std::cos(pose.theta_rad));
-  }
-  next.theta_rad = dfcov::wrap_angle_rad(theta_end);
-  return next;
 }
 
 // Work the coverage term does for `self` with these neighbours, by the same window rules.
@@ -287,7 +264,7 @@ void agent_tick(benchmark::State& state, const char* name, const ctrl::AdfParams
       state.SkipWithError("a neighbour's window does not overlap the agent's");
       return;
     }
-    pose = integrate(pose, report.command, kPeriod_s);
+    pose = ctrl::predict_pose(pose, report.command, kPeriod_s);
   }
 
   pose = start;
@@ -299,7 +276,7 @@ void agent_tick(benchmark::State& state, const char* name, const ctrl::AdfParams
     input.pose = pose;
     status = controller->tick(input, report);
     benchmark::DoNotOptimize(report);
-    pose = integrate(pose, report.command, kPeriod_s);
+    pose = ctrl::predict_pose(pose, report.command, kPeriod_s);
     if (++k == kResetEvery) {
       k = 0;
       pose = start;
@@ -368,7 +345,7 @@ struct Team {
       if (!dfcov::is_ok(s)) status = s;
     }
     for (std::size_t i = 0; i < kTeam; ++i) {
-      poses[i] = integrate(poses[i], reports[i].command, kPeriod_s);
+      poses[i] = ctrl::predict_pose(poses[i], reports[i].command, kPeriod_s);
     }
     return status;
   }

@@ -18,6 +18,7 @@
 #include "counting_allocator.hpp"
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/controller/decide/motion_model.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
 // Team steps; each is 8 agent ticks. CMake sets it (10,000 natively = 80,000 agent ticks, 256 under
@@ -101,17 +102,6 @@ Mission targets_mission() {
   t.x_m = t.y_m = 20.0;
   (void)m.task.targets.push_back(t);
   return m;
-}
-
-Pose integrate(const Pose& p, const Command& c, double t) {
-  if (c.dynamics == DynamicsKind::single_integrator) {
-    return Pose{p.x_m + c.velocity_mps.x() * t, p.y_m + c.velocity_mps.y() * t, p.theta_rad + c.turn_radps * t};
-  }
-  const double half = 0.5 * c.turn_radps * t;
-  const double sinc = half == 0.0 ? 1.0 : std::sin(half) / half;
-  const double chord = c.forward_mps * t * sinc;
-  return Pose{p.x_m + chord * std::cos(p.theta_rad + half), p.y_m + chord * std::sin(p.theta_rad + half),
-              dfcov::wrap_angle_rad(p.theta_rad + c.turn_radps * t)};
 }
 
 // The counter must see every kind of heap call, or a zero would prove nothing.
@@ -206,7 +196,7 @@ void team_runs_without_heap(void** /*state*/) {
       commands[i] = report.command;
     }
     for (int i = 0; i < kAgents; ++i) {
-      const Pose next = integrate(g_poses[i], commands[i], 0.05);
+      const Pose next = dfcov::ctrl::predict_pose(g_poses[i], commands[i], 0.05);
       moved_m += (next.position() - g_poses[i].position()).norm();
       g_poses[i] = next;
     }
@@ -326,7 +316,7 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
       }
     }
     for (int i = 0; i < kTvAgents; ++i) {
-      const Pose next = integrate(g_tv_poses[i], commands[i], 0.05);
+      const Pose next = dfcov::ctrl::predict_pose(g_tv_poses[i], commands[i], 0.05);
       moved_m += (next.position() - g_tv_poses[i].position()).norm();
       g_tv_poses[i] = next;
     }
