@@ -1,1 +1,7 @@
 add_subdirectory(controller)
+# Motor-axis drivers and the robot base: restricted, pure logic over CAN frames.
+add_subdirectory(drive)
+# The SocketCAN bus (Linux only): an edge library, never linked into the controller.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_subdirectory(can)
+endif()

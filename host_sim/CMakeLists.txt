@@ -7,6 +7,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(scenario)
 add_subdirectory(output)
+add_subdirectory(drives)
 
 add_library(dfcov_sim STATIC
   world/ground_truth.cpp
