@@ -6,6 +6,11 @@ project(dfcov VERSION 0.1.0 LANGUAGES CXX)
 option(DFCOV_BUILD_HOST_SIM "Build the host simulator (dfsim) and its tests" ON)
 option(DFCOV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DFCOV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# The Cyclone DDS link and its message types; the cross presets have no Cyclone for the target.
+option(DFCOV_BUILD_DDS "Build the DDS types (idl/) and the DDS link (firmware/dds)" ON)
+if(DFCOV_BUILD_DDS)
+  enable_language(C)  # idlc generates C sources
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +27,10 @@ include(cmake/dfcov_flags.cmake)
 
 add_subdirectory(common)
 add_subdirectory(firmware)
+if(DFCOV_BUILD_DDS)
+  add_subdirectory(idl)
+  add_subdirectory(firmware/dds)
+endif()
 if(DFCOV_BUILD_HOST_SIM)
   add_subdirectory(host_sim)
 endif()

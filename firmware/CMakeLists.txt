@@ -4,4 +4,6 @@ add_subdirectory(drive)
 # The SocketCAN bus (Linux only): an edge library, never linked into the controller.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(can)
+  add_subdirectory(runtime)
+  add_subdirectory(tools)
 endif()

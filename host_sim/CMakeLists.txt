@@ -26,3 +26,9 @@ dfcov_warnings(dfcov_sim)
 add_executable(dfsim app/dfsim_main.cpp)
 target_link_libraries(dfsim PRIVATE dfcov_sim CLI11::CLI11)
 dfcov_warnings(dfsim)
+
+# Emulated motor drives on a real SocketCAN interface.
+add_executable(dfdrives app/dfdrives_main.cpp)
+target_include_directories(dfdrives PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dfdrives PRIVATE dfcov_sim_drives dfcov_socketcan dfcov_runtime CLI11::CLI11)
+dfcov_warnings(dfdrives)

@@ -9,7 +9,7 @@ host_packages=(
   libtomlplusplus-dev libcli11-dev libcairo2-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
-  user-mode-linux can-utils iproute2
+  user-mode-linux kmod can-utils iproute2
 )
 arm64_packages=(libcmocka-dev:arm64)
 

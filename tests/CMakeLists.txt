@@ -6,16 +6,23 @@ add_library(dfcov_cmocka INTERFACE)
 target_include_directories(dfcov_cmocka INTERFACE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(dfcov_cmocka INTERFACE ${CMOCKA_LIBRARY})
 
-# dfcov_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS label ...])
-# Builds bin/tests/<name> and registers it with ctest under that name.
+# dfcov_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS label ...] [RUNNER cmd ...])
+# Builds bin/tests/<name> and registers it with ctest under that name; RUNNER, if given, is a
+# command that runs the program (tests/vcan/run_with_vcan.sh for tests that need SocketCAN).
 function(dfcov_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS;RUNNER" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE dfcov_cmocka ${T_LIBS})
   target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/tests)
   dfcov_warnings(${T_NAME})
-  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  # A bare target name (not a generator expression) lets CMake prepend the cross build's
+  # emulator; a RUNNER takes the program's path instead.
+  if(T_RUNNER)
+    add_test(NAME ${T_NAME} COMMAND ${T_RUNNER} $<TARGET_FILE:${T_NAME}>)
+  else()
+    add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  endif()
   # CMocka's summary is what CI reads; keep it on stdout.
   set_tests_properties(${T_NAME} PROPERTIES
     ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp"

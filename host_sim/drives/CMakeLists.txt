@@ -1,1 +1,13 @@
-# (to be written)
+# Emulated ODrive motor drives of the simulator: pure logic (no sockets, no clock), driven by
+# the CAN bus process with simulated time.
+add_library(dfcov_sim_drives STATIC
+  motor_model.cpp
+  drive_fault.cpp
+  emulated_axis.cpp
+  axis_transmit.cpp
+  drive_bank.cpp
+)
+# Users write #include "drives/emulated_axis.hpp".
+target_include_directories(dfcov_sim_drives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(dfcov_sim_drives PUBLIC dfcov_common)
+dfcov_warnings(dfcov_sim_drives)

@@ -1,1 +1,26 @@
-# (to be written)
+# Tests of the DDS link over Cyclone on the loopback configuration (label dds). Every test
+# here runs with CYCLONEDDS_URI pointing at config/cyclonedds-loopback.xml (DFCOV_CYCLONEDDS_ENV
+# from idl/CMakeLists.txt) and picks a private domain (dds_test_support.hpp).
+if(DFCOV_BUILD_DDS)
+  # dfcov_add_dds_test(NAME name SOURCES ... [LIBS ...]): dfcov_add_test + the loopback config.
+  function(dfcov_add_dds_test)
+    cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+    dfcov_add_test(NAME ${T_NAME} SOURCES ${T_SOURCES} LIBS dfcov_dds_link ${T_LIBS} LABELS dds)
+    get_test_property(${T_NAME} ENVIRONMENT _env)
+    set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV}" TIMEOUT 60)
+  endfunction()
+
+  dfcov_add_dds_test(NAME test_dds_link SOURCES test_dds_link.cpp)
+
+  set(DFCOV_DDS_LOOP_ITERATIONS 5000 CACHE STRING
+      "Loop iterations of test_dds_zero_allocation while the loop thread's heap use is counted")
+  dfcov_add_dds_test(NAME test_dds_zero_allocation
+                     SOURCES test_dds_zero_allocation.cpp thread_counting_allocator.cpp)
+  target_compile_definitions(test_dds_zero_allocation PRIVATE DFCOV_DDS_LOOP_ITERATIONS=${DFCOV_DDS_LOOP_ITERATIONS})
+
+  # Not a test: one-way latency of a pose between two processes (docs/benchmarks.md).
+  add_executable(dds_pose_latency dds_pose_latency.cpp)
+  target_link_libraries(dds_pose_latency PRIVATE dfcov_dds_link)
+  set_target_properties(dds_pose_latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  dfcov_warnings(dds_pose_latency)
+endif()

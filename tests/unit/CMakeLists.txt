@@ -74,3 +74,10 @@ set_tests_properties(check_symbols_names_the_offenders PROPERTIES
                      FAIL_REGULAR_EXPRESSION "offender: [^ ]*dfcov_fixture_helper"
                      LABELS "unit;rules")
 dfcov_add_test(NAME test_odrive_can SOURCES test_odrive_can.cpp LIBS dfcov_common LABELS unit)
+dfcov_add_test(NAME test_can_bus_core SOURCES test_can_bus_core.cpp LIBS dfcov_can_core LABELS unit)
+
+# The CAN bus core is restricted too.
+add_test(NAME check_can_core_symbols
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh ${_dfcov_symbol_check_options} ${CMAKE_NM}
+                 $<TARGET_FILE:dfcov_can_core> $<TARGET_FILE:dfcov_common>)
+set_tests_properties(check_can_core_symbols PROPERTIES LABELS "unit;rules")

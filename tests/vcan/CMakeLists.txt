@@ -1,1 +1,24 @@
-# (to be written)
+# Tests on real SocketCAN. Each program runs through run_with_vcan.sh: natively where the
+# kernel has CAN, otherwise inside user-mode Linux (about 4 s to boot). Never skipped.
+set(DFCOV_VCAN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_with_vcan.sh)
+
+# dfcov_add_vcan_test(NAME name SOURCES ... LIBS ... [INTERFACES n])
+function(dfcov_add_vcan_test)
+  cmake_parse_arguments(T "" "NAME;INTERFACES" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_INTERFACES)
+    set(T_INTERFACES 2)
+  endif()
+  dfcov_add_test(NAME ${T_NAME} SOURCES ${T_SOURCES} LIBS ${T_LIBS} LABELS vcan
+                 RUNNER ${DFCOV_VCAN_RUNNER})
+  set_property(TEST ${T_NAME} APPEND PROPERTY ENVIRONMENT "DFCOV_VCAN_COUNT=${T_INTERFACES}")
+endfunction()
+
+dfcov_add_vcan_test(NAME test_socketcan_bus SOURCES test_socketcan_bus.cpp LIBS dfcov_socketcan)
+
+# The motor path end to end: firmware base + bus against the emulated drives, and the firmware
+# as a process (dfbase) for the watchdog test.
+dfcov_add_vcan_test(NAME test_drive_path SOURCES test_drive_path.cpp
+                    LIBS dfcov_socketcan dfcov_runtime INTERFACES 1)
+target_compile_definitions(test_drive_path PRIVATE DFCOV_DFDRIVES_PATH="$<TARGET_FILE:dfdrives>"
+                                                   DFCOV_DFBASE_PATH="$<TARGET_FILE:dfbase>")
+add_dependencies(test_drive_path dfdrives dfbase)

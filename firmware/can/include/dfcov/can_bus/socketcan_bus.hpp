@@ -1,0 +1,81 @@
+#pragma once
+// A SocketCAN CAN_RAW socket bound to one interface, used without ever blocking: the control
+// loop drains what has arrived and sends what it must, then goes on. Kernel filters pass only
+// the frames of the drive nodes this robot owns (and error frames), so another robot's traffic
+// on a shared bus costs nothing here.
+#include <cstddef>
+#include <cstdint>
+
+#include "dfcov/can_bus/bus_health.hpp"
+#include "dfcov/can_bus/tx_queue.hpp"
+#include "dfcov/common/can/odrive_can_simple.hpp"
+#include "dfcov/common/span.hpp"
+#include "dfcov/common/status.hpp"
+
+namespace dfcov::can_bus {
+
+inline constexpr std::size_t kMaxFilteredNodes = 16;
+
+// A received data frame and how old it was when read, from the kernel's receive time stamp.
+struct ReceivedFrame {
+  can::Frame frame;
+  double age_s = 0.0;
+};
+
+struct BusCounters {
+  std::uint32_t frames_received = 0;
+  std::uint32_t frames_sent = 0;
+  std::uint32_t frames_queued = 0;    // the kernel said ENOBUFS/EAGAIN: kept for later
+  std::uint32_t frames_rejected = 0;  // remote, extended-id or over-long frames we never use
+  std::uint32_t send_errors = 0;      // any other write error (the frame is dropped)
+  std::uint32_t receive_errors = 0;
+};
+
+enum class ReceiveOutcome : std::uint8_t { frame, nothing, error };
+
+class SocketCanBus {
+ public:
+  SocketCanBus() = default;
+  ~SocketCanBus();
+  SocketCanBus(const SocketCanBus&) = delete;
+  SocketCanBus& operator=(const SocketCanBus&) = delete;
+
+  // Opens and binds the socket. `node_ids` empty: receive every standard frame (the
+  // simulator's drives use this to hear all commands; a robot passes its own drives).
+  // Fails with invalid_argument for an unknown interface and not_configured when the kernel
+  // has no CAN (EAFNOSUPPORT); `last_errno()` tells more.
+  Status open(const char* interface_name, Span<const std::uint8_t> node_ids);
+  void close();
+  bool is_open() const { return fd_ >= 0; }
+
+  // Reads at most one frame; never blocks. Error frames are consumed into health() and do not
+  // come out as frames (the call goes on to the next one).
+  ReceiveOutcome receive(ReceivedFrame& out);
+
+  // Sends now or queues (newest frame per id wins). Never blocks. A bus-off controller takes
+  // nothing: the frame is dropped and Status::not_configured returned.
+  Status send(const can::Frame& frame);
+  // Retries the queue; call once per loop. Returns how many frames are still waiting.
+  std::size_t flush();
+
+  // Drops everything queued (after bus-off, queued set-points are stale by definition).
+  void discard_queue() { queue_.clear(); }
+
+  const BusHealth& health() const { return health_; }
+  BusHealth& health() { return health_; }
+  const BusCounters& counters() const { return counters_; }
+  const TxQueue& queue() const { return queue_; }
+  int last_errno() const { return last_errno_; }
+  int fd() const { return fd_; }
+
+ private:
+  bool write_now(const can::Frame& frame);
+
+  int fd_ = -1;
+  int last_errno_ = 0;
+  BusHealth health_{};
+  TxQueue queue_{};
+  BusCounters counters_{};
+};
+
+}  // namespace dfcov::can_bus

@@ -1,0 +1,44 @@
+#include "dfcov/can_bus/drive_bus_link.hpp"
+
+namespace dfcov::can_bus {
+
+Status DriveBusLink::open(const char* interface_name, drive::RobotBase& base) {
+  if (!base.configured()) return Status::not_configured;
+  base_ = &base;
+  return bus_.open(interface_name, base.node_ids());
+}
+
+Status DriveBusLink::service(double now_s) {
+  if (base_ == nullptr || !bus_.is_open()) return Status::not_configured;
+  ++counters_.services;
+  ReceivedFrame received;
+  std::size_t n = 0;
+  for (; n < kMaxFramesPerService; ++n) {
+    const ReceiveOutcome outcome = bus_.receive(received);
+    if (outcome != ReceiveOutcome::frame) break;
+    // The kernel's receive stamp, in the loop's clock: staleness is judged from when the
+    // frame arrived, not from when this loop got round to reading it.
+    if (is_ok(base_->on_frame(received.frame, now_s - received.age_s))) {
+      ++counters_.frames_routed;
+    } else {
+      ++counters_.frames_refused;
+    }
+  }
+  if (n == kMaxFramesPerService) ++counters_.receive_limit_hits;
+
+  if (bus_.health().take_restart_event()) {
+    ++counters_.bus_restarts;
+    base_->clear_errors_and_restart(now_s);
+  }
+  const Status polled = base_->poll(now_s, outbox_);
+  if (bus_.health().can_transmit()) {
+    for (const can::Frame& frame : outbox_) {
+      if (!is_ok(bus_.send(frame))) ++counters_.send_failures;
+    }
+    bus_.flush();
+  }
+  outbox_.clear();
+  return polled;
+}
+
+}  // namespace dfcov::can_bus

@@ -1,0 +1,124 @@
+#pragma once
+// An agent's link to the team over Cyclone DDS, split so the control loop never waits for it.
+//
+// Two phases. start() creates the participant, topics, readers, writers (instances registered)
+// and the I/O thread: it allocates and may take milliseconds. After it, the loop thread only
+// copies into and out of fixed-size mailboxes (mailbox.hpp):
+//  - publish(m): copies m into the topic's outbox (latest value wins, or a small ring for
+//    tiles and samples) and wakes the I/O thread;
+//  - take(m): copies the oldest received sample out of the topic's inbox (a ring; when full,
+//    the oldest is dropped and counted).
+// Neither allocates or blocks beyond one short mailbox copy. The one Cyclone call the loop
+// makes is triggering the guard condition, and only when the I/O thread is not already due
+// to wake: it takes an entity lock and signals a condition variable, and does not allocate
+// (tests/dds/test_dds_zero_allocation.cpp).
+//
+// The I/O thread owns every other Cyclone call: it waits on a waitset (read conditions + the
+// guard condition, with a timeout so the liveness deadlines are polled), takes into
+// preallocated samples, and writes what the outboxes hold. Cyclone allocates inside its own
+// threads and in this one; that never reaches the loop.
+//
+// The object is large (its mailboxes, ~0.5 MB): give it static storage or allocate it before
+// the run phase. Bytes are carried intact; the agent validates meaning (finite, in range).
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <thread>
+#include <tuple>
+#include <utility>
+
+#include "dfcov/common/status.hpp"
+#include "dfcov/dds/counters.hpp"
+#include "dfcov/dds/detail/channel.hpp"
+#include "dfcov/dds/topics.hpp"
+
+namespace dfcov::dds {
+
+struct LinkConfig {
+  std::uint16_t agent_id = 0;
+  std::uint32_t domain_id = 0;  // the DDS domain; the Cyclone configuration comes from CYCLONEDDS_URI
+  TopicMask publishes = 0;
+  TopicMask subscribes = 0;
+  bool own_sensor_data_only = true;  // MocapPose / ProximityScan about other agents are ignored
+};
+
+class DdsLink {
+ public:
+  DdsLink();
+  ~DdsLink();
+  DdsLink(const DdsLink&) = delete;
+  DdsLink& operator=(const DdsLink&) = delete;
+
+  // invalid_argument: already started or nothing to do; not_configured: Cyclone refused an
+  // entity (its return code in last_dds_error()), everything created so far is deleted.
+  Status start(const LinkConfig& config);
+  // Stops and joins the I/O thread and deletes the participant. Idempotent.
+  void stop();
+  bool running() const { return running_.load(std::memory_order_acquire); }
+
+  // Loop thread. not_configured: not started or the topic not in `publishes`;
+  // invalid_argument: an own-keyed message (pose, status, ...) with another agent's id.
+  template <typename T>
+  Status publish(const T& message) {
+    if (!running()) return Status::not_configured;
+    const Status status = channel<T>().publish(message);
+    if (status == Status::ok) wake_io();
+    return status;
+  }
+  // Loop thread. Oldest first; false when nothing is waiting (or not subscribed).
+  template <typename T>
+  bool take(T& out) {
+    return channel<T>().take(out);
+  }
+  template <typename T>
+  std::size_t pending() const {
+    return channel<T>().inbox_size();
+  }
+
+  TopicCounters counters(Topic topic) const;
+  std::int32_t last_dds_error() const { return last_dds_error_.load(std::memory_order_relaxed); }
+  std::uint64_t io_wakeups() const { return io_wakeups_.load(std::memory_order_relaxed); }
+  const LinkConfig& config() const { return config_; }
+
+ private:
+  using Channels = std::tuple<
+      detail::Channel<dfcov_msg_AgentPose>, detail::Channel<dfcov_msg_AgentDescriptor>,
+      detail::Channel<dfcov_msg_AgentStatus>, detail::Channel<dfcov_msg_CoverageSample>,
+      detail::Channel<dfcov_msg_CoverageTile>, detail::Channel<dfcov_msg_WaypointClaim>,
+      detail::Channel<dfcov_msg_StepDone>, detail::Channel<dfcov_msg_Mission>,
+      detail::Channel<dfcov_msg_DensityTile>, detail::Channel<dfcov_msg_SimClock>,
+      detail::Channel<dfcov_msg_MocapPose>, detail::Channel<dfcov_msg_ProximityScan>>;
+
+  template <typename T>
+  detail::Channel<T>& channel() {
+    return std::get<detail::Channel<T>>(channels_);
+  }
+  template <typename T>
+  const detail::Channel<T>& channel() const {
+    return std::get<detail::Channel<T>>(channels_);
+  }
+  detail::ChannelBase& channel(Topic topic);
+  const detail::ChannelBase& channel(Topic topic) const;
+
+  template <std::size_t... I>
+  std::array<detail::ChannelBase*, kTopicCount> make_table(std::index_sequence<I...>);
+  void wake_io();
+  void run_io();
+  void delete_entities();
+
+  LinkConfig config_{};
+  Channels channels_;
+  std::array<detail::ChannelBase*, kTopicCount> table_;
+  dds_entity_t participant_ = 0;
+  dds_entity_t waitset_ = 0;
+  dds_entity_t guard_ = 0;
+  std::thread io_thread_;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> wake_pending_{false};
+  std::atomic<std::int32_t> last_dds_error_{0};
+  std::atomic<std::uint64_t> io_wakeups_{0};
+};
+
+}  // namespace dfcov::dds

@@ -1,0 +1,171 @@
+#pragma once
+// One topic of a DdsLink: its Cyclone entities (touched only by the I/O thread, after start)
+// and its two mailboxes (the loop thread's only contact). Internal to DdsLink.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include <dds/dds.h>
+
+#include "dfcov/common/status.hpp"
+#include "dfcov/dds/counters.hpp"
+#include "dfcov/dds/mailbox.hpp"
+#include "dfcov/dds/message_traits.hpp"
+
+namespace dfcov::dds::detail {
+
+// The QoS of a topic (docs/dds.md); the caller owns the result (dds_delete_qos).
+dds_qos_t* make_topic_qos(Topic topic);
+bool has_liveness_deadline(Topic topic);
+
+// The key of the instance an `own` topic's writer registers at start.
+inline void set_own_id(dfcov_msg_AgentPose& m, std::uint16_t id) { m.agent_id = id; }
+inline void set_own_id(dfcov_msg_AgentDescriptor& m, std::uint16_t id) { m.agent_id = id; }
+inline void set_own_id(dfcov_msg_AgentStatus& m, std::uint16_t id) { m.agent_id = id; }
+inline void set_own_id(dfcov_msg_CoverageSample& m, std::uint16_t id) { m.source_id = id; }
+inline void set_own_id(dfcov_msg_CoverageTile& m, std::uint16_t id) { m.source_id = id; }  // tile (0, 0)
+inline void set_own_id(dfcov_msg_WaypointClaim& m, std::uint16_t id) { m.source_id = id; }
+inline void set_own_id(dfcov_msg_StepDone& m, std::uint16_t id) { m.agent_id = id; }
+template <typename T>
+void set_own_id(T& /*message*/, std::uint16_t /*id*/) {}
+
+struct ChannelSetup {
+  dds_entity_t participant = 0;
+  dds_entity_t waitset = 0;
+  std::uint16_t agent_id = 0;
+  bool publish = false;
+  bool subscribe = false;
+  bool own_sensor_data_only = true;
+};
+
+class ChannelBase {
+ public:
+  virtual ~ChannelBase() = default;
+  // I/O thread only.
+  virtual dds_return_t open(const ChannelSetup& setup) = 0;
+  virtual void take_all() = 0;
+  virtual void send_all() = 0;
+  TopicCounters counters() const { return counters_.snapshot(); }
+
+ protected:
+  AtomicTopicCounters counters_;
+};
+
+template <typename T>
+class Channel final : public ChannelBase {
+  using Traits = MessageTraits<T>;
+  static constexpr std::size_t kTakeBatch = 8;
+
+ public:
+  static constexpr Topic kTopic = Traits::kTopic;
+
+  Channel() {
+    for (std::size_t i = 0; i < kTakeBatch; ++i) take_ptrs_[i] = &take_buffer_[i];
+  }
+
+  // Entities are created once; the own instance is registered here so that writes find it
+  // (a best-effort writer otherwise allocates per write in 0.10.2).
+  dds_return_t open(const ChannelSetup& setup) override {
+    setup_ = setup;
+    // A restart must not reuse handles the previous participant took with it.
+    topic_ = writer_ = reader_ = read_condition_ = 0;
+    if (!setup.publish && !setup.subscribe) return DDS_RETCODE_OK;
+    dds_qos_t* qos = make_topic_qos(Traits::kTopic);
+    dds_return_t rc = DDS_RETCODE_OK;
+    topic_ = dds_create_topic(setup.participant, Traits::descriptor(), topic_name(Traits::kTopic), qos, nullptr);
+    if (topic_ < 0) rc = topic_;
+    if (rc == DDS_RETCODE_OK && setup.publish) {
+      writer_ = dds_create_writer(setup.participant, topic_, qos, nullptr);
+      if (writer_ < 0) rc = writer_;
+      if (rc == DDS_RETCODE_OK && Traits::kAddressing == Addressing::own) {
+        T key{};
+        set_own_id(key, setup.agent_id);
+        rc = dds_register_instance(writer_, &own_instance_, &key);
+      }
+    }
+    if (rc == DDS_RETCODE_OK && setup.subscribe) {
+      reader_ = dds_create_reader(setup.participant, topic_, qos, nullptr);
+      if (reader_ < 0) rc = reader_;
+      if (rc == DDS_RETCODE_OK) {
+        read_condition_ = dds_create_readcondition(reader_, DDS_ANY_STATE);
+        if (read_condition_ < 0) rc = read_condition_;
+      }
+      if (rc == DDS_RETCODE_OK) rc = dds_waitset_attach(setup.waitset, read_condition_, 0);
+    }
+    dds_delete_qos(qos);
+    return rc;
+  }
+
+  void take_all() override {
+    if (reader_ <= 0) return;
+    for (;;) {
+      const dds_return_t n = dds_take(reader_, take_ptrs_.data(), infos_.data(), kTakeBatch, kTakeBatch);
+      if (n <= 0) break;
+      for (dds_return_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (infos_[k].valid_data) deliver(take_buffer_[k]);
+      }
+      if (static_cast<std::size_t>(n) < kTakeBatch) break;
+    }
+    if (has_liveness_deadline(Traits::kTopic)) {
+      dds_requested_deadline_missed_status_t status{};
+      if (dds_get_requested_deadline_missed_status(reader_, &status) == DDS_RETCODE_OK && status.total_count_change > 0) {
+        AtomicTopicCounters::add(counters_.deadline_missed, status.total_count_change);
+      }
+    }
+  }
+
+  void send_all() override {
+    if (writer_ <= 0) return;
+    while (outbox_.pop(write_buffer_)) {
+      if (dds_write(writer_, &write_buffer_) == DDS_RETCODE_OK) {
+        AtomicTopicCounters::add(counters_.written, 1);
+      } else {
+        AtomicTopicCounters::add(counters_.write_failed, 1);
+      }
+    }
+  }
+
+  // Loop thread.
+  Status publish(const T& message) {
+    if (writer_ <= 0) return Status::not_configured;
+    if (Traits::kAddressing == Addressing::own && Traits::id(message) != setup_.agent_id) {
+      return Status::invalid_argument;
+    }
+    if (outbox_.push(message)) AtomicTopicCounters::add(counters_.outbox_overwritten, 1);
+    AtomicTopicCounters::add(counters_.published, 1);
+    return Status::ok;
+  }
+  bool take(T& out) { return inbox_.pop(out); }
+  std::size_t inbox_size() const { return inbox_.size(); }
+
+ private:
+  void deliver(const T& sample) {
+    if (Traits::kAddressing == Addressing::sensor && setup_.own_sensor_data_only &&
+        Traits::id(sample) != setup_.agent_id) {
+      AtomicTopicCounters::add(counters_.ignored, 1);
+      return;
+    }
+    if (!counts_fit(sample)) {
+      AtomicTopicCounters::add(counters_.rejected, 1);
+      return;
+    }
+    if (inbox_.push(sample)) AtomicTopicCounters::add(counters_.inbox_dropped, 1);
+    AtomicTopicCounters::add(counters_.received, 1);
+  }
+
+  ChannelSetup setup_{};
+  dds_entity_t topic_ = 0;
+  dds_entity_t writer_ = 0;
+  dds_entity_t reader_ = 0;
+  dds_entity_t read_condition_ = 0;
+  dds_instance_handle_t own_instance_ = 0;
+  Mailbox<T, Traits::kOutboxDepth> outbox_;
+  Mailbox<T, Traits::kInboxDepth> inbox_;
+  std::array<T, kTakeBatch> take_buffer_{};
+  std::array<void*, kTakeBatch> take_ptrs_{};
+  std::array<dds_sample_info_t, kTakeBatch> infos_{};
+  T write_buffer_{};
+};
+
+}  // namespace dfcov::dds::detail

@@ -1,0 +1,111 @@
+#include "dfcov/dds/dds_link.hpp"
+
+#include <array>
+#include <cstddef>
+#include <utility>
+
+namespace dfcov::dds {
+namespace {
+
+// Upper bound on how long the I/O thread sleeps without a sample or a wake: the period at
+// which it polls the liveness deadlines. Data and publishes wake it at once.
+constexpr dds_duration_t kIdleWait_ns = DDS_MSECS(100);
+constexpr dds_attach_t kGuardTag = 1;
+
+}  // namespace
+
+template <std::size_t... I>
+std::array<detail::ChannelBase*, kTopicCount> DdsLink::make_table(std::index_sequence<I...>) {
+  // The tuple is in Topic order, so a topic's index is its position.
+  static_assert(((static_cast<std::size_t>(std::tuple_element_t<I, Channels>::kTopic) == I) && ...),
+                "DdsLink::Channels must list the channels in Topic order");
+  return {&std::get<I>(channels_)...};
+}
+
+DdsLink::DdsLink() : table_(make_table(std::make_index_sequence<kTopicCount>{})) {}
+DdsLink::~DdsLink() { stop(); }
+
+detail::ChannelBase& DdsLink::channel(Topic topic) { return *table_[static_cast<std::size_t>(topic)]; }
+const detail::ChannelBase& DdsLink::channel(Topic topic) const { return *table_[static_cast<std::size_t>(topic)]; }
+
+TopicCounters DdsLink::counters(Topic topic) const { return channel(topic).counters(); }
+
+Status DdsLink::start(const LinkConfig& config) {
+  if (running() || (config.publishes == 0 && config.subscribes == 0)) return Status::invalid_argument;
+  config_ = config;
+  stop_requested_.store(false);
+  wake_pending_.store(false);
+
+  dds_return_t rc = DDS_RETCODE_OK;
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), nullptr, nullptr);
+  if (participant_ < 0) rc = participant_;
+  if (rc == DDS_RETCODE_OK) {
+    waitset_ = dds_create_waitset(participant_);
+    if (waitset_ < 0) rc = waitset_;
+  }
+  if (rc == DDS_RETCODE_OK) {
+    guard_ = dds_create_guardcondition(participant_);
+    if (guard_ < 0) rc = guard_;
+  }
+  if (rc == DDS_RETCODE_OK) rc = dds_waitset_attach(waitset_, guard_, kGuardTag);
+  for (std::size_t i = 0; i < kTopicCount && rc == DDS_RETCODE_OK; ++i) {
+    const auto topic = static_cast<Topic>(i);
+    detail::ChannelSetup setup;
+    setup.participant = participant_;
+    setup.waitset = waitset_;
+    setup.agent_id = config.agent_id;
+    setup.publish = has_topic(config.publishes, topic);
+    setup.subscribe = has_topic(config.subscribes, topic);
+    setup.own_sensor_data_only = config.own_sensor_data_only;
+    rc = channel(topic).open(setup);
+  }
+  if (rc != DDS_RETCODE_OK) {
+    last_dds_error_.store(rc);
+    delete_entities();
+    return Status::not_configured;
+  }
+  running_.store(true, std::memory_order_release);
+  io_thread_ = std::thread([this] { run_io(); });
+  return Status::ok;
+}
+
+void DdsLink::stop() {
+  if (!running()) return;
+  stop_requested_.store(true);
+  dds_set_guardcondition(guard_, true);
+  if (io_thread_.joinable()) io_thread_.join();
+  running_.store(false, std::memory_order_release);
+  delete_entities();
+}
+
+void DdsLink::delete_entities() {
+  // Deleting the participant deletes everything under it; the channels' handles go stale but
+  // are only used again after the next start() reopens them.
+  if (participant_ > 0) dds_delete(participant_);
+  participant_ = 0;
+  waitset_ = 0;
+  guard_ = 0;
+}
+
+void DdsLink::wake_io() {
+  // Only the first publish since the I/O thread last drained touches Cyclone.
+  if (!wake_pending_.exchange(true, std::memory_order_acq_rel)) dds_set_guardcondition(guard_, true);
+}
+
+void DdsLink::run_io() {
+  std::array<dds_attach_t, kTopicCount + 1> triggered{};
+  while (!stop_requested_.load()) {
+    (void)dds_waitset_wait(waitset_, triggered.data(), triggered.size(), kIdleWait_ns);
+    io_wakeups_.store(io_wakeups_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    // Reset before draining: a publish after this point sets the guard again, so none is missed.
+    bool ignored = false;
+    (void)dds_take_guardcondition(guard_, &ignored);
+    wake_pending_.store(false, std::memory_order_release);
+    for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).send_all();
+    for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).take_all();
+  }
+  // Flush what the loop published last so a final status or StepDone is not lost.
+  for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).send_all();
+}
+
+}  // namespace dfcov::dds

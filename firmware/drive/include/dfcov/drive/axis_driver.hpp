@@ -1,0 +1,134 @@
+#pragma once
+// One ODrive axis as the firmware sees it: a state machine fed by the drive's heartbeats and
+// encoder estimates (on_message) and by the control loop (poll), which queues the frames to send.
+//
+//   off ──start──▶ bringing_up ──heartbeat(state 8, error 0)──▶ running
+//                      │ not confirmed in bringup_timeout_s          │ error heartbeat / silence
+//                      ▼                                             ▼
+//                   faulted ◀────────────────────────────────────────┘
+//   any ──estop──▶ estopped          faulted | estopped ──clear_errors_and_restart──▶ bringing_up
+//   bringing_up | running ──stop──▶ off
+//
+// Requests (start, stop, estop, restart) change the state at once; their frames go out on the
+// next poll, and a one-shot frame stays pending until the outbox accepts it.
+//
+// A drive's watchdog stops it when our frames stop, so a running axis gets its set-point on
+// every poll; a bringing-up axis gets a zero set-point on every poll too, so the drive enters
+// closed loop at rest (ODrive keeps the last input velocity it was sent) and its watchdog is
+// fed from the moment it does.
+#include <cstdint>
+
+#include "dfcov/common/can/odrive_can_simple.hpp"
+#include "dfcov/common/status.hpp"
+#include "dfcov/drive/axis_config.hpp"
+#include "dfcov/drive/frame_outbox.hpp"
+
+namespace dfcov::drive {
+
+enum class AxisState : std::uint8_t { off, bringing_up, running, faulted, estopped };
+
+enum class FaultReason : std::uint8_t {
+  none,
+  bringup_timeout,  // no closed-loop confirmation within bringup_timeout_s
+  drive_error,      // a heartbeat with axis_error ≠ 0 or a state other than closed loop
+  drive_silent,     // no heartbeat for heartbeat_timeout_s while running
+};
+
+const char* axis_state_name(AxisState state);
+const char* fault_reason_name(FaultReason reason);
+
+struct AxisCounters {
+  std::uint32_t heartbeats = 0;      // accepted heartbeats
+  std::uint32_t encoder_frames = 0;  // accepted encoder estimates
+  std::uint32_t rejected = 0;        // other node, non-finite value or receive time
+  std::uint32_t ignored = 0;         // robot → drive commands seen on the bus (not ours to act on)
+  std::uint32_t faults = 0;          // transitions into faulted
+};
+
+struct AxisFeedback {
+  double position_rev = 0.0;
+  double velocity_revps = 0.0;
+  double rx_time_s = 0.0;
+  // Increments with every accepted encoder estimate: a consumer can tell a new reading from
+  // the one it already used.
+  std::uint32_t sequence = 0;
+};
+
+class AxisDriver {
+ public:
+  Status configure(const AxisConfig& config);
+  bool configured() const { return configured_; }
+  const AxisConfig& config() const { return config_; }
+
+  // off → bringing_up (no-op while bringing up or running). From faulted or estopped:
+  // invalid_argument, use clear_errors_and_restart.
+  Status start(double now_s);
+  // bringing_up | running → off: Set_Input_Vel 0, then Set_Axis_State idle. Faulted and
+  // estopped stay as they are (nothing is sent to them).
+  Status stop(double now_s);
+  // Any state → estopped; Estop is sent once.
+  Status estop(double now_s);
+  // Any state → bringing_up, preceded by Clear_Errors.
+  Status clear_errors_and_restart(double now_s);
+
+  // Rejects other node ids (unknown_id) and non-finite values or times (not_finite); both counted.
+  Status on_message(const can::Message& message, double rx_time_s);
+
+  // Wheel set-point used while running; clamped to ±max_speed_revps when sent. Reset to 0 by
+  // every state change.
+  Status set_velocity(double velocity_revps);
+  double velocity_setpoint_revps() const { return setpoint_revps_; }
+
+  // Applies the timeouts (bring-up, heartbeat silence) at now_s. poll calls it first; the
+  // robot base calls it for every axis before deciding the set-points.
+  void update(double now_s);
+  // update(now_s), then queues this axis's frames. capacity_exceeded if any frame was dropped.
+  Status poll(double now_s, FrameOutbox& outbox);
+
+  AxisState state() const { return state_; }
+  bool running() const { return state_ == AxisState::running; }
+  FaultReason fault_reason() const { return fault_reason_; }
+  // The error bits of the heartbeat that faulted the axis (or the last one seen in bring-up).
+  std::uint32_t fault_axis_error() const { return fault_axis_error_; }
+  std::uint8_t last_reported_state() const { return last_reported_state_; }
+
+  bool has_feedback() const { return feedback_.sequence > 0; }
+  const AxisFeedback& feedback() const { return feedback_; }
+  // False before the first estimate and once the last one is older than encoder_timeout_s.
+  bool feedback_fresh(double now_s) const;
+
+  const AxisCounters& counters() const { return counters_; }
+
+ private:
+  void enter(AxisState state, double now_s);
+  void fault(FaultReason reason, std::uint32_t axis_error);
+  void on_heartbeat(const can::Message& message, double rx_time_s);
+  Status send(FrameOutbox& outbox, const can::Message& message);
+  Status send_velocity(FrameOutbox& outbox, double velocity_revps);
+  Status send_state(FrameOutbox& outbox, std::uint32_t axis_state);
+  Status poll_bringup(double now_s, FrameOutbox& outbox);
+
+  AxisConfig config_{};
+  bool configured_ = false;
+  AxisState state_ = AxisState::off;
+  FaultReason fault_reason_ = FaultReason::none;
+  std::uint32_t fault_axis_error_ = 0;
+  std::uint8_t last_reported_state_ = 0;
+
+  double state_entered_s_ = 0.0;
+  double next_request_s_ = 0.0;
+  bool request_sent_ = false;     // this bring-up's request has gone out at least once
+  double request_sent_s_ = 0.0;   // ... first at this time: only later heartbeats confirm it
+  double last_heartbeat_s_ = 0.0;
+
+  // One-shot frames waiting for room in an outbox.
+  bool pending_estop_ = false;
+  bool pending_stop_ = false;
+  bool pending_clear_errors_ = false;
+
+  double setpoint_revps_ = 0.0;
+  AxisFeedback feedback_{};
+  AxisCounters counters_{};
+};
+
+}  // namespace dfcov::drive

@@ -1,0 +1,104 @@
+#pragma once
+// The robot's wheels as one object: up to four AxisDrivers, the base geometry and the wheel
+// odometry. The control loop commands a velocity, polls once per period and sends the outbox;
+// the bus hands every received frame to on_frame.
+//
+// Safety rule: wheel set-points go out only while EVERY axis is running. If any axis is
+// bringing up, faulted, estopped or off, every running axis is sent 0 (one live wheel alone
+// would spin the robot), and health() names the first such axis and why.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "dfcov/common/can/odrive_can_simple.hpp"
+#include "dfcov/common/geometry.hpp"
+#include "dfcov/common/span.hpp"
+#include "dfcov/common/status.hpp"
+#include "dfcov/drive/axis_driver.hpp"
+#include "dfcov/drive/base_kinematics.hpp"
+#include "dfcov/drive/frame_outbox.hpp"
+#include "dfcov/drive/wheel_odometry.hpp"
+
+namespace dfcov::drive {
+
+inline constexpr std::size_t kMaxAxes = kMaxWheels;
+
+struct BaseHealth {
+  bool ok = false;              // every axis running
+  std::uint8_t node_id = 0;     // the first axis (in wheel order) that is not running ...
+  AxisState state = AxisState::off;
+  FaultReason reason = FaultReason::none;  // ... why, if it is faulted
+  std::uint32_t axis_error = 0;            // ... and the drive's error bits
+  std::size_t faulted_axes = 0;            // faulted or estopped
+};
+
+struct BaseCounters {
+  std::uint32_t frames = 0;          // frames handed to on_frame
+  std::uint32_t malformed = 0;       // frames the codec refused (length, command, NaN, id)
+  std::uint32_t unknown_node = 0;    // well-formed frames of nodes this base does not own
+  std::uint32_t odometry_updates = 0;
+  std::uint32_t saturated_commands = 0;  // commands scaled down to the wheel limits
+};
+
+class RobotBase {
+ public:
+  // Axis i drives wheel i (see base_kinematics.hpp for the order); the number of axes must
+  // equal the base's wheel count and node ids must be distinct.
+  Status configure(const BaseGeometry& geometry, Span<const AxisConfig> axes);
+  bool configured() const { return configured_; }
+
+  Status start(double now_s);
+  Status stop(double now_s);
+  Status estop(double now_s);
+  // Faulted, estopped and off axes are cleared and brought up again; running ones stay.
+  Status clear_errors_and_restart(double now_s);
+
+  // Decodes and routes. Codec errors are counted and returned; frames of other nodes are
+  // counted and answered with unknown_id.
+  Status on_frame(const can::Frame& frame, double rx_time_s);
+
+  // Commands hold until the next command. A differential base takes (v, ω) and a body
+  // velocity without sideways part; command_world_velocity needs a holonomic (mecanum) base.
+  Status command_unicycle(double v_mps, double omega_radps);
+  Status command_body_velocity(double vx_mps, double vy_mps, double omega_radps);
+  // World frame (the controller's single-integrator command), rotated into the body by the
+  // odometry heading.
+  Status command_world_velocity(double vx_mps, double vy_mps, double omega_radps);
+  // Factor ≤ 1 the last accepted command was scaled by to respect the wheel limits.
+  double last_command_scale() const { return command_scale_; }
+
+  // Applies the timeouts, decides the set-points (see the safety rule above) and queues every
+  // axis's frames. The first failure is returned; every axis is still polled.
+  Status poll(double now_s, FrameOutbox& outbox);
+
+  BaseHealth health() const;
+  const Pose& odometry() const { return odometry_.pose(); }
+  Status reset_odometry(const Pose& pose) { return odometry_.reset(pose); }
+
+  // The node ids this base owns, in wheel order (for the bus's kernel filters).
+  Span<const std::uint8_t> node_ids() const { return Span<const std::uint8_t>(node_ids_.data(), axis_count_); }
+  std::size_t axis_count() const { return axis_count_; }
+  const AxisDriver& axis(std::size_t i) const { return axes_[i]; }
+  const BaseGeometry& geometry() const { return geometry_; }
+  // Axis set-points [rev/s, mounting signs applied] that the last command asked for.
+  const WheelValues& commanded_axis_revps() const { return command_axis_revps_; }
+  const BaseCounters& counters() const { return counters_; }
+
+ private:
+  Status command_wheels(const WheelValues& wheels_revps);
+  void update_odometry();
+  bool all_running() const;
+
+  BaseGeometry geometry_{};
+  bool configured_ = false;
+  std::size_t axis_count_ = 0;
+  std::array<AxisDriver, kMaxAxes> axes_{};
+  std::array<std::uint8_t, kMaxAxes> node_ids_{};
+  std::array<std::uint32_t, kMaxAxes> odometry_sequence_{};  // encoder reading last integrated
+  WheelValues command_axis_revps_{};
+  double command_scale_ = 1.0;
+  WheelOdometry odometry_{};
+  BaseCounters counters_{};
+};
+
+}  // namespace dfcov::drive

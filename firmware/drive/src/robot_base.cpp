@@ -1,0 +1,182 @@
+#include "dfcov/drive/robot_base.hpp"
+
+#include <cmath>
+
+namespace dfcov::drive {
+
+namespace {
+
+void keep_first(Status& result, Status status) {
+  if (is_ok(result)) result = status;
+}
+
+}  // namespace
+
+Status RobotBase::configure(const BaseGeometry& geometry, Span<const AxisConfig> axes) {
+  const Status valid = validate(geometry);
+  if (!is_ok(valid)) return valid;
+  if (axes.size() != wheel_count(geometry.kind)) return Status::invalid_argument;
+  RobotBase fresh;
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (axes[j].node_id == axes[i].node_id) return Status::invalid_argument;
+    }
+    const Status axis_ok = fresh.axes_[i].configure(axes[i]);
+    if (!is_ok(axis_ok)) return axis_ok;
+    fresh.node_ids_[i] = axes[i].node_id;
+  }
+  const Status odometry_ok = fresh.odometry_.configure(geometry);
+  if (!is_ok(odometry_ok)) return odometry_ok;
+  fresh.geometry_ = geometry;
+  fresh.axis_count_ = axes.size();
+  fresh.configured_ = true;
+  *this = fresh;
+  return Status::ok;
+}
+
+Status RobotBase::start(double now_s) {
+  if (!configured_) return Status::not_configured;
+  Status result = Status::ok;
+  for (std::size_t i = 0; i < axis_count_; ++i) keep_first(result, axes_[i].start(now_s));
+  return result;
+}
+
+Status RobotBase::stop(double now_s) {
+  if (!configured_) return Status::not_configured;
+  command_axis_revps_ = WheelValues{};
+  Status result = Status::ok;
+  for (std::size_t i = 0; i < axis_count_; ++i) keep_first(result, axes_[i].stop(now_s));
+  return result;
+}
+
+Status RobotBase::estop(double now_s) {
+  if (!configured_) return Status::not_configured;
+  command_axis_revps_ = WheelValues{};
+  Status result = Status::ok;
+  for (std::size_t i = 0; i < axis_count_; ++i) keep_first(result, axes_[i].estop(now_s));
+  return result;
+}
+
+Status RobotBase::clear_errors_and_restart(double now_s) {
+  if (!configured_) return Status::not_configured;
+  command_axis_revps_ = WheelValues{};
+  Status result = Status::ok;
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    const AxisState state = axes_[i].state();
+    if (state == AxisState::running || state == AxisState::bringing_up) continue;
+    keep_first(result, axes_[i].clear_errors_and_restart(now_s));
+  }
+  return result;
+}
+
+Status RobotBase::on_frame(const can::Frame& frame, double rx_time_s) {
+  if (!configured_) return Status::not_configured;
+  ++counters_.frames;
+  can::Message message;
+  const Status decoded = can::decode(frame, message);
+  if (!is_ok(decoded)) {
+    ++counters_.malformed;
+    return decoded;
+  }
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    if (node_ids_[i] != message.node_id) continue;
+    const Status accepted = axes_[i].on_message(message, rx_time_s);
+    if (is_ok(accepted) && message.command == can::CommandId::get_encoder_estimates) update_odometry();
+    return accepted;
+  }
+  ++counters_.unknown_node;
+  return Status::unknown_id;
+}
+
+void RobotBase::update_odometry() {
+  WheelValues axis_positions_rev{};
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    const AxisFeedback& feedback = axes_[i].feedback();
+    if (feedback.sequence == odometry_sequence_[i]) return;  // this wheel has nothing new yet
+    axis_positions_rev[i] = feedback.position_rev;
+  }
+  for (std::size_t i = 0; i < axis_count_; ++i) odometry_sequence_[i] = axes_[i].feedback().sequence;
+  // The first reading only becomes the reference; count the steps that integrated.
+  odometry_.update(apply_mounting_signs(geometry_, axis_positions_rev));
+  counters_.odometry_updates = odometry_.updates();
+}
+
+Status RobotBase::command_wheels(const WheelValues& wheels_revps) {
+  WheelValues axis_revps = apply_mounting_signs(geometry_, wheels_revps);
+  WheelValues limits_revps{};
+  for (std::size_t i = 0; i < axis_count_; ++i) limits_revps[i] = axes_[i].config().max_speed_revps;
+  command_scale_ = saturate_wheel_speeds(axis_revps, limits_revps, axis_count_);
+  if (command_scale_ < 1.0) ++counters_.saturated_commands;
+  command_axis_revps_ = axis_revps;
+  return Status::ok;
+}
+
+Status RobotBase::command_unicycle(double v_mps, double omega_radps) {
+  return command_body_velocity(v_mps, 0.0, omega_radps);
+}
+
+Status RobotBase::command_body_velocity(double vx_mps, double vy_mps, double omega_radps) {
+  if (!configured_) return Status::not_configured;
+  WheelValues wheels_revps{};
+  const Status mapped = wheel_speeds_from_body(geometry_, BodyVelocity{vx_mps, vy_mps, omega_radps}, wheels_revps);
+  if (!is_ok(mapped)) {
+    // A command that cannot be executed stops the robot rather than leaving the last one on.
+    command_axis_revps_ = WheelValues{};
+    return mapped;
+  }
+  return command_wheels(wheels_revps);
+}
+
+Status RobotBase::command_world_velocity(double vx_mps, double vy_mps, double omega_radps) {
+  if (!configured_) return Status::not_configured;
+  if (geometry_.kind != BaseKind::mecanum) {
+    command_axis_revps_ = WheelValues{};
+    return Status::invalid_argument;
+  }
+  const double heading_rad = odometry_.pose().theta_rad;
+  const double c = std::cos(heading_rad);
+  const double s = std::sin(heading_rad);
+  return command_body_velocity(c * vx_mps + s * vy_mps, -s * vx_mps + c * vy_mps, omega_radps);
+}
+
+bool RobotBase::all_running() const {
+  if (!configured_) return false;
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    if (!axes_[i].running()) return false;
+  }
+  return true;
+}
+
+Status RobotBase::poll(double now_s, FrameOutbox& outbox) {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(now_s)) return Status::not_finite;
+  for (std::size_t i = 0; i < axis_count_; ++i) axes_[i].update(now_s);
+  // Once any wheel stops the command is dropped, so a recovered base waits for a new one
+  // instead of resuming the old.
+  if (!all_running()) command_axis_revps_ = WheelValues{};
+  Status result = Status::ok;
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    keep_first(result, axes_[i].set_velocity(command_axis_revps_[i]));
+    keep_first(result, axes_[i].poll(now_s, outbox));
+  }
+  return result;
+}
+
+BaseHealth RobotBase::health() const {
+  BaseHealth h;
+  h.ok = all_running();
+  bool named = false;
+  for (std::size_t i = 0; i < axis_count_; ++i) {
+    const AxisDriver& a = axes_[i];
+    if (a.state() == AxisState::faulted || a.state() == AxisState::estopped) ++h.faulted_axes;
+    if (named || a.running()) continue;
+    named = true;
+    h.node_id = node_ids_[i];
+    h.state = a.state();
+    h.reason = a.fault_reason();
+    h.axis_error = a.fault_axis_error();
+  }
+  return h;
+}
+
+}  // namespace dfcov::drive

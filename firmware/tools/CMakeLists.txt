@@ -1,0 +1,7 @@
+# Firmware processes. dfbase needs only the CAN path; dfagent (the full robot) lives with the DDS link.
+find_package(CLI11 QUIET)
+if(CLI11_FOUND)
+  add_executable(dfbase dfbase_main.cpp)
+  target_link_libraries(dfbase PRIVATE dfcov_socketcan dfcov_runtime CLI11::CLI11)
+  dfcov_warnings(dfbase)
+endif()

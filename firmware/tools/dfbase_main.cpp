@@ -1,0 +1,155 @@
+// dfbase: brings up a robot base's motor drives over SocketCAN and drives it with a constant
+// unicycle or body-velocity command, printing odometry and drive health. The smallest firmware
+// process that exercises the whole CAN path (bring-up, streaming, feedback, supervision); the
+// vcan tests and the latency benchmark run it, and an integrator can point it at real ODrives.
+//
+//   dfbase --interface can0 --nodes 1,2 --forward-mps 0.2 --duration-s 5
+//
+// Exit status: 0 when every drive was running at the end, 3 when a drive faulted, 2 on bad
+// arguments or an interface that cannot be opened.
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "dfcov/can_bus/drive_bus_link.hpp"
+#include "dfcov/drive/robot_base.hpp"
+#include "dfcov/runtime/monotonic_clock.hpp"
+#include "dfcov/runtime/periodic_timer.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+void request_stop(int) { g_stop_requested = 1; }
+
+struct Options {
+  std::string interface_name = "vcan0";
+  std::vector<int> nodes{1, 2};
+  std::string kind = "differential";
+  double wheel_radius_m = 0.05;
+  double track_width_m = 0.30;
+  double half_wheelbase_m = 0.15;
+  double half_track_m = 0.15;
+  double max_wheel_revps = 10.0;
+  double forward_mps = 0.0;
+  double sideways_mps = 0.0;
+  double turn_radps = 0.0;
+  double duration_s = 5.0;
+  double period_s = 0.01;
+  double report_period_s = 0.1;
+  double heartbeat_timeout_s = 0.35;
+  bool estop_at_end = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace dfcov;
+  Options o;
+  CLI::App app{"Bring up a robot base over SocketCAN and drive it with a constant command"};
+  app.add_option("--interface", o.interface_name, "CAN interface (e.g. can0, vcan0)");
+  app.add_option("--nodes", o.nodes, "drive node ids in wheel order (differential: left,right; "
+                                     "mecanum: FL,FR,RL,RR)")->delimiter(',');
+  app.add_option("--kind", o.kind, "differential or mecanum")->check(CLI::IsMember({"differential", "mecanum"}));
+  app.add_option("--wheel-radius-m", o.wheel_radius_m);
+  app.add_option("--track-width-m", o.track_width_m, "differential: distance between the wheels");
+  app.add_option("--half-wheelbase-m", o.half_wheelbase_m, "mecanum: centre to front axle");
+  app.add_option("--half-track-m", o.half_track_m, "mecanum: centre to a wheel, sideways");
+  app.add_option("--max-wheel-revps", o.max_wheel_revps);
+  app.add_option("--forward-mps", o.forward_mps);
+  app.add_option("--sideways-mps", o.sideways_mps, "mecanum only");
+  app.add_option("--turn-radps", o.turn_radps);
+  app.add_option("--duration-s", o.duration_s, "0: until SIGINT/SIGTERM");
+  app.add_option("--period-s", o.period_s, "control period");
+  app.add_option("--report-period-s", o.report_period_s, "0: no periodic report");
+  app.add_option("--heartbeat-timeout-s", o.heartbeat_timeout_s);
+  app.add_flag("--estop-at-end", o.estop_at_end, "send Estop instead of an orderly stop");
+  CLI11_PARSE(app, argc, argv);
+
+  drive::BaseGeometry geometry;
+  geometry.kind = o.kind == "mecanum" ? drive::BaseKind::mecanum : drive::BaseKind::differential;
+  geometry.wheel_radius_m = o.wheel_radius_m;
+  geometry.track_width_m = o.track_width_m;
+  geometry.half_wheelbase_m = o.half_wheelbase_m;
+  geometry.half_track_m = o.half_track_m;
+  std::vector<drive::AxisConfig> axes;
+  for (const int node : o.nodes) {
+    drive::AxisConfig axis;
+    axis.node_id = static_cast<std::uint8_t>(node < 0 || node > 63 ? 255 : node);
+    axis.max_speed_revps = o.max_wheel_revps;
+    axis.heartbeat_timeout_s = o.heartbeat_timeout_s;
+    axes.push_back(axis);
+  }
+  static drive::RobotBase base;  // fixed-size, allocation-free; static keeps it off the stack
+  if (const Status s = base.configure(geometry, Span<const drive::AxisConfig>(axes.data(), axes.size()));
+      !is_ok(s)) {
+    std::fprintf(stderr, "dfbase: bad base configuration: %s\n", status_name(s));
+    return 2;
+  }
+  can_bus::DriveBusLink link;
+  if (const Status s = link.open(o.interface_name.c_str(), base); !is_ok(s)) {
+    std::fprintf(stderr, "dfbase: cannot open %s: %s (errno %d)\n", o.interface_name.c_str(),
+                 status_name(s), link.bus().last_errno());
+    return 2;
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  // A control loop commands every period; so does this one, with a constant command.
+  const auto apply_command = [&]() {
+    return geometry.kind == drive::BaseKind::mecanum
+               ? base.command_body_velocity(o.forward_mps, o.sideways_mps, o.turn_radps)
+               : base.command_unicycle(o.forward_mps, o.turn_radps);
+  };
+  if (const Status s = apply_command(); !is_ok(s)) {
+    std::fprintf(stderr, "dfbase: command refused: %s\n", status_name(s));
+    return 2;
+  }
+
+  runtime::PeriodicTimer timer(static_cast<std::int64_t>(o.period_s * 1e9));
+  const double start_s = runtime::monotonic_now_s();
+  base.start(start_s);
+  double next_report_s = start_s;
+  bool was_ok = false;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  for (;;) {
+    timer.wait_next();
+    const double now_s = runtime::monotonic_now_s();
+    if (g_stop_requested != 0 || (o.duration_s > 0.0 && now_s - start_s >= o.duration_s)) break;
+    apply_command();
+    link.service(now_s);
+    const drive::BaseHealth health = base.health();
+    if (health.ok != was_ok) {
+      std::printf("t=%.3f health=%s node=%u state=%s reason=%s axis_error=0x%08x\n", now_s - start_s,
+                  health.ok ? "ok" : "not_ok", health.node_id, drive::axis_state_name(health.state),
+                  drive::fault_reason_name(health.reason), health.axis_error);
+      was_ok = health.ok;
+    }
+    if (o.report_period_s > 0.0 && now_s >= next_report_s) {
+      const Pose& pose = base.odometry();
+      std::printf("t=%.3f x_m=%.4f y_m=%.4f theta_rad=%.4f bus=%s\n", now_s - start_s, pose.x_m,
+                  pose.y_m, pose.theta_rad, can_bus::bus_state_name(link.bus().health().state()));
+      next_report_s += o.report_period_s;
+    }
+  }
+
+  // Leave the drives safe: an orderly stop (zero, then idle) or an Estop, flushed out.
+  const double end_s = runtime::monotonic_now_s();
+  const drive::BaseHealth final_health = base.health();
+  if (o.estop_at_end) {
+    base.estop(end_s);
+  } else {
+    base.stop(end_s);
+  }
+  for (int i = 0; i < 5; ++i) {
+    timer.wait_next();
+    link.service(runtime::monotonic_now_s());
+  }
+  const drive::BaseCounters& c = base.counters();
+  std::printf("end health=%s frames=%u malformed=%u unknown_node=%u odometry_updates=%u overruns=%llu\n",
+              final_health.ok ? "ok" : "not_ok", c.frames, c.malformed, c.unknown_node,
+              c.odometry_updates, static_cast<unsigned long long>(timer.overruns()));
+  return final_health.ok ? 0 : 3;
+}

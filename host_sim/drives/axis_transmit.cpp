@@ -1,0 +1,66 @@
+// What an emulated axis transmits: ODrive's heartbeat and encoder estimates, or — under
+// DriveFault::corrupt_frames — deliberately malformed versions of them.
+#include <cstring>
+#include <limits>
+
+#include "drives/emulated_axis.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+
+constexpr std::uint8_t kFlagTrajectoryDone = 0x01;  // velocity control has no trajectory: always done
+constexpr std::uint8_t kCorruptHeartbeatLength = 5;
+constexpr std::uint8_t kTruncatedEncoderLength = 4;
+
+}  // namespace
+
+void EmulatedAxis::emit_heartbeat(FrameSink& sink, double at_s) {
+  if (fault_ == DriveFault::silent) return;
+  can::Frame frame;
+  if (fault_ == DriveFault::corrupt_frames) {
+    frame.id = can::frame_id(config_.node_id, can::CommandId::heartbeat);
+    frame.length = kCorruptHeartbeatLength;
+    for (std::size_t i = 0; i < frame.data.size(); ++i) {
+      frame.data[i] = static_cast<std::uint8_t>(0xA5u ^ (heartbeats_due_ * 37u + i * 11u));
+    }
+    ++counters_.corrupt_frames_sent;
+  } else {
+    can::Message m;
+    m.node_id = config_.node_id;
+    m.command = can::CommandId::heartbeat;
+    m.axis_error = axis_error_;
+    m.axis_state = static_cast<std::uint8_t>(axis_state_);
+    m.procedure_result = 0;
+    m.flags = kFlagTrajectoryDone;
+    if (!is_ok(can::encode(m, frame))) return;
+  }
+  sink.send(frame, at_s);
+  ++counters_.heartbeats_sent;
+}
+
+void EmulatedAxis::emit_encoder(FrameSink& sink, double at_s) {
+  if (fault_ == DriveFault::silent) return;
+  can::Message m;
+  m.node_id = config_.node_id;
+  m.command = can::CommandId::get_encoder_estimates;
+  m.position_rev = static_cast<float>(motor_.position_rev());
+  m.velocity_revps = static_cast<float>(motor_.velocity_revps());
+  can::Frame frame;
+  if (!is_ok(can::encode(m, frame))) return;
+  if (fault_ == DriveFault::corrupt_frames) {
+    if (encoders_due_ % 2 == 0) {
+      frame.length = kTruncatedEncoderLength;
+    } else {
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      std::uint32_t bits = 0;
+      std::memcpy(&bits, &nan, sizeof bits);
+      for (std::size_t i = 0; i < 4; ++i) frame.data[4 + i] = static_cast<std::uint8_t>(bits >> (8 * i));
+    }
+    ++counters_.corrupt_frames_sent;
+  }
+  sink.send(frame, at_s);
+  ++counters_.encoder_frames_sent;
+}
+
+}  // namespace dfcov::sim

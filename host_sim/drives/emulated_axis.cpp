@@ -1,0 +1,211 @@
+// Configuration, time keeping and the command handling of an emulated axis. What it
+// transmits is in axis_transmit.cpp.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "drives/emulated_axis.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+
+constexpr double kMinPeriod_s = 1e-4;  // bounds the frames one step can owe
+
+Status validate_period(double period_s) {
+  if (!std::isfinite(period_s)) return Status::not_finite;
+  return period_s >= kMinPeriod_s ? Status::ok : Status::invalid_argument;
+}
+
+}  // namespace
+
+Status validate(const EmulatedAxisConfig& c) {
+  if (c.node_id > can::kMaxNodeId) return Status::out_of_range;
+  for (const double period_s : {c.heartbeat_period_s, c.encoder_period_s}) {
+    const Status status = validate_period(period_s);
+    if (!is_ok(status)) return status;
+  }
+  if (std::isnan(c.watchdog_timeout_s)) return Status::not_finite;
+  if (!(c.watchdog_timeout_s > 0.0)) return Status::invalid_argument;
+  return validate(c.motor);
+}
+
+Status EmulatedAxis::configure(const EmulatedAxisConfig& config) {
+  const Status status = validate(config);
+  if (!is_ok(status)) return status;
+  *this = EmulatedAxis{};
+  config_ = config;
+  (void)motor_.configure(config.motor);  // validated above
+  configured_ = true;
+  return Status::ok;
+}
+
+bool EmulatedAxis::addresses(const can::Frame& frame) const {
+  return configured_ && frame.id <= 0x7FF && (frame.id >> 5) == config_.node_id;
+}
+
+AxisCounters EmulatedAxis::counters() const {
+  AxisCounters out = counters_;
+  out.frames_dropped = pending_.dropped();
+  return out;
+}
+
+// ---- time ----
+
+Status EmulatedAxis::catch_up(double now_s, FrameSink& sink, double& at_s) {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(now_s)) return Status::not_finite;
+  if (!started_) {
+    started_ = true;
+    origin_s_ = clock_s_ = last_command_s_ = now_s;
+  }
+  at_s = std::max(now_s, clock_s_);
+  run_until(at_s, sink);
+  return Status::ok;
+}
+
+void EmulatedAxis::run_until(double t_s, FrameSink& sink) {
+  constexpr double kNever_s = std::numeric_limits<double>::infinity();
+  for (;;) {
+    const double heartbeat_s = origin_s_ + static_cast<double>(heartbeats_due_ + 1) * config_.heartbeat_period_s;
+    const double encoder_s = origin_s_ + static_cast<double>(encoders_due_ + 1) * config_.encoder_period_s;
+    const double watchdog_s = axis_state_ == can::kAxisStateClosedLoop
+                                  ? last_command_s_ + config_.watchdog_timeout_s
+                                  : kNever_s;
+    const double next_s = std::max(clock_s_, std::min({heartbeat_s, encoder_s, watchdog_s}));
+    if (next_s > t_s) break;
+    motor_.step(next_s - clock_s_);
+    clock_s_ = next_s;
+    // At a common instant the trip comes first, so that instant's heartbeat reports it.
+    if (watchdog_s <= next_s) {
+      axis_error_ |= kAxisErrorWatchdogTimerExpired;
+      go_idle();
+      ++counters_.watchdog_trips;
+    }
+    if (heartbeat_s <= next_s) {
+      emit_heartbeat(sink, next_s);
+      ++heartbeats_due_;
+    }
+    if (encoder_s <= next_s) {
+      emit_encoder(sink, next_s);
+      ++encoders_due_;
+    }
+  }
+  motor_.step(t_s - clock_s_);
+  clock_s_ = std::max(clock_s_, t_s);
+}
+
+Status EmulatedAxis::advance(double now_s, FrameSink& sink) {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(now_s)) return Status::not_finite;
+  for (const TimedFrame& queued : pending_) sink.send(queued.frame, queued.at_s);
+  pending_.clear();
+  if (started_ && now_s < clock_s_) return Status::invalid_argument;
+  double at_s = 0.0;
+  return catch_up(now_s, sink, at_s);
+}
+
+Status EmulatedAxis::inject(DriveFault fault, double now_s) {
+  if (static_cast<std::uint8_t>(fault) >= kDriveFaultCount) return Status::invalid_argument;
+  double at_s = 0.0;
+  const Status status = catch_up(now_s, pending_, at_s);
+  if (!is_ok(status)) return status;
+  fault_ = fault;
+  if (fault == DriveFault::error) {
+    axis_error_ |= kAxisErrorDrvFault;
+    go_idle();
+  }
+  return Status::ok;
+}
+
+// ---- commands ----
+
+Status EmulatedAxis::on_frame(const can::Frame& frame, double now_s) {
+  if (!configured_) return Status::not_configured;
+  if (!addresses(frame)) return Status::unknown_id;
+  double at_s = 0.0;
+  const Status timed = catch_up(now_s, pending_, at_s);
+  if (!is_ok(timed)) return timed;
+  if (fault_ == DriveFault::silent) {
+    ++counters_.frames_unheard;
+    return Status::ok;
+  }
+  ++counters_.frames_received;
+  can::Message message;
+  const Status decoded = can::decode(frame, message);
+  if (!is_ok(decoded)) {
+    ++counters_.frames_rejected;
+    // The codec's unknown_id means an unknown command: for the axis, a malformed frame.
+    return decoded == Status::unknown_id ? Status::invalid_argument : decoded;
+  }
+  if (message.command == can::CommandId::heartbeat ||
+      message.command == can::CommandId::get_encoder_estimates) {
+    ++counters_.frames_rejected;  // only a drive sends these; not a command to act on
+    return Status::invalid_argument;
+  }
+  last_command_s_ = at_s;
+  apply(message);
+  return Status::ok;
+}
+
+void EmulatedAxis::apply(const can::Message& m) {
+  switch (m.command) {
+    case can::CommandId::estop:
+      axis_error_ |= kAxisErrorEstopRequested;
+      go_idle();
+      break;
+    case can::CommandId::set_axis_state: request_state(m.requested_state); break;
+    case can::CommandId::set_controller_mode:
+      control_mode_ = m.control_mode;
+      input_mode_ = m.input_mode;
+      if (axis_state_ == can::kAxisStateClosedLoop && !mode_supported()) {
+        axis_error_ |= kAxisErrorBadConfig;
+        go_idle();
+      }
+      break;
+    case can::CommandId::set_input_vel:
+      input_velocity_revps_ = static_cast<double>(m.input_velocity_revps);
+      if (axis_state_ == can::kAxisStateClosedLoop) (void)motor_.set_target_revps(input_velocity_revps_);
+      break;
+    case can::CommandId::set_input_torque: input_torque_nm_ = static_cast<double>(m.input_torque_nm); break;
+    case can::CommandId::clear_errors:
+      // A hardware fault still present is reported again at once.
+      axis_error_ = fault_ == DriveFault::error ? kAxisErrorDrvFault : 0;
+      break;
+    case can::CommandId::heartbeat:
+    case can::CommandId::get_encoder_estimates:
+      break;  // rejected by on_frame
+  }
+}
+
+bool EmulatedAxis::mode_supported() const {
+  return control_mode_ == can::kControlModeVelocity &&
+         (input_mode_ == can::kInputModePassthrough || input_mode_ == can::kInputModeVelocityRamp);
+}
+
+void EmulatedAxis::request_state(std::uint32_t requested_state) {
+  if (requested_state == can::kAxisStateIdle) {
+    go_idle();
+    return;
+  }
+  if (requested_state != can::kAxisStateClosedLoop || axis_error_ != 0) {
+    ++counters_.requests_refused;
+    return;
+  }
+  if (!mode_supported()) {
+    axis_error_ |= kAxisErrorBadConfig;
+    ++counters_.requests_refused;
+    go_idle();
+    return;
+  }
+  axis_state_ = can::kAxisStateClosedLoop;
+  (void)motor_.set_target_revps(input_velocity_revps_);
+}
+
+void EmulatedAxis::go_idle() {
+  axis_state_ = can::kAxisStateIdle;
+  input_velocity_revps_ = 0.0;
+  (void)motor_.set_target_revps(0.0);
+}
+
+}  // namespace dfcov::sim

@@ -1,0 +1,323 @@
+// Two DdsLinks over Cyclone on the loopback configuration (CYCLONEDDS_URI set by ctest):
+//  - what agent 1 publishes (pose, tile, claim, descriptor) reaches agent 2 field by field;
+//  - a mission written reliable + transient-local before a late joiner starts still reaches it;
+//  - a full inbox drops its oldest sample and counts it.
+// Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
+#include <cstdint>
+#include <cstring>
+#include <memory>
+
+#include "dds_test_support.hpp"
+#include "dfcov/dds/dds_link.hpp"
+#include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+
+namespace {
+
+using dfcov::Status;
+using dfcov::dds::DdsLink;
+using dfcov::dds::LinkConfig;
+using dfcov::dds::Topic;
+using dfcov::dds::topic_mask;
+using dfcov::test::wait_until;
+
+std::unique_ptr<DdsLink> started_link(std::uint16_t agent_id, dfcov::dds::TopicMask publishes,
+                                      dfcov::dds::TopicMask subscribes) {
+  auto link = std::make_unique<DdsLink>();
+  LinkConfig config;
+  config.agent_id = agent_id;
+  config.domain_id = dfcov::test::private_domain_id();
+  config.publishes = publishes;
+  config.subscribes = subscribes;
+  const Status status = link->start(config);
+  if (status != Status::ok) {
+    std::printf("start(agent %u): %s, dds error %d\n", agent_id, dfcov::status_name(status),
+                static_cast<int>(link->last_dds_error()));
+  }
+  assert_int_equal(static_cast<int>(status), static_cast<int>(Status::ok));
+  return link;
+}
+
+dfcov_msg_AdfParams adf_params(double seed) {
+  dfcov_msg_AdfParams p{};
+  p.kind = 1;
+  p.amplitude = 3.25 + seed;
+  p.sigma_x_m = 1.125 + seed;
+  p.sigma_y_m = 0.875 + seed;
+  p.fov_slope_per_m = 2.5 + seed;
+  p.fov_angle_rad = 1.0471975511965976 + seed;
+  p.radius_m = 4.75 + seed;
+  p.window_sigmas = 3.5 + seed;
+  return p;
+}
+
+void assert_same_adf(const dfcov_msg_AdfParams& a, const dfcov_msg_AdfParams& b) {
+  assert_int_equal(a.kind, b.kind);
+  assert_true(a.amplitude == b.amplitude);
+  assert_true(a.sigma_x_m == b.sigma_x_m);
+  assert_true(a.sigma_y_m == b.sigma_y_m);
+  assert_true(a.fov_slope_per_m == b.fov_slope_per_m);
+  assert_true(a.fov_angle_rad == b.fov_angle_rad);
+  assert_true(a.radius_m == b.radius_m);
+  assert_true(a.window_sigmas == b.window_sigmas);
+}
+
+void published_messages_arrive_intact(void** /*state*/) {
+  const auto kinds = topic_mask(Topic::agent_pose, Topic::coverage_tile, Topic::waypoint_claim,
+                                Topic::agent_descriptor);
+  auto sender = started_link(1, kinds, 0);
+  auto receiver = started_link(2, 0, kinds);
+
+  dfcov_msg_AgentPose pose{};
+  pose.agent_id = 1;
+  pose.time_s = 12.345678901234;
+  pose.x_m = -3.0625;
+  pose.y_m = 17.5e-3;
+  pose.theta_rad = -2.9;
+  pose.mode = 2;
+
+  dfcov_msg_CoverageTile tile{};
+  tile.source_id = 1;
+  tile.time_s = 12.3;
+  tile.tile_col = 3;
+  tile.tile_row = -1;
+  tile.coverage_per_count = 3.0518509475997192e-05;
+  for (std::size_t i = 0; i < dfcov_msg_kTileCells; ++i) tile.counts[i] = static_cast<std::uint16_t>(i * 257u + 11u);
+  tile.counts[dfcov_msg_kTileCells - 1] = 65535;
+
+  dfcov_msg_WaypointClaim claim{};
+  claim.source_id = 1;
+  claim.time_s = 11.0;
+  claim.x_m = 20.2;
+  claim.y_m = -0.4;
+  claim.active = true;
+
+  dfcov_msg_AgentDescriptor descriptor{};
+  descriptor.agent_id = 1;
+  descriptor.adf = adf_params(0.0);
+  descriptor.dynamics = 1;
+  descriptor.max_speed_mps = 0.75;
+  descriptor.max_turn_radps = 1.5;
+  descriptor.collision_radius_m = 0.5;
+  descriptor.comms_radius_m = 30.0;
+
+  dfcov_msg_AgentPose got_pose{};
+  dfcov_msg_CoverageTile got_tile{};
+  dfcov_msg_WaypointClaim got_claim{};
+  dfcov_msg_AgentDescriptor got_descriptor{};
+  bool have_pose = false, have_tile = false, have_claim = false, have_descriptor = false;
+  // Best-effort poses sent before discovery are lost: keep publishing until all have arrived.
+  const bool all = wait_until(
+      [&] {
+        have_pose = receiver->take(got_pose) || have_pose;
+        have_tile = receiver->take(got_tile) || have_tile;
+        have_claim = receiver->take(got_claim) || have_claim;
+        have_descriptor = receiver->take(got_descriptor) || have_descriptor;
+        return have_pose && have_tile && have_claim && have_descriptor;
+      },
+      [&] {
+        assert_int_equal(static_cast<int>(sender->publish(pose)), static_cast<int>(Status::ok));
+        assert_int_equal(static_cast<int>(sender->publish(tile)), static_cast<int>(Status::ok));
+        assert_int_equal(static_cast<int>(sender->publish(claim)), static_cast<int>(Status::ok));
+        assert_int_equal(static_cast<int>(sender->publish(descriptor)), static_cast<int>(Status::ok));
+      });
+  assert_true(have_pose);
+  assert_true(have_tile);
+  assert_true(have_claim);
+  assert_true(have_descriptor);
+  assert_true(all);
+
+  assert_int_equal(got_pose.agent_id, 1);
+  assert_true(got_pose.time_s == pose.time_s);
+  assert_true(got_pose.x_m == pose.x_m);
+  assert_true(got_pose.y_m == pose.y_m);
+  assert_true(got_pose.theta_rad == pose.theta_rad);
+  assert_int_equal(got_pose.mode, 2);
+
+  assert_int_equal(got_tile.source_id, 1);
+  assert_true(got_tile.time_s == tile.time_s);
+  assert_int_equal(got_tile.tile_col, 3);
+  assert_int_equal(got_tile.tile_row, -1);
+  assert_true(got_tile.coverage_per_count == tile.coverage_per_count);
+  for (std::size_t i = 0; i < dfcov_msg_kTileCells; ++i) assert_int_equal(got_tile.counts[i], tile.counts[i]);
+
+  assert_int_equal(got_claim.source_id, 1);
+  assert_true(got_claim.time_s == claim.time_s);
+  assert_true(got_claim.x_m == claim.x_m);
+  assert_true(got_claim.y_m == claim.y_m);
+  assert_true(got_claim.active);
+
+  assert_int_equal(got_descriptor.agent_id, 1);
+  assert_same_adf(got_descriptor.adf, descriptor.adf);
+  assert_int_equal(got_descriptor.dynamics, 1);
+  assert_true(got_descriptor.max_speed_mps == descriptor.max_speed_mps);
+  assert_true(got_descriptor.max_turn_radps == descriptor.max_turn_radps);
+  assert_true(got_descriptor.collision_radius_m == descriptor.collision_radius_m);
+  assert_true(got_descriptor.comms_radius_m == descriptor.comms_radius_m);
+
+  // Counters agree with what happened on both sides.
+  assert_true(sender->counters(Topic::agent_pose).written >= 1);
+  assert_int_equal(sender->counters(Topic::agent_pose).write_failed, 0);
+  assert_true(receiver->counters(Topic::coverage_tile).received >= 1);
+  assert_int_equal(receiver->counters(Topic::coverage_tile).rejected, 0);
+  // The sender neither subscribed nor hears itself.
+  assert_false(sender->take(got_pose));
+
+  // A link writes only its own agent's instance of an own-keyed topic.
+  pose.agent_id = 7;
+  assert_int_equal(static_cast<int>(sender->publish(pose)), static_cast<int>(Status::invalid_argument));
+  // ...and only the topics it was started with.
+  dfcov_msg_AgentStatus status{};
+  status.agent_id = 1;
+  assert_int_equal(static_cast<int>(sender->publish(status)), static_cast<int>(Status::not_configured));
+  sender->stop();
+  receiver->stop();
+}
+
+dfcov_msg_Mission mission_with_id(std::uint32_t id) {
+  dfcov_msg_Mission m{};
+  m.mission_id = id;
+  m.task_kind = 4;
+  m.uniform_level = 1.25;
+  m.density_source = 1;
+  m.sinusoid_amplitude = 0.5;
+  m.sinusoid_wavenumber_per_m = 0.3;
+  m.sinusoid_offset = 1.0;
+  m.target_count = 2;
+  m.targets[0].x_m = 5.5;
+  m.targets[0].y_m = -6.5;
+  m.targets[0].descriptor = adf_params(0.5);
+  m.targets[1].x_m = 15.5;
+  m.targets[1].y_m = 16.5;
+  m.targets[1].descriptor = adf_params(1.5);
+  m.required_coverage = 40.0;
+  m.decay_rate_per_s = -0.01;
+  m.error_kind = 1;
+  m.relative_offset = 0.25;
+  m.penalty_exponent = 4;
+  m.gain_coverage = 2.0;
+  m.gain_collision = 3.0;
+  m.gain_waypoint = 0.5;
+  m.origin_x_m = -50.0;
+  m.origin_y_m = -40.0;
+  m.cell_m = 0.4;
+  m.cols = 250;
+  m.rows = 200;
+  m.density_tile_count = 208;
+  return m;
+}
+
+void late_joiner_receives_the_mission(void** /*state*/) {
+  auto launcher = started_link(0, topic_mask(Topic::mission), 0);
+  const dfcov_msg_Mission mission = mission_with_id(42);
+  assert_int_equal(static_cast<int>(launcher->publish(mission)), static_cast<int>(Status::ok));
+  // Written into Cyclone (the launcher's writer history) before the agent exists.
+  assert_true(wait_until([&] { return launcher->counters(Topic::mission).written == 1; }, [] {}));
+
+  auto agent = started_link(5, 0, topic_mask(Topic::mission));
+  dfcov_msg_Mission got{};
+  assert_true(wait_until([&] { return agent->take(got); }, [] {}));
+  assert_int_equal(got.mission_id, 42);
+  assert_int_equal(got.task_kind, 4);
+  assert_true(got.uniform_level == mission.uniform_level);
+  assert_int_equal(got.density_source, 1);
+  assert_true(got.sinusoid_amplitude == mission.sinusoid_amplitude);
+  assert_true(got.sinusoid_wavenumber_per_m == mission.sinusoid_wavenumber_per_m);
+  assert_true(got.sinusoid_offset == mission.sinusoid_offset);
+  assert_int_equal(got.target_count, 2);
+  for (int t = 0; t < 2; ++t) {
+    assert_true(got.targets[t].x_m == mission.targets[t].x_m);
+    assert_true(got.targets[t].y_m == mission.targets[t].y_m);
+    assert_same_adf(got.targets[t].descriptor, mission.targets[t].descriptor);
+  }
+  assert_true(got.required_coverage == mission.required_coverage);
+  assert_true(got.decay_rate_per_s == mission.decay_rate_per_s);
+  assert_int_equal(got.error_kind, 1);
+  assert_true(got.relative_offset == mission.relative_offset);
+  assert_int_equal(got.penalty_exponent, 4);
+  assert_true(got.gain_coverage == mission.gain_coverage);
+  assert_true(got.gain_collision == mission.gain_collision);
+  assert_true(got.gain_waypoint == mission.gain_waypoint);
+  assert_true(got.origin_x_m == mission.origin_x_m);
+  assert_true(got.origin_y_m == mission.origin_y_m);
+  assert_true(got.cell_m == mission.cell_m);
+  assert_int_equal(got.cols, 250);
+  assert_int_equal(got.rows, 200);
+  assert_int_equal(got.density_tile_count, 208);
+  // Exactly one mission instance was ever written.
+  assert_false(agent->take(got));
+  assert_int_equal(agent->counters(Topic::mission).received, 1);
+  agent->stop();
+  launcher->stop();
+}
+
+void full_inbox_drops_the_oldest_and_counts(void** /*state*/) {
+  using Inbox = dfcov::dds::MessageTraits<dfcov_msg_Mission>;
+  constexpr std::uint32_t kSent = 10;
+  static_assert(Inbox::kInboxDepth < kSent, "the test must overflow the inbox");
+  auto agent = started_link(5, 0, topic_mask(Topic::mission));
+  auto launcher = started_link(0, topic_mask(Topic::mission), 0);
+
+  // One probe first (reliable and transient-local: it arrives exactly once, matched or not),
+  // so that everything after it is delivered live, in the order written.
+  dfcov_msg_Mission got{};
+  assert_int_equal(static_cast<int>(launcher->publish(mission_with_id(1000))), static_cast<int>(Status::ok));
+  assert_true(wait_until([&] { return agent->take(got); }, [] {}));
+  assert_int_equal(got.mission_id, 1000);
+  const auto before = agent->counters(Topic::mission);
+  assert_int_equal(before.inbox_dropped, 0);
+
+  // The agent's loop does not drain while ten distinct missions arrive.
+  for (std::uint32_t id = 1; id <= kSent; ++id) {
+    const std::uint64_t written = launcher->counters(Topic::mission).written;
+    assert_int_equal(static_cast<int>(launcher->publish(mission_with_id(id))), static_cast<int>(Status::ok));
+    assert_true(wait_until([&] { return launcher->counters(Topic::mission).written == written + 1; }, [] {}));
+  }
+  assert_true(wait_until([&] { return agent->counters(Topic::mission).received == before.received + kSent; }, [] {}));
+
+  const auto after = agent->counters(Topic::mission);
+  assert_int_equal(after.inbox_dropped, kSent - Inbox::kInboxDepth);
+  assert_int_equal(agent->pending<dfcov_msg_Mission>(), Inbox::kInboxDepth);
+  // What is left is the newest, oldest of them first.
+  for (std::uint32_t id = kSent - Inbox::kInboxDepth + 1; id <= kSent; ++id) {
+    assert_true(agent->take(got));
+    assert_int_equal(got.mission_id, id);
+    assert_true(got.cell_m == 0.4);
+  }
+  assert_false(agent->take(got));
+  agent->stop();
+  launcher->stop();
+}
+
+void mailbox_keeps_the_newest_in_order(void** /*state*/) {
+  dfcov::dds::Mailbox<int, 3> box;
+  int out = 0;
+  assert_false(box.pop(out));
+  assert_false(box.push(1));
+  assert_false(box.push(2));
+  assert_false(box.push(3));
+  assert_true(box.push(4));  // 1 dropped
+  assert_true(box.push(5));  // 2 dropped
+  assert_int_equal(box.size(), 3);
+  for (int expected = 3; expected <= 5; ++expected) {
+    assert_true(box.pop(out));
+    assert_int_equal(out, expected);
+  }
+  assert_false(box.pop(out));
+  dfcov::dds::Mailbox<int, 1> latest;
+  assert_false(latest.push(7));
+  assert_true(latest.push(8));
+  assert_true(latest.pop(out));
+  assert_int_equal(out, 8);
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(published_messages_arrive_intact),
+      cmocka_unit_test(late_joiner_receives_the_mission),
+      cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
+      cmocka_unit_test(mailbox_keeps_the_newest_in_order),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}

@@ -1,0 +1,180 @@
+#pragma once
+// A fake ODrive for the driver tests, and a bench that wires fake drives to a RobotBase over an
+// ideal bus in simulated time (integer milliseconds, so no clock drift and no wall clock).
+//
+// The fake answers like an ODrive 0.6 over CAN Simple, simplified: the motor follows the
+// set-point at once; Set_Axis_State(8) enters closed loop only without error and in velocity
+// mode; Estop and a starved watchdog set their error bits and go idle; Clear_Errors clears.
+// Test code: heap and std::vector are fine here.
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "dfcov/common/can/odrive_can_simple.hpp"
+#include "dfcov/drive/frame_outbox.hpp"
+#include "dfcov/drive/robot_base.hpp"
+
+namespace dfcov::test {
+
+inline constexpr std::uint32_t kFakeEstopRequested = 0x02000000;  // ODrive 0.6 ESTOP_REQUESTED
+inline constexpr std::uint32_t kFakeDrvFault = 0x20;              // ODrive 0.6 DRV_FAULT
+
+struct FakeDrive {
+  std::uint8_t node_id = 0;
+  std::uint32_t axis_error = 0;
+  std::uint8_t axis_state = static_cast<std::uint8_t>(can::kAxisStateIdle);
+  std::uint32_t control_mode = 0;
+  std::uint32_t input_mode = 0;
+  double input_vel_revps = 0.0;
+  double position_rev = 0.0;
+  double watchdog_timeout_s = 0.25;
+  double last_rx_s = 0.0;
+  double last_advance_s = 0.0;
+  double next_heartbeat_s = 0.0;
+  double next_encoder_s = 0.0;
+  bool silent = false;              // a dead transceiver: hears nothing, says nothing
+  bool refuse_closed_loop = false;  // e.g. a missing encoder: stays idle
+
+  // What it received, in order.
+  std::vector<can::Message> received;
+
+  explicit FakeDrive(std::uint8_t node) : node_id(node) {}
+
+  double velocity_revps() const {
+    return axis_state == can::kAxisStateClosedLoop ? input_vel_revps : 0.0;
+  }
+
+  void receive(const can::Frame& frame, double now_s) {
+    if (silent) return;
+    can::Message m;
+    if (!is_ok(can::decode(frame, m)) || m.node_id != node_id) return;
+    received.push_back(m);
+    last_rx_s = now_s;
+    switch (m.command) {
+      case can::CommandId::estop:
+        axis_error |= kFakeEstopRequested;
+        axis_state = static_cast<std::uint8_t>(can::kAxisStateIdle);
+        break;
+      case can::CommandId::clear_errors: axis_error = 0; break;
+      case can::CommandId::set_controller_mode:
+        control_mode = m.control_mode;
+        input_mode = m.input_mode;
+        break;
+      case can::CommandId::set_input_vel: input_vel_revps = static_cast<double>(m.input_velocity_revps); break;
+      case can::CommandId::set_axis_state:
+        if (m.requested_state == can::kAxisStateClosedLoop) {
+          if (axis_error == 0 && control_mode == can::kControlModeVelocity && !refuse_closed_loop) {
+            axis_state = static_cast<std::uint8_t>(can::kAxisStateClosedLoop);
+          }
+        } else {
+          axis_state = static_cast<std::uint8_t>(m.requested_state);
+        }
+        break;
+      default: break;
+    }
+  }
+
+  void raise_error(std::uint32_t bits) {
+    axis_error |= bits;
+    axis_state = static_cast<std::uint8_t>(can::kAxisStateIdle);
+  }
+
+  // Moves the motor to now_s and appends the periodic frames that fell due.
+  void advance(double now_s, std::vector<can::Frame>& out) {
+    position_rev += velocity_revps() * (now_s - last_advance_s);
+    last_advance_s = now_s;
+    if (axis_state == can::kAxisStateClosedLoop && now_s - last_rx_s > watchdog_timeout_s) {
+      raise_error(can::kAxisErrorWatchdogExpired);
+    }
+    if (silent) return;
+    can::Frame frame;
+    // The small allowance keeps the sums of 0.1 and 0.01 from slipping a millisecond.
+    if (now_s + 1e-9 >= next_heartbeat_s) {
+      next_heartbeat_s += 0.1;
+      can::Message hb;
+      hb.node_id = node_id;
+      hb.command = can::CommandId::heartbeat;
+      hb.axis_error = axis_error;
+      hb.axis_state = axis_state;
+      hb.flags = 1;
+      if (is_ok(can::encode(hb, frame))) out.push_back(frame);
+    }
+    if (now_s + 1e-9 >= next_encoder_s) {
+      next_encoder_s += 0.01;
+      can::Message enc;
+      enc.node_id = node_id;
+      enc.command = can::CommandId::get_encoder_estimates;
+      enc.position_rev = static_cast<float>(position_rev);
+      enc.velocity_revps = static_cast<float>(velocity_revps());
+      if (is_ok(can::encode(enc, frame))) out.push_back(frame);
+    }
+  }
+
+  // Received messages of one command, in order.
+  std::vector<can::Message> of(can::CommandId command) const {
+    std::vector<can::Message> out;
+    for (const can::Message& m : received) {
+      if (m.command == command) out.push_back(m);
+    }
+    return out;
+  }
+  std::size_t count(can::CommandId command) const { return of(command).size(); }
+};
+
+// One robot: its base, its fake drives and an ideal bus. Drives talk every millisecond; the
+// base polls every control_period_ms and its outbox reaches the drives at once.
+struct Bench {
+  drive::RobotBase base;
+  std::vector<FakeDrive> drives;
+  drive::FrameOutbox outbox;
+  long now_ms = 0;
+  long control_period_ms = 20;
+  bool polling = true;  // false: the control loop has stopped
+  std::vector<Status> poll_results;
+  // The control loop's command, issued before every poll (as a controller does each period).
+  std::function<void(drive::RobotBase&)> before_poll;
+
+  double now_s() const { return static_cast<double>(now_ms) * 1e-3; }
+
+  FakeDrive& drive(std::uint8_t node) {
+    for (FakeDrive& d : drives) {
+      if (d.node_id == node) return d;
+    }
+    return drives.front();
+  }
+
+  void step() {
+    ++now_ms;
+    const double t = now_s();
+    std::vector<can::Frame> from_drives;
+    for (FakeDrive& d : drives) d.advance(t, from_drives);
+    for (const can::Frame& f : from_drives) base.on_frame(f, t);
+    if (polling && now_ms % control_period_ms == 0) {
+      if (before_poll) before_poll(base);
+      poll_results.push_back(base.poll(t, outbox));
+      for (const can::Frame& f : outbox) {
+        for (FakeDrive& d : drives) d.receive(f, t);
+      }
+      outbox.clear();
+    }
+  }
+
+  void run_for(double duration_s) {
+    const long end_ms = now_ms + std::lround(duration_s * 1e3);
+    while (now_ms < end_ms) step();
+  }
+
+  // Runs until the predicate holds or the time is up; true if it held.
+  template <typename P>
+  bool run_until(P&& predicate, double limit_s) {
+    const long end_ms = now_ms + std::lround(limit_s * 1e3);
+    while (now_ms < end_ms) {
+      step();
+      if (predicate()) return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace dfcov::test

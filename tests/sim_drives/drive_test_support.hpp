@@ -1,0 +1,77 @@
+#pragma once
+// Helpers of the emulated-drive tests: command frames built through the real codec, a sink
+// that records everything, and counts by command. Include before dfcov_test.hpp.
+#include <cstdint>
+#include <vector>
+
+#include "dfcov/common/can/odrive_can_simple.hpp"
+#include "drives/emulated_axis.hpp"
+
+namespace dfcov::sim::test {
+
+class RecordingSink final : public FrameSink {
+ public:
+  void send(const can::Frame& frame, double at_s) override { frames.push_back(TimedFrame{frame, at_s}); }
+  std::size_t count(std::uint8_t node_id, can::CommandId command) const {
+    std::size_t n = 0;
+    for (const TimedFrame& f : frames) n += f.frame.id == can::frame_id(node_id, command) ? 1 : 0;
+    return n;
+  }
+  // The last frame of that id, or nullptr.
+  const TimedFrame* last(std::uint8_t node_id, can::CommandId command) const {
+    for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
+      if (it->frame.id == can::frame_id(node_id, command)) return &*it;
+    }
+    return nullptr;
+  }
+  std::vector<TimedFrame> frames;
+};
+
+inline can::Frame command_frame(const can::Message& m) {
+  can::Frame frame;
+  (void)can::encode(m, frame);
+  return frame;
+}
+
+inline can::Frame set_axis_state(std::uint8_t node, std::uint32_t state) {
+  can::Message m;
+  m.node_id = node;
+  m.command = can::CommandId::set_axis_state;
+  m.requested_state = state;
+  return command_frame(m);
+}
+
+inline can::Frame set_controller_mode(std::uint8_t node, std::uint32_t control, std::uint32_t input) {
+  can::Message m;
+  m.node_id = node;
+  m.command = can::CommandId::set_controller_mode;
+  m.control_mode = control;
+  m.input_mode = input;
+  return command_frame(m);
+}
+
+inline can::Frame set_input_vel(std::uint8_t node, float velocity_revps) {
+  can::Message m;
+  m.node_id = node;
+  m.command = can::CommandId::set_input_vel;
+  m.input_velocity_revps = velocity_revps;
+  return command_frame(m);
+}
+
+inline can::Frame bare_command(std::uint8_t node, can::CommandId command) {
+  can::Message m;
+  m.node_id = node;
+  m.command = command;
+  return command_frame(m);
+}
+
+inline EmulatedAxisConfig axis_config(std::uint8_t node) {
+  EmulatedAxisConfig config;
+  config.node_id = node;
+  config.motor.tau_s = 0.05;
+  config.motor.accel_limit_revps2 = 1000.0;  // knee a·τ = 50 rev/s: never hit below the limit
+  config.motor.vel_limit_revps = 20.0;
+  return config;
+}
+
+}  // namespace dfcov::sim::test

@@ -1,0 +1,149 @@
+// The firmware's RobotBase against the simulator's DriveBank with no sockets in between: the
+// two sides' frames are exchanged every control period in simulated time, so the whole
+// protocol (bring-up, streaming, feedback, faults, watchdog) is checked deterministically.
+// The vcan tests repeat the important cases over real SocketCAN.
+#include <cmath>
+
+#include "dfcov/drive/robot_base.hpp"
+#include "drives/drive_bank.hpp"
+#include "drives/frame_sink.hpp"
+#include "dfcov_test.hpp"
+
+using dfcov::Span;
+using namespace dfcov;
+
+namespace {
+
+constexpr double kPeriod_s = 0.01;
+constexpr double kWheelRadius_m = 0.05;
+
+struct Loop {
+  drive::RobotBase base;
+  drive::FrameOutbox outbox;
+  sim::DriveBank bank;
+  sim::FrameBuffer<256> drive_frames;
+  double now_s = 0.0;
+  bool firmware_alive = true;
+
+  Loop() {
+    drive::BaseGeometry geometry;
+    geometry.kind = drive::BaseKind::differential;
+    geometry.wheel_radius_m = kWheelRadius_m;
+    geometry.track_width_m = 0.3;
+    drive::AxisConfig axes[2];
+    sim::EmulatedAxisConfig emulated[2];
+    for (int i = 0; i < 2; ++i) {
+      axes[i].node_id = static_cast<std::uint8_t>(i + 1);
+      axes[i].max_speed_revps = 10.0;
+      emulated[i].node_id = axes[i].node_id;
+    }
+    assert_int_equal(base.configure(geometry, Span<const drive::AxisConfig>(axes)), 0);
+    assert_int_equal(bank.configure(Span<const sim::EmulatedAxisConfig>(emulated)), 0);
+  }
+
+  // One control period: drive frames of the last period reach the firmware, which commands
+  // and polls; its frames reach the drives, which then run to the end of the period.
+  void step(double forward_mps) {
+    if (firmware_alive) {
+      for (const sim::TimedFrame& f : drive_frames) base.on_frame(f.frame, f.at_s);
+      base.command_unicycle(forward_mps, 0.0);
+      base.poll(now_s, outbox);
+      for (const can::Frame& f : outbox) bank.on_frame(f, now_s);
+      outbox.clear();
+    }
+    drive_frames.clear();
+    now_s += kPeriod_s;
+    bank.advance(now_s, drive_frames);
+  }
+  template <typename Done>
+  bool run_until(double limit_s, double forward_mps, Done done) {
+    const double end_s = now_s + limit_s;
+    while (now_s < end_s) {
+      step(forward_mps);
+      if (done()) return true;
+    }
+    return false;
+  }
+  void run_for(double duration_s, double forward_mps) {
+    run_until(duration_s, forward_mps, [] { return false; });
+  }
+};
+
+void bring_up_and_drive_forward(void**) {
+  Loop loop;
+  assert_int_equal(loop.base.start(loop.now_s), 0);
+  assert_true(loop.run_until(1.0, 0.0, [&] { return loop.base.health().ok; }));
+  loop.run_for(2.0, 0.2);
+  const double expected_revps = 0.2 / (2.0 * M_PI * kWheelRadius_m);
+  for (std::size_t i = 0; i < 2; ++i) {
+    assert_true(std::fabs(loop.bank.axis(i).velocity_revps() - expected_revps) < 1e-3);
+    assert_true(std::fabs(loop.base.axis(i).feedback().velocity_revps - expected_revps) < 1e-3);
+  }
+  // 2 s at 0.2 m/s less the motors' first-order lag (τ = 50 ms): about 0.39 m.
+  assert_true(std::fabs(loop.base.odometry().x_m - (0.4 - 0.2 * 0.05)) < 0.01);
+  assert_int_equal(loop.base.counters().malformed, 0);
+}
+
+void firmware_death_trips_both_watchdogs(void**) {
+  Loop loop;
+  loop.base.start(loop.now_s);
+  assert_true(loop.run_until(1.0, 0.0, [&] { return loop.base.health().ok; }));
+  loop.run_for(1.0, 0.2);
+  loop.firmware_alive = false;
+  loop.run_for(0.2, 0.0);  // within the 0.25 s watchdog: still running
+  assert_int_equal(loop.bank.axis(0).axis_state(), can::kAxisStateClosedLoop);
+  loop.run_for(0.1, 0.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    assert_int_equal(loop.bank.axis(i).axis_state(), can::kAxisStateIdle);
+    assert_true((loop.bank.axis(i).axis_error() & can::kAxisErrorWatchdogExpired) != 0);
+  }
+  loop.run_for(1.0, 0.0);
+  assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);  // coasted to rest
+}
+
+void each_drive_fault_stops_the_robot(void**) {
+  const sim::DriveFault faults[] = {sim::DriveFault::silent, sim::DriveFault::error,
+                                    sim::DriveFault::corrupt_frames};
+  const drive::FaultReason expected[] = {drive::FaultReason::drive_silent, drive::FaultReason::drive_error,
+                                         drive::FaultReason::drive_silent};
+  for (int k = 0; k < 3; ++k) {
+    Loop loop;
+    loop.base.start(loop.now_s);
+    assert_true(loop.run_until(1.0, 0.0, [&] { return loop.base.health().ok; }));
+    loop.run_for(1.0, 0.2);
+    const double fault_s = loop.now_s;
+    assert_int_equal(loop.bank.inject(2, faults[k], fault_s), 0);
+    assert_true(loop.run_until(1.0, 0.2, [&] { return !loop.base.health().ok; }));
+    assert_int_equal(loop.base.health().node_id, 2);
+    assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(expected[k]));
+    // Detection within the stated bounds: an error in the next heartbeat (0.1 s), silence
+    // after heartbeat_timeout_s (0.35 s) plus up to one heartbeat period.
+    const double bound_s = faults[k] == sim::DriveFault::error ? 0.1 + 2 * kPeriod_s : 0.45 + 2 * kPeriod_s;
+    assert_true(loop.now_s - fault_s <= bound_s);
+    loop.run_for(1.0, 0.2);
+    assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);  // the healthy wheel stopped
+    if (faults[k] == sim::DriveFault::corrupt_frames) assert_true(loop.base.counters().malformed > 10);
+  }
+}
+
+void scheduled_faults_act_on_time(void**) {
+  Loop loop;
+  assert_int_equal(loop.bank.schedule_fault(2, sim::DriveFault::silent, 1.0), 0);
+  loop.base.start(loop.now_s);
+  assert_true(loop.run_until(1.0, 0.2, [&] { return loop.base.health().ok; }));
+  assert_true(loop.run_until(2.0, 0.2, [&] { return !loop.base.health().ok; }));
+  assert_true(loop.now_s > 1.0 + 0.35 && loop.now_s <= 1.0 + 0.45 + 2 * kPeriod_s);
+  assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(drive::FaultReason::drive_silent));
+}
+
+}  // namespace
+
+int main() {
+  const CMUnitTest tests[] = {
+      cmocka_unit_test(bring_up_and_drive_forward),
+      cmocka_unit_test(firmware_death_trips_both_watchdogs),
+      cmocka_unit_test(each_drive_fault_stops_the_robot),
+      cmocka_unit_test(scheduled_faults_act_on_time),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
