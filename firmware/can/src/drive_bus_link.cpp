@@ -10,6 +10,12 @@ Status DriveBusLink::open(const char* interface_name, drive::RobotBase& base) {
 
 Status DriveBusLink::service(double now_s) {
   if (base_ == nullptr || !bus_.is_open()) return Status::not_configured;
+  receive(now_s);
+  return transmit(now_s);
+}
+
+void DriveBusLink::receive(double now_s) {
+  if (base_ == nullptr || !bus_.is_open()) return;
   ++counters_.services;
   ReceivedFrame received;
   std::size_t n = 0;
@@ -18,7 +24,8 @@ Status DriveBusLink::service(double now_s) {
     if (outcome != ReceiveOutcome::frame) break;
     // The kernel's receive stamp, in the loop's clock: staleness is judged from when the
     // frame arrived, not from when this loop got round to reading it.
-    if (is_ok(base_->on_frame(received.frame, now_s - received.age_s))) {
+    const double rx_time_s = use_receive_age_ ? now_s - received.age_s : now_s;
+    if (is_ok(base_->on_frame(received.frame, rx_time_s))) {
       ++counters_.frames_routed;
     } else {
       ++counters_.frames_refused;
@@ -30,6 +37,10 @@ Status DriveBusLink::service(double now_s) {
     ++counters_.bus_restarts;
     base_->clear_errors_and_restart(now_s);
   }
+}
+
+Status DriveBusLink::transmit(double now_s) {
+  if (base_ == nullptr || !bus_.is_open()) return Status::not_configured;
   const Status polled = base_->poll(now_s, outbox_);
   if (bus_.health().can_transmit()) {
     for (const can::Frame& frame : outbox_) {

@@ -30,8 +30,17 @@ class DriveBusLink {
   // Opens the bus with kernel filters for the base's own nodes. The base must be configured.
   Status open(const char* interface_name, drive::RobotBase& base);
 
-  // One control period's CAN work at monotonic time now_s.
+  // One control period's CAN work at monotonic time now_s: receive(), then transmit().
   Status service(double now_s);
+  // Everything that has arrived into the base (bounded by kMaxFramesPerService), bus
+  // restarts acted on. A control loop calls this before its tick...
+  void receive(double now_s);
+  // ... and this after commanding the base: timeouts applied, frames sent.
+  Status transmit(double now_s);
+
+  // true (default): a frame's time is now_s minus its kernel-stamped age. false: now_s itself,
+  // for a simulated clock (lockstep), where wall-clock ages mean nothing.
+  void use_receive_age(bool use) { use_receive_age_ = use; }
 
   bool is_open() const { return bus_.is_open(); }
   const SocketCanBus& bus() const { return bus_; }
@@ -42,6 +51,7 @@ class DriveBusLink {
   drive::RobotBase* base_ = nullptr;
   drive::FrameOutbox outbox_{};
   DriveBusCounters counters_{};
+  bool use_receive_age_ = true;
 };
 
 }  // namespace dfcov::can_bus
