@@ -6,3 +6,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_controller bench_controller.cpp bench_effective.cpp)
 target_link_libraries(bench_controller PRIVATE dfcov_controller benchmark::benchmark)
 dfcov_warnings(bench_controller)
+
+# Motor path on vcan: needs SocketCAN (scripts/bench-can-latency.sh runs it where it works).
+if(TARGET dfcov_socketcan AND TARGET dfdrives)
+  add_executable(bench_can_latency bench_can_latency.cpp)
+  target_link_libraries(bench_can_latency PRIVATE dfcov_socketcan dfcov_runtime)
+  dfcov_warnings(bench_can_latency)
+endif()

@@ -8,7 +8,7 @@ target_link_libraries(dfcov_cmocka INTERFACE ${CMOCKA_LIBRARY})
 
 # dfcov_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS label ...] [RUNNER cmd ...])
 # Builds bin/tests/<name> and registers it with ctest under that name; RUNNER, if given, is a
-# command that runs the program (tests/vcan/run_with_vcan.sh for tests that need SocketCAN).
+# command that runs the program (scripts/run-with-vcan.sh for tests that need SocketCAN).
 function(dfcov_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS;RUNNER" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})

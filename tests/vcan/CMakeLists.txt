@@ -1,6 +1,6 @@
-# Tests on real SocketCAN. Each program runs through run_with_vcan.sh: natively where the
+# Tests on real SocketCAN. Each program runs through scripts/run-with-vcan.sh: natively where the
 # kernel has CAN, otherwise inside user-mode Linux (about 4 s to boot). Never skipped.
-set(DFCOV_VCAN_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_with_vcan.sh)
+set(DFCOV_VCAN_RUNNER ${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh)
 
 # dfcov_add_vcan_test(NAME name SOURCES ... LIBS ... [INTERFACES n])
 function(dfcov_add_vcan_test)

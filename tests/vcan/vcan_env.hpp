@@ -1,5 +1,5 @@
 #pragma once
-// The vcan interfaces run_with_vcan.sh made for this test program: "<prefix>0", "<prefix>1"...
+// The vcan interfaces scripts/run-with-vcan.sh made for this test program: "<prefix>0", "<prefix>1"...
 // A program started any other way fails loudly instead of skipping.
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +10,7 @@ namespace dfcov::test {
 inline std::string vcan_interface(int index) {
   const char* prefix = std::getenv("DFCOV_VCAN_PREFIX");
   if (prefix == nullptr) {
-    std::fprintf(stderr, "DFCOV_VCAN_PREFIX is not set: run this test through tests/vcan/run_with_vcan.sh\n");
+    std::fprintf(stderr, "DFCOV_VCAN_PREFIX is not set: run this test through scripts/run-with-vcan.sh\n");
     std::exit(1);
   }
   return std::string(prefix) + std::to_string(index);

@@ -6,7 +6,7 @@
 #   - otherwise inside user-mode Linux (Debian's user-mode-linux), which has the CAN modules,
 #     mounts the host filesystem and runs the command unchanged.
 # Never skips: if neither works, the command fails. DFCOV_CAN_RUNNER=native|uml forces a way.
-# Usage: run_with_vcan.sh COMMAND [ARG ...]   (exit status is the command's)
+# Usage: run-with-vcan.sh COMMAND [ARG ...]   (exit status is the command's)
 set -uo pipefail
 
 count=${DFCOV_VCAN_COUNT:-2}
@@ -22,6 +22,7 @@ native_can_works() {
 
 run_native() {
   local prefix="dfc$$_"  # unique per run: natively, interfaces are shared by every process
+  echo "run_with_vcan: native SocketCAN, interfaces ${prefix}0..$((count - 1))"
   local i rc
   for ((i = 0; i < count; i++)); do
     ip link add dev "${prefix}${i}" type vcan && ip link set "${prefix}${i}" up || return 1
@@ -34,6 +35,7 @@ run_native() {
 
 run_uml() {
   command -v linux.uml >/dev/null || { echo "run_with_vcan: no CAN in this kernel and no linux.uml" >&2; return 1; }
+  echo "run_with_vcan: this kernel has no CAN; running inside user-mode Linux with $count vcan interface(s)"
   local work
   work=$(mktemp -d "${TMPDIR:-/tmp}/dfcov-uml.XXXXXX")
   export -p > "$work/env.sh"
