@@ -153,20 +153,18 @@ int main(int argc, char** argv) {
     set.input_velocity_revps = static_cast<float>(target_revps);
     const double sent_s = monotonic_now_s();
     robot.send(encode(set));
-    double last_velocity = -1.0;
     const double threshold = 0.01 * std::fabs(target_revps - current_revps);
     for (;;) {
       if (monotonic_now_s() - sent_s > 1.0) {
-        if (++timeouts <= 3) std::fprintf(stderr, "timeout: sample %d target %.1f last velocity %.4f\n", i, target_revps, last_velocity);
+        ++timeouts;
         break;
       }
       if (robot.receive(r) != ReceiveOutcome::frame) continue;
       Message m;
       if (!is_ok(dfcov::can::decode(r.frame, m)) || m.command != CommandId::get_encoder_estimates) continue;
-      last_velocity = m.velocity_revps;
       const double received_s = monotonic_now_s() - r.age_s;
       if (received_s < sent_s) continue;  // already on its way before the command
-      if (std::fabs(m.velocity_revps - current_revps) >= threshold) {
+      if (std::fabs(static_cast<double>(m.velocity_revps) - current_revps) >= threshold) {
         feedback_s.push_back(received_s - sent_s);
         break;
       }
