@@ -7,3 +7,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(runtime)
   add_subdirectory(tools)
 endif()
+# The agent process (dfagent): needs the DDS link.
+if(DFCOV_BUILD_DDS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_subdirectory(agent)
+endif()

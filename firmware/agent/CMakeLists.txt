@@ -1,0 +1,30 @@
+# The agent (docs/agent.md): a restricted core (neighbour table, input rules, raster assembly,
+# settings), the DDS-message side (conversions, mission decoding, the loop) and dfagent.
+add_library(dfcov_agent_core STATIC
+  src/agent_settings.cpp
+  src/input_verdict.cpp
+  src/neighbour_table.cpp
+  src/raster_assembler.cpp
+)
+target_include_directories(dfcov_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dfcov_agent_core PUBLIC dfcov_controller dfcov_common)
+dfcov_restricted(dfcov_agent_core)
+
+# Needs dfcov.h (the generated DDS types); ordinary C++.
+add_library(dfcov_agent_io STATIC src/conversions.cpp src/mission_decoder.cpp)
+target_link_libraries(dfcov_agent_io PUBLIC dfcov_agent_core dfcov_idl)
+dfcov_warnings(dfcov_agent_io)
+
+add_library(dfcov_agent_loop STATIC src/agent_loop.cpp src/agent_loop_inputs.cpp)
+target_link_libraries(dfcov_agent_loop PUBLIC dfcov_agent_io dfcov_dds_link dfcov_socketcan dfcov_drive)
+dfcov_warnings(dfcov_agent_loop)
+
+find_package(tomlplusplus REQUIRED)
+add_library(dfcov_agent_file STATIC src/agent_file.cpp)
+target_link_libraries(dfcov_agent_file PUBLIC dfcov_agent_core PRIVATE tomlplusplus::tomlplusplus)
+dfcov_warnings(dfcov_agent_file)
+
+find_package(CLI11 REQUIRED)
+add_executable(dfagent src/dfagent_main.cpp)
+target_link_libraries(dfagent PRIVATE dfcov_agent_loop dfcov_agent_file dfcov_runtime CLI11::CLI11)
+dfcov_warnings(dfagent)

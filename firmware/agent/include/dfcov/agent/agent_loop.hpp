@@ -1,0 +1,132 @@
+#pragma once
+// One robot's loop: DDS in, CAN in, the controller's tick, CAN out, DDS out (docs/agent.md).
+// main() drives it; the tests drive the same object. setup() is the set-up phase (it may
+// allocate: the DDS participant, the bus); every other call is the run phase and never
+// touches the heap (tests/agent/test_agent_loop_allocation.cpp).
+//
+// The object is large (the controller ~1.6 MB, the DDS link ~0.5 MB, a raster buffer):
+// give it static storage, or allocate it before the run phase.
+#include <cstdint>
+
+#include "dfcov/agent/agent_settings.hpp"
+#include "dfcov/agent/conversions.hpp"
+#include "dfcov/agent/input_verdict.hpp"
+#include "dfcov/agent/mission_decoder.hpp"
+#include "dfcov/agent/neighbour_table.hpp"
+#include "dfcov/agent/raster_assembler.hpp"
+#include "dfcov/can_bus/drive_bus_link.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/dds/dds_link.hpp"
+#include "dfcov/drive/robot_base.hpp"
+
+namespace dfcov::agent {
+
+struct LoopCounters {
+  std::uint64_t ticks = 0;
+  std::uint64_t last_step = 0;            // lockstep: the last SimClock step ticked
+  std::uint64_t clock_ignored = 0;        // SimClock not newer than the last step (or not finite)
+  std::uint64_t missions_applied = 0;
+  std::uint64_t missions_rejected = 0;
+  std::uint64_t density_tiles_rejected = 0;
+  std::uint64_t mocap_fixes = 0;          // ticks whose pose was a motion-capture fix
+  std::uint64_t odometry_ticks = 0;       // ticks whose pose came from odometry
+  std::uint64_t controller_errors = 0;
+  std::uint64_t publish_failures = 0;
+  std::uint64_t can_transmit_failures = 0;
+  std::uint64_t loop_overruns = 0;        // monotonic: from the periodic timer
+  std::uint64_t base_unhealthy_ticks = 0;
+};
+
+class AgentLoop {
+ public:
+  // Starts the DdsLink with the agent's topics, opens the bus and configures the base when
+  // can.interface is not "". invalid_argument: bad settings; not_configured: DDS or the bus
+  // could not be opened (see dds_error() / the bus's errno).
+  Status setup(const AgentSettings& settings);
+
+  // Lockstep, called in a polling loop. Before joining it waits for a mission (and its raster)
+  // and then publishes AgentDescriptor and StepDone{0}; after, it runs one tick per new SimClock
+  // step. True when it ticked.
+  bool poll_lockstep();
+  bool joined() const { return joined_; }
+
+  // Monotonic, called once per timer period at monotonic time now_s; `overruns` is the
+  // timer's count so far.
+  void tick_monotonic(double now_s, std::uint64_t overruns);
+
+  // Orderly stop frames for the drives (when there is a base), then the DDS link. Idempotent.
+  void shutdown();
+
+  const AgentSettings& settings() const { return settings_; }
+  const LoopCounters& counters() const { return counters_; }
+  const VerdictCounters& verdicts() const { return verdicts_; }
+  const Pose& pose() const { return pose_; }
+  ctrl::Mode mode() const { return mode_; }
+  std::uint32_t faults() const { return faults_; }
+  bool has_mission() const { return has_mission_; }
+  std::uint32_t mission_id() const { return current_mission_id_; }
+  dds::DdsLink& link() { return link_; }
+  const can_bus::DriveBusLink* bus() const { return settings_.can.ideal() ? nullptr : &bus_; }
+
+ private:
+  void tick(double t_s, std::uint64_t step, bool lockstep);
+  void take_missions();
+  void take_density_tiles();
+  bool apply_mission(const DecodedMission& mission);
+  void take_mocap();
+  Pose sense_pose(double t_s);
+  void take_neighbours(double now_s);
+  void take_coverage(double now_s);
+  void act(const ctrl::Command& command, double t_s);
+  void tell(double t_s, const ctrl::TickReport& report);
+  template <typename T>
+  void publish(const T& message);
+
+  AgentSettings settings_{};
+  bool set_up_ = false;
+  bool joined_ = false;
+  bool shut_down_ = false;
+  std::uint64_t ready_polls_ = 0;  // polls since StepDone{0} without a SimClock
+
+  dds::DdsLink link_{};
+  drive::RobotBase base_{};
+  can_bus::DriveBusLink bus_{};
+  bool base_started_ = false;
+  ctrl::AgentController controller_{};
+  NeighbourTable table_{};
+  RasterAssembler raster_{};
+
+  DecodedMission pending_{};
+  bool has_pending_ = false;
+  bool has_mission_ = false;
+  std::uint32_t current_mission_id_ = 0;
+  bool time_varying_ = false;
+  bool mission_fault_ = false;
+
+  Pose pose_{};
+  Pose odometry_{};  // ideal actuation: the command integrated
+  Pose fix_{};
+  double fix_time_s_ = 0.0;
+  bool fix_fresh_ = false;
+  ctrl::Mode mode_ = ctrl::Mode::stopped;
+  std::uint32_t faults_ = 0;
+  std::uint32_t tick_faults_ = 0;
+  double last_t_s_ = 0.0;
+
+  // Monotonic time base: the latest SimClock and when it was taken.
+  bool has_clock_ = false;
+  double clock_time_s_ = 0.0;
+  double clock_arrival_s_ = 0.0;
+  double first_now_s_ = -1.0;
+
+  LoopCounters counters_{};
+  VerdictCounters verdicts_{};
+
+  // Message scratch: members, so a tick's stack holds none of the larger ones.
+  dfcov_msg_Mission mission_msg_{};
+  dfcov_msg_DensityTile density_msg_{};
+  dfcov_msg_CoverageTile tile_msg_{};
+  ctrl::CoverageTile tile_{};
+};
+
+}  // namespace dfcov::agent

@@ -1,0 +1,60 @@
+#pragma once
+// Everything the agent file (docs/processes.md) says, as plain fixed-size values: the loader
+// fills it, AgentLoop runs from it. Gains, task and grid are not here: they come with the Mission.
+#include <array>
+#include <cstdint>
+
+#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/common/geometry.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+
+namespace dfcov::agent {
+
+enum class ClockKind : std::uint8_t {
+  lockstep = 0,   // one tick per SimClock step, time = the simulator's t_k
+  monotonic = 1,  // own periodic timer, time = latest SimClock + its age
+};
+
+enum class BaseKindSetting : std::uint8_t { differential = 0, mecanum = 1 };
+
+// IFNAMSIZ is 16; a little more keeps a too-long name visible to the error message.
+inline constexpr std::size_t kInterfaceNameCapacity = 32;
+
+struct CanSettings {
+  std::array<char, kInterfaceNameCapacity> interface_name{};  // "" = ideal actuation, no drives
+  BaseKindSetting base = BaseKindSetting::differential;
+  FixedVector<std::uint8_t, 4> nodes{};
+  double wheel_radius_m = 0.05;
+  double track_width_m = 0.30;
+  double half_wheelbase_m = 0.15;
+  double half_track_m = 0.15;
+  double max_wheel_revps = 20.0;
+  double heartbeat_timeout_s = 0.35;
+
+  bool ideal() const { return interface_name[0] == '\0'; }
+};
+
+struct CommsSettings {
+  double range_m = 0.0;              // R_com; 0 = unlimited
+  double neighbour_timeout_s = 1.0;  // not heard for this long: no longer covering
+  std::int32_t tiles_per_tick = 1;
+};
+
+struct AgentSettings {
+  std::uint16_t agent_id = 0;
+  ClockKind clock = ClockKind::lockstep;
+  double period_s = 0.05;
+  std::uint32_t domain_id = 0;
+  CanSettings can{};
+  // id, period, adf, dynamics, steering, limits, radii, guard share, switching; gains stay at
+  // their defaults until a Mission brings them.
+  ctrl::AgentConfig robot{};
+  Pose start{};
+  CommsSettings comms{};
+};
+
+// Checks the values the controller and the base do not check themselves (period, comms,
+// nodes against the base kind) and then ctrl::validate(robot).
+Status validate(const AgentSettings& settings);
+
+}  // namespace dfcov::agent

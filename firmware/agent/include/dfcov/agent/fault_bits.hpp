@@ -1,0 +1,17 @@
+#pragma once
+// AgentStatus.faults: one bit per condition, set while it holds (recomputed every tick).
+#include <cstdint>
+
+namespace dfcov::agent {
+
+enum FaultBit : std::uint32_t {
+  kFaultBaseUnhealthy = 1u << 0,     // an axis is not running (bring-up, fault, estop, off)
+  kFaultNoMission = 1u << 1,         // no valid mission yet: the controller is not ticking
+  kFaultControllerError = 1u << 2,   // the controller's tick refused its input (stop command sent)
+  kFaultMissionRejected = 1u << 3,   // the latest Mission received could not be decoded/applied
+  kFaultCanTransmit = 1u << 4,       // the bus refused frames in this tick
+  kFaultDdsPublish = 1u << 5,        // a publish of this tick failed
+  kFaultLoopOverrun = 1u << 6,       // monotonic clock: this tick started after its deadline
+};
+
+}  // namespace dfcov::agent

@@ -1,0 +1,101 @@
+#pragma once
+// What this agent knows of its neighbours, built from their AgentDescriptor and AgentPose
+// broadcasts (converted to the plain structs below first), and the gate every other message
+// from them (samples, tiles, claims) passes. Fixed capacity, no heap: restricted code.
+//
+// Rules (docs/agent.md):
+//  - a descriptor makes an agent known; a pose of an agent not known yet is rejected
+//    (unknown_id): descriptors are reliable and transient-local, so the next pose after it
+//    arrives is used;
+//  - per id, time only moves forward (stale), and a stamp more than one period ahead of now
+//    (future) or older than neighbour_timeout_s (too_old) is rejected;
+//  - not heard for neighbour_timeout_s: covering = false, still avoided at its last pose;
+//    not heard for forget_after_s (10 × timeout by default): not given to the controller at all
+//    (the descriptor is kept, so it is used again when it speaks again);
+//  - range_m > 0: an agent farther than range_m from our pose is not given to the controller,
+//    and its samples, tiles and claims are dropped (out_of_range).
+#include <cstdint>
+
+#include "dfcov/common/fixed_vector.hpp"
+#include "dfcov/common/geometry.hpp"
+#include "dfcov/common/span.hpp"
+#include "dfcov/agent/input_verdict.hpp"
+#include "dfcov/controller/agent_controller.hpp"
+
+namespace dfcov::agent {
+
+inline constexpr std::size_t kNeighbourCapacity = ctrl::kMaxNeighbours;
+
+struct NeighbourDescriptor {
+  std::uint16_t id = 0;
+  ctrl::AdfParams adf{};
+  ctrl::DynamicsKind dynamics = ctrl::DynamicsKind::single_integrator;
+  double max_speed_mps = 0.0;
+  double max_turn_radps = 0.0;
+  double collision_radius_m = 0.0;
+  double comms_radius_m = 0.0;
+};
+
+struct NeighbourPose {
+  std::uint16_t id = 0;
+  double time_s = 0.0;
+  Pose pose{};
+  std::uint8_t mode = 0;
+};
+
+struct TableParams {
+  std::uint16_t own_id = 0;
+  double period_s = 0.05;
+  double timeout_s = 1.0;
+  double forget_after_s = 10.0;
+  double range_m = 0.0;  // 0 = unlimited
+};
+
+// Checks a message's stamp against now: future beyond one period, older than the timeout.
+Verdict check_stamp(const TableParams& params, double time_s, double now_s);
+
+class NeighbourTable {
+ public:
+  Status configure(const TableParams& params);
+  const TableParams& params() const { return params_; }
+
+  Verdict add_descriptor(const NeighbourDescriptor& descriptor);
+  Verdict add_pose(const NeighbourPose& pose, double now_s);
+  // The gate of a sample/tile/claim from `id` stamped time_s. `last_time_s`, when given,
+  // is that stream's per-id last accepted time (samples and claims): not newer is stale and
+  // an accepted stamp is stored.
+  Verdict admit(std::uint16_t id, double time_s, double now_s) const;
+  Verdict admit_sample(std::uint16_t id, double time_s, double now_s);
+  Verdict admit_claim(std::uint16_t id, double time_s, double now_s);
+
+  // Our own pose: the centre of the range filter.
+  void set_own_pose(const Pose& pose) { own_pose_ = pose; }
+  // The neighbours for the controller's tick at now_s (valid until the next call).
+  Span<const ctrl::NeighbourState> neighbours(double now_s);
+
+  std::size_t known() const { return entries_.size(); }
+  // Null when the id is not known.
+  const NeighbourDescriptor* descriptor(std::uint16_t id) const;
+  void clear();
+
+ private:
+  struct Entry {
+    NeighbourDescriptor descriptor{};
+    bool has_pose = false;
+    NeighbourPose pose{};
+    bool has_sample = false;
+    double last_sample_s = 0.0;
+    bool has_claim = false;
+    double last_claim_s = 0.0;
+  };
+  Entry* find(std::uint16_t id);
+  const Entry* find(std::uint16_t id) const;
+  bool in_range(const Entry& entry) const;
+
+  TableParams params_{};
+  Pose own_pose_{};
+  FixedVector<Entry, kNeighbourCapacity> entries_{};
+  FixedVector<ctrl::NeighbourState, kNeighbourCapacity> states_{};
+};
+
+}  // namespace dfcov::agent

@@ -1,0 +1,363 @@
+#include "dfcov/agent/agent_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace dfcov::agent {
+
+namespace {
+
+enum class Bound { any, positive, non_negative };
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  void error_at(const toml::source_region& where, const std::string& message) {
+    std::ostringstream line;
+    line << source_ << ':' << where.begin.line << ':' << where.begin.column << ": " << message;
+    errors_.push_back(line.str());
+  }
+  void error_in_file(const std::string& message) { errors_.push_back(source_ + ": " + message); }
+  std::string joined() const {
+    std::string all;
+    for (const std::string& e : errors_) all += e + '\n';
+    return all;
+  }
+  bool failed() const { return !errors_.empty(); }
+
+  // Unknown keys of a table are errors: a typo must not silently fall back to a default.
+  void check_keys(const toml::table& table, const std::string& path, const std::vector<std::string>& allowed) {
+    for (const auto& [key, node] : table) {
+      bool known = false;
+      for (const std::string& a : allowed) known = known || a == key.str();
+      if (!known) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error_at(key.source(), "unknown key '" + qualified(path, std::string(key.str())) + "' (expected one of: " +
+                                   list + ")");
+      }
+    }
+  }
+
+  const toml::table* sub(const toml::table& root, const std::string& name) {
+    const toml::node* node = root.get(name);
+    if (node == nullptr) return nullptr;
+    if (!node->is_table()) {
+      error_at(node->source(), "'" + name + "' must be a table ([" + name + "])");
+      return nullptr;
+    }
+    return node->as_table();
+  }
+
+  void number(const toml::table* table, const std::string& path, const std::string& key, Bound bound, double& out) {
+    if (table == nullptr) return;
+    const toml::node* node = table->get(key);
+    if (node == nullptr) return;
+    double v = 0.0;
+    if (const auto* f = node->as_floating_point()) {
+      v = f->get();
+    } else if (const auto* i = node->as_integer()) {
+      v = static_cast<double>(i->get());
+    } else {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be a number");
+      return;
+    }
+    if (!std::isfinite(v)) {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be finite");
+      return;
+    }
+    if (bound == Bound::positive && !(v > 0.0)) {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be > 0");
+      return;
+    }
+    if (bound == Bound::non_negative && v < 0.0) {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be >= 0");
+      return;
+    }
+    out = v;
+  }
+
+  bool integer(const toml::table* table, const std::string& path, const std::string& key, std::int64_t lo,
+               std::int64_t hi, std::int64_t& out) {
+    if (table == nullptr) return false;
+    const toml::node* node = table->get(key);
+    if (node == nullptr) return false;
+    const auto* i = node->as_integer();
+    if (i == nullptr) {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be an integer");
+      return false;
+    }
+    if (i->get() < lo || i->get() > hi) {
+      error_at(node->source(), "'" + qualified(path, key) + "' must be in " + std::to_string(lo) + ".." +
+                                   std::to_string(hi) + ", got " + std::to_string(i->get()));
+      return false;
+    }
+    out = i->get();
+    return true;
+  }
+
+  // Index of the value among `choices`, or -1 when absent or wrong (the latter reported).
+  int choice(const toml::table* table, const std::string& path, const std::string& key,
+             const std::vector<std::string>& choices) {
+    if (table == nullptr) return -1;
+    const toml::node* node = table->get(key);
+    if (node == nullptr) return -1;
+    const auto* s = node->as_string();
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+    if (s != nullptr) {
+      for (std::size_t i = 0; i < choices.size(); ++i) {
+        if (s->get() == choices[i]) return static_cast<int>(i);
+      }
+    }
+    error_at(node->source(), "'" + qualified(path, key) + "' must be one of " + list);
+    return -1;
+  }
+
+  const toml::node* node_of(const toml::table* table, const std::string& key) {
+    return table == nullptr ? nullptr : table->get(key);
+  }
+
+ private:
+  static std::string qualified(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  std::string source_;
+  std::vector<std::string> errors_;
+};
+
+void read_can(Reader& r, const toml::table* can, CanSettings& out) {
+  if (can == nullptr) return;
+  r.check_keys(*can, "can", {"interface", "base", "nodes", "wheel_radius_m", "track_width_m", "half_wheelbase_m",
+                             "half_track_m", "max_wheel_revps", "heartbeat_timeout_s"});
+  if (const toml::node* n = r.node_of(can, "interface")) {
+    const auto* s = n->as_string();
+    if (s == nullptr) {
+      r.error_at(n->source(), "'can.interface' must be a string (\"\" = ideal actuation)");
+    } else if (s->get().size() >= 16) {
+      r.error_at(n->source(), "'can.interface' is longer than a network interface name (15 characters)");
+    } else {
+      out.interface_name.fill('\0');
+      s->get().copy(out.interface_name.data(), s->get().size());
+    }
+  }
+  const int base = r.choice(can, "can", "base", {"differential", "mecanum"});
+  if (base >= 0) out.base = static_cast<BaseKindSetting>(base);
+  if (const toml::node* n = r.node_of(can, "nodes")) {
+    const auto* array = n->as_array();
+    if (array == nullptr || array->size() > 4 || array->empty()) {
+      r.error_at(n->source(), "'can.nodes' must be an array of 2 (differential) or 4 (mecanum) node ids");
+    } else {
+      out.nodes.clear();
+      for (const toml::node& item : *array) {
+        const auto* i = item.as_integer();
+        if (i == nullptr || i->get() < 0 || i->get() > 63) {
+          r.error_at(item.source(), "'can.nodes' entries must be integers in 0..63");
+          continue;
+        }
+        (void)out.nodes.push_back(static_cast<std::uint8_t>(i->get()));
+      }
+      const std::size_t wheels = out.base == BaseKindSetting::mecanum ? 4u : 2u;
+      if (out.nodes.size() == array->size() && array->size() != wheels) {
+        r.error_at(n->source(), "'can.nodes' needs " + std::to_string(wheels) + " node ids for this base");
+      }
+    }
+  }
+  r.number(can, "can", "wheel_radius_m", Bound::positive, out.wheel_radius_m);
+  r.number(can, "can", "track_width_m", Bound::positive, out.track_width_m);
+  r.number(can, "can", "half_wheelbase_m", Bound::positive, out.half_wheelbase_m);
+  r.number(can, "can", "half_track_m", Bound::positive, out.half_track_m);
+  r.number(can, "can", "max_wheel_revps", Bound::positive, out.max_wheel_revps);
+  r.number(can, "can", "heartbeat_timeout_s", Bound::positive, out.heartbeat_timeout_s);
+}
+
+void read_robot(Reader& r, const toml::table* robot, AgentSettings& out) {
+  if (robot == nullptr) return;
+  r.check_keys(*robot, "robot", {"dynamics", "steering", "look_ahead_m", "max_speed_mps", "max_turn_radps",
+                                 "collision_radius_m", "comms_radius_m", "guard_share", "start_x_m", "start_y_m",
+                                 "start_theta_rad"});
+  ctrl::AgentConfig& c = out.robot;
+  const int dynamics = r.choice(robot, "robot", "dynamics", {"single_integrator", "unicycle"});
+  if (dynamics >= 0) c.dynamics = static_cast<ctrl::DynamicsKind>(dynamics);
+  const int steering = r.choice(robot, "robot", "steering", {"automatic", "direct", "look_ahead"});
+  if (steering >= 0) c.steering = static_cast<ctrl::Steering>(steering);
+  r.number(robot, "robot", "look_ahead_m", Bound::positive, c.look_ahead_m);
+  r.number(robot, "robot", "max_speed_mps", Bound::positive, c.limits.max_speed_mps);
+  r.number(robot, "robot", "max_turn_radps", Bound::positive, c.limits.max_turn_radps);
+  r.number(robot, "robot", "collision_radius_m", Bound::positive, c.radii.safety_m);
+  r.number(robot, "robot", "comms_radius_m", Bound::positive, c.radii.detection_m);
+  r.number(robot, "robot", "guard_share", Bound::positive, c.guard_share);
+  r.number(robot, "robot", "start_x_m", Bound::any, out.start.x_m);
+  r.number(robot, "robot", "start_y_m", Bound::any, out.start.y_m);
+  r.number(robot, "robot", "start_theta_rad", Bound::any, out.start.theta_rad);
+}
+
+void read_adf(Reader& r, const toml::table* adf, ctrl::AdfParams& a) {
+  if (adf == nullptr) return;
+  r.check_keys(*adf, "adf", {"kind", "amplitude", "sigma_x_m", "sigma_y_m", "fov_slope_per_m", "fov_angle_rad",
+                             "radius_m", "window_sigmas"});
+  const int kind = r.choice(adf, "adf", "kind", {"gaussian", "field_of_view", "polynomial"});
+  if (kind >= 0) a.kind = static_cast<ctrl::AdfKind>(kind);
+  r.number(adf, "adf", "amplitude", Bound::positive, a.amplitude);
+  r.number(adf, "adf", "sigma_x_m", Bound::positive, a.sigma_x_m);
+  r.number(adf, "adf", "sigma_y_m", Bound::positive, a.sigma_y_m);
+  r.number(adf, "adf", "fov_slope_per_m", Bound::positive, a.fov_slope_per_m);
+  r.number(adf, "adf", "fov_angle_rad", Bound::positive, a.fov_angle_rad);
+  r.number(adf, "adf", "radius_m", Bound::positive, a.radius_m);
+  r.number(adf, "adf", "window_sigmas", Bound::positive, a.window_sigmas);
+}
+
+void read_switching(Reader& r, const toml::table* sw, ctrl::SwitchingParams& p) {
+  if (sw == nullptr) return;
+  r.check_keys(*sw, "switching", {"stall_gradient", "recover_gradient", "reach_m", "uncovered_share",
+                                  "claim_exclusion_m", "claim_timeout_s", "idle_recheck_s"});
+  r.number(sw, "switching", "stall_gradient", Bound::non_negative, p.stall_gradient);
+  r.number(sw, "switching", "recover_gradient", Bound::non_negative, p.recover_gradient);
+  r.number(sw, "switching", "reach_m", Bound::positive, p.reach_m);
+  r.number(sw, "switching", "uncovered_share", Bound::non_negative, p.uncovered_share);
+  r.number(sw, "switching", "claim_exclusion_m", Bound::non_negative, p.claim_exclusion_m);
+  r.number(sw, "switching", "claim_timeout_s", Bound::positive, p.claim_timeout_s);
+  r.number(sw, "switching", "idle_recheck_s", Bound::positive, p.idle_recheck_s);
+}
+
+void read_comms(Reader& r, const toml::table* comms, CommsSettings& c) {
+  if (comms == nullptr) return;
+  r.check_keys(*comms, "comms", {"range_m", "neighbour_timeout_s", "tiles_per_tick"});
+  r.number(comms, "comms", "range_m", Bound::non_negative, c.range_m);
+  r.number(comms, "comms", "neighbour_timeout_s", Bound::positive, c.neighbour_timeout_s);
+  std::int64_t tiles = 0;
+  if (r.integer(comms, "comms", "tiles_per_tick", 0, 256, tiles)) c.tiles_per_tick = static_cast<std::int32_t>(tiles);
+}
+
+std::string explain(Status s) {
+  return std::string("the settings are rejected (") + status_name(s) +
+         "): check robot.max_speed_mps against period_s, guard_share and the radii "
+         "(comms_radius_m > collision_radius_m), switching.recover_gradient > stall_gradient, "
+         "and that can.base matches robot.dynamics (differential: unicycle, mecanum: single_integrator)";
+}
+
+// The rules that tie keys together, each reported at the key that breaks it.
+void check_across_keys(Reader& r, const toml::table& root, const AgentSettings& s) {
+  const auto at = [&](const char* table, const char* key) -> const toml::node* {
+    const toml::node* t = root.get(table);
+    const toml::node* n = t != nullptr && t->is_table() ? t->as_table()->get(key) : nullptr;
+    return n != nullptr ? n : t;
+  };
+  const auto report = [&](const toml::node* where, const std::string& message) {
+    if (where != nullptr) {
+      r.error_at(where->source(), message);
+    } else {
+      r.error_in_file(message);
+    }
+  };
+  const ctrl::AgentConfig& c = s.robot;
+  if (!s.can.ideal()) {
+    const bool differential = s.can.base == BaseKindSetting::differential;
+    if (differential != (c.dynamics == ctrl::DynamicsKind::unicycle)) {
+      report(at("can", "base"), std::string("'can.base' = \"") + (differential ? "differential" : "mecanum") +
+                                    "\" needs robot.dynamics = \"" + (differential ? "unicycle" : "single_integrator") +
+                                    "\" (a unicycle is a differential base, a single integrator a mecanum one)");
+    }
+  }
+  if (c.radii.detection_m <= c.radii.safety_m) {
+    report(at("robot", "comms_radius_m"), "'robot.comms_radius_m' must be greater than collision_radius_m");
+    return;
+  }
+  if (c.switching.recover_gradient <= c.switching.stall_gradient) {
+    report(at("switching", "recover_gradient"), "'switching.recover_gradient' must be greater than stall_gradient");
+    return;
+  }
+  if (c.guard_share < 1.0 && c.limits.max_speed_mps > ctrl::max_safe_speed_mps(c)) {
+    report(at("robot", "max_speed_mps"), "'robot.max_speed_mps' is above what the safety guard allows with this "
+                                         "period, guard_share and radii (" +
+                                             std::to_string(ctrl::max_safe_speed_mps(c)) + " m/s)");
+  }
+}
+
+}  // namespace
+
+std::string parse_agent_text(const std::string& text, const std::string& source_name,
+                             const SettingsOverrides& overrides, AgentSettings& out) {
+  Reader r(source_name);
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    r.error_at(e.source(), std::string(e.description()));
+    return r.joined();
+  }
+  AgentSettings s;
+  r.check_keys(root, "", {"agent_id", "loop", "dds", "can", "robot", "adf", "switching", "comms"});
+  std::int64_t id = 0;
+  const bool has_id = r.integer(&root, "", "agent_id", 0, 65535, id);
+  if (!has_id && root.get("agent_id") == nullptr && !overrides.agent_id) r.error_in_file("'agent_id' is required");
+
+  const toml::table* loop = r.sub(root, "loop");
+  if (loop != nullptr) r.check_keys(*loop, "loop", {"clock", "period_s"});
+  const int clock = r.choice(loop, "loop", "clock", {"lockstep", "monotonic"});
+  if (clock >= 0) s.clock = static_cast<ClockKind>(clock);
+  r.number(loop, "loop", "period_s", Bound::positive, s.period_s);
+
+  const toml::table* dds = r.sub(root, "dds");
+  if (dds != nullptr) r.check_keys(*dds, "dds", {"domain_id"});
+  std::int64_t domain = 0;
+  if (r.integer(dds, "dds", "domain_id", 0, 232, domain)) s.domain_id = static_cast<std::uint32_t>(domain);
+
+  read_can(r, r.sub(root, "can"), s.can);
+  read_robot(r, r.sub(root, "robot"), s);
+  read_adf(r, r.sub(root, "adf"), s.robot.adf);
+  read_switching(r, r.sub(root, "switching"), s.robot.switching);
+  read_comms(r, r.sub(root, "comms"), s.comms);
+
+  if (overrides.agent_id) {
+    if (*overrides.agent_id < 0 || *overrides.agent_id > 65535) {
+      r.error_in_file("--agent-id must be in 0..65535");
+    } else {
+      id = *overrides.agent_id;
+    }
+  }
+  if (overrides.domain_id) {
+    if (*overrides.domain_id < 0 || *overrides.domain_id > 232) {
+      r.error_in_file("--domain-id must be in 0..232");
+    } else {
+      s.domain_id = static_cast<std::uint32_t>(*overrides.domain_id);
+    }
+  }
+  if (overrides.can_interface) {
+    if (overrides.can_interface->size() >= 16) {
+      r.error_in_file("--can-interface is longer than a network interface name");
+    } else {
+      s.can.interface_name.fill('\0');
+      overrides.can_interface->copy(s.can.interface_name.data(), overrides.can_interface->size());
+    }
+  }
+  if (r.failed()) return r.joined();
+  s.agent_id = static_cast<std::uint16_t>(id);
+  s.robot.id = s.agent_id;
+  s.robot.period_s = s.period_s;
+  check_across_keys(r, root, s);
+  if (r.failed()) return r.joined();
+  const Status status = validate(s);
+  if (!is_ok(status)) {
+    r.error_in_file(explain(status));
+    return r.joined();
+  }
+  out = s;
+  return {};
+}
+
+std::string load_agent_file(const std::string& path, const SettingsOverrides& overrides, AgentSettings& out) {
+  std::ifstream in(path);
+  if (!in) return path + ": cannot be read\n";
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_agent_text(text.str(), path, overrides, out);
+}
+
+}  // namespace dfcov::agent

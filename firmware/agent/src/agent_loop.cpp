@@ -1,0 +1,256 @@
+#include "dfcov/agent/agent_loop.hpp"
+
+#include <cmath>
+
+#include "dfcov/agent/fault_bits.hpp"
+#include "dfcov/controller/decide/motion_model.hpp"
+#include "dfcov/controller/task/task_spec.hpp"
+
+namespace dfcov::agent {
+
+namespace {
+
+// Polls between two re-sends of StepDone{0}: a StepDone written before the simulator's reader
+// matched ours is lost (the topic is volatile), so "ready" is repeated until the first step.
+constexpr std::uint64_t kReadyRepeatPolls = 2000;
+
+drive::BaseGeometry geometry_of(const CanSettings& can) {
+  drive::BaseGeometry g;
+  g.kind = can.base == BaseKindSetting::mecanum ? drive::BaseKind::mecanum : drive::BaseKind::differential;
+  g.wheel_radius_m = can.wheel_radius_m;
+  g.track_width_m = can.track_width_m;
+  g.half_wheelbase_m = can.half_wheelbase_m;
+  g.half_track_m = can.half_track_m;
+  return g;
+}
+
+}  // namespace
+
+Status AgentLoop::setup(const AgentSettings& settings) {
+  if (set_up_) return Status::invalid_argument;
+  Status s = validate(settings);
+  if (!is_ok(s)) return s;
+  settings_ = settings;
+  TableParams params;
+  params.own_id = settings.agent_id;
+  params.period_s = settings.period_s;
+  params.timeout_s = settings.comms.neighbour_timeout_s;
+  params.forget_after_s = 10.0 * settings.comms.neighbour_timeout_s;
+  params.range_m = settings.comms.range_m;
+  s = table_.configure(params);
+  if (!is_ok(s)) return s;
+  pose_ = settings.start;
+  odometry_ = settings.start;
+
+  if (!settings.can.ideal()) {
+    drive::AxisConfig axes[4];
+    for (std::size_t i = 0; i < settings.can.nodes.size(); ++i) {
+      axes[i].node_id = settings.can.nodes[i];
+      axes[i].max_speed_revps = settings.can.max_wheel_revps;
+      axes[i].heartbeat_timeout_s = settings.can.heartbeat_timeout_s;
+    }
+    s = base_.configure(geometry_of(settings.can), Span<const drive::AxisConfig>(axes, settings.can.nodes.size()));
+    if (!is_ok(s)) return s;
+    s = base_.reset_odometry(settings.start);
+    if (!is_ok(s)) return s;
+    s = bus_.open(settings.can.interface_name.data(), base_);
+    if (!is_ok(s)) return Status::not_configured;
+    // On the simulator's clock a frame's wall-clock age means nothing.
+    bus_.use_receive_age(settings.clock == ClockKind::monotonic);
+  }
+
+  dds::LinkConfig link_config;
+  link_config.agent_id = settings.agent_id;
+  link_config.domain_id = settings.domain_id;
+  link_config.publishes = dds::kAgentPublishes;
+  link_config.subscribes = dds::kAgentSubscribes;
+  link_config.own_sensor_data_only = true;
+  s = link_.start(link_config);
+  if (!is_ok(s)) return s;
+  set_up_ = true;
+  if (settings.clock == ClockKind::monotonic) publish(descriptor_msg(settings.robot));
+  return Status::ok;
+}
+
+template <typename T>
+void AgentLoop::publish(const T& message) {
+  if (!is_ok(link_.publish(message))) {
+    ++counters_.publish_failures;
+    tick_faults_ |= kFaultDdsPublish;
+  }
+}
+
+bool AgentLoop::poll_lockstep() {
+  if (!set_up_ || shut_down_) return false;
+  take_missions();
+  take_mocap();
+  if (!joined_) {
+    if (!has_mission_) return false;
+    publish(descriptor_msg(settings_.robot));
+    dfcov_msg_StepDone ready{};
+    ready.agent_id = settings_.agent_id;
+    ready.step = 0;
+    publish(ready);
+    joined_ = true;
+    ready_polls_ = 0;
+    return false;
+  }
+  dfcov_msg_SimClock clock{};
+  dfcov_msg_SimClock latest{};
+  bool fresh = false;
+  while (link_.take(clock)) {
+    const std::uint64_t newest = fresh ? latest.step : counters_.last_step;
+    if (clock.step > newest && std::isfinite(clock.time_s)) {
+      latest = clock;
+      fresh = true;
+    } else {
+      ++counters_.clock_ignored;
+    }
+  }
+  if (!fresh) {
+    if (counters_.last_step == 0 && ++ready_polls_ % kReadyRepeatPolls == 0) {
+      dfcov_msg_StepDone ready{};
+      ready.agent_id = settings_.agent_id;
+      publish(ready);
+    }
+    return false;
+  }
+  counters_.last_step = latest.step;
+  tick(latest.time_s, latest.step, true);
+  return true;
+}
+
+void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
+  if (!set_up_ || shut_down_) return;
+  if (first_now_s_ < 0.0) first_now_s_ = now_s;
+  const bool overrun = overruns > counters_.loop_overruns;
+  counters_.loop_overruns = overruns;
+  dfcov_msg_SimClock clock{};
+  while (link_.take(clock)) {
+    if (!std::isfinite(clock.time_s)) {
+      ++counters_.clock_ignored;
+      continue;
+    }
+    has_clock_ = true;
+    clock_time_s_ = clock.time_s;
+    clock_arrival_s_ = now_s;
+  }
+  // The simulator's epoch when there is one, so every agent's stamps compare; else our own.
+  double t_s = has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_) : now_s - first_now_s_;
+  if (t_s < last_t_s_) t_s = last_t_s_;  // a SimClock behind our extrapolation: time does not go back
+  take_missions();
+  take_mocap();
+  tick_faults_ = overrun ? kFaultLoopOverrun : 0u;
+  tick(t_s, 0, false);
+}
+
+void AgentLoop::act(const ctrl::Command& command, double t_s) {
+  if (settings_.can.ideal()) {
+    odometry_ = ctrl::predict_pose(pose_, command, settings_.period_s);
+    return;
+  }
+  if (!base_started_) {
+    (void)base_.start(t_s);
+    base_started_ = true;
+  }
+  if (command.dynamics == ctrl::DynamicsKind::unicycle) {
+    (void)base_.command_unicycle(command.forward_mps, command.turn_radps);
+  } else {
+    (void)base_.command_world_velocity(command.velocity_mps.x(), command.velocity_mps.y(), command.turn_radps);
+  }
+  const std::uint32_t failures_before = bus_.counters().send_failures;
+  (void)bus_.transmit(t_s);
+  if (bus_.counters().send_failures != failures_before) {
+    ++counters_.can_transmit_failures;
+    tick_faults_ |= kFaultCanTransmit;
+  }
+}
+
+void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
+  if (lockstep) tick_faults_ = 0;
+  ++counters_.ticks;
+  last_t_s_ = t_s;
+  // (a) the drives' frames of the past period
+  if (!settings_.can.ideal()) bus_.receive(t_s);
+  // (b, c) missions and the fix were taken by the caller; the pose, then the team around it
+  pose_ = sense_pose(t_s);
+  table_.set_own_pose(pose_);
+  take_neighbours(t_s);
+
+  // (d) the controller
+  ctrl::TickReport report;
+  ctrl::Command command = ctrl::Command::stop(settings_.robot.dynamics);
+  if (has_mission_) {
+    const Status s = controller_.tick({t_s, pose_, table_.neighbours(t_s)}, report);
+    if (!is_ok(s)) {
+      ++counters_.controller_errors;
+      tick_faults_ |= kFaultControllerError;
+    }
+    command = report.command;
+    mode_ = report.mode;
+    take_coverage(t_s);
+  } else {
+    tick_faults_ |= kFaultNoMission;
+    mode_ = ctrl::Mode::stopped;
+    report.mode = mode_;
+    take_coverage(t_s);
+  }
+  // (e) the base: a controller that cannot move it still ticks; the fault is reported
+  act(command, t_s);
+  if (!settings_.can.ideal() && !base_.health().ok) {
+    tick_faults_ |= kFaultBaseUnhealthy;
+    ++counters_.base_unhealthy_ticks;
+  }
+  if (mission_fault_) tick_faults_ |= kFaultMissionRejected;
+  // (f) tell, StepDone last
+  tell(t_s, report);
+  if (lockstep) {
+    dfcov_msg_StepDone done{};
+    done.agent_id = settings_.agent_id;
+    done.step = step;
+    publish(done);
+  }
+}
+
+void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
+  dfcov_msg_AgentPose pose{};
+  pose.agent_id = settings_.agent_id;
+  pose.time_s = t_s;
+  pose.x_m = pose_.x_m;
+  pose.y_m = pose_.y_m;
+  pose.theta_rad = pose_.theta_rad;
+  pose.mode = static_cast<std::uint8_t>(mode_);
+  publish(pose);
+  if (has_mission_ && time_varying_) {
+    publish(to_msg(controller_.own_sample()));
+    for (std::int32_t i = 0; i < settings_.comms.tiles_per_tick; ++i) {
+      if (!is_ok(controller_.next_tile(tile_))) break;
+      to_msg(tile_, tile_msg_);
+      publish(tile_msg_);
+    }
+    publish(to_msg(controller_.own_claim()));
+  }
+  faults_ = tick_faults_;
+  dfcov_msg_AgentStatus status{};
+  status.agent_id = settings_.agent_id;
+  status.time_s = t_s;
+  status.mode = static_cast<std::uint8_t>(mode_);
+  status.local_error = report.xi_local;
+  status.loop_overruns = static_cast<std::uint32_t>(counters_.loop_overruns);
+  status.faults = faults_;
+  status.rejected_samples = verdicts_.rejected();
+  publish(status);
+}
+
+void AgentLoop::shutdown() {
+  if (!set_up_ || shut_down_) return;
+  shut_down_ = true;
+  if (!settings_.can.ideal()) {
+    // Zero, then idle, flushed out over a few periods of the clock we were on.
+    (void)base_.stop(last_t_s_);
+    for (int i = 1; i <= 3; ++i) (void)bus_.transmit(last_t_s_ + 1e-3 * i);
+  }
+  link_.stop();
+}
+
+}  // namespace dfcov::agent

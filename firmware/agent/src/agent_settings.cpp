@@ -1,0 +1,53 @@
+#include "dfcov/agent/agent_settings.hpp"
+
+#include <cmath>
+
+namespace dfcov::agent {
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+Status validate_can(const CanSettings& can) {
+  if (can.ideal()) return Status::ok;
+  const std::size_t wheels = can.base == BaseKindSetting::mecanum ? 4u : 2u;
+  if (can.nodes.size() != wheels) return Status::invalid_argument;
+  for (std::size_t i = 0; i < can.nodes.size(); ++i) {
+    if (can.nodes[i] > 63) return Status::invalid_argument;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (can.nodes[i] == can.nodes[j]) return Status::invalid_argument;
+    }
+  }
+  const bool geometry_ok = can.base == BaseKindSetting::mecanum
+                               ? positive(can.half_wheelbase_m) && positive(can.half_track_m)
+                               : positive(can.track_width_m);
+  if (!geometry_ok || !positive(can.wheel_radius_m) || !positive(can.max_wheel_revps) ||
+      !positive(can.heartbeat_timeout_s)) {
+    return Status::invalid_argument;
+  }
+  return Status::ok;
+}
+
+}  // namespace
+
+Status validate(const AgentSettings& settings) {
+  if (!positive(settings.period_s)) return Status::invalid_argument;
+  if (!std::isfinite(settings.comms.range_m) || settings.comms.range_m < 0.0) return Status::invalid_argument;
+  if (!positive(settings.comms.neighbour_timeout_s)) return Status::invalid_argument;
+  if (settings.comms.tiles_per_tick < 0 || settings.comms.tiles_per_tick > 256) return Status::invalid_argument;
+  if (!is_finite(settings.start)) return Status::not_finite;
+  if (settings.robot.id != settings.agent_id || settings.robot.period_s != settings.period_s) {
+    return Status::invalid_argument;
+  }
+  // A unicycle is a differential base, a single integrator a mecanum one (docs/processes.md).
+  if (!settings.can.ideal()) {
+    const bool matches = (settings.robot.dynamics == ctrl::DynamicsKind::unicycle) ==
+                         (settings.can.base == BaseKindSetting::differential);
+    if (!matches) return Status::invalid_argument;
+  }
+  const Status s = validate_can(settings.can);
+  if (!is_ok(s)) return s;
+  return ctrl::validate(settings.robot);
+}
+
+}  // namespace dfcov::agent

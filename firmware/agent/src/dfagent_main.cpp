@@ -1,0 +1,103 @@
+// dfagent: one robot as a process (docs/processes.md, docs/agent.md).
+//
+//   dfagent --config agents/agent_3.toml [--agent-id N] [--can-interface IF] [--domain-id D]
+//
+// Exit status: 0 after SIGINT/SIGTERM, 2 on a bad command line or agent file, 3 when DDS or
+// the CAN bus cannot be opened.
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "dfcov/agent/agent_file.hpp"
+#include "dfcov/agent/agent_loop.hpp"
+#include "dfcov/runtime/monotonic_clock.hpp"
+#include "dfcov/runtime/periodic_timer.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+void request_stop(int) { g_stop_requested = 1; }
+
+// Static storage: the loop holds the controller and the DDS mailboxes (megabytes).
+dfcov::agent::AgentLoop g_loop;
+
+void print_counters(const dfcov::agent::AgentLoop& loop) {
+  using dfcov::agent::Verdict;
+  const dfcov::agent::LoopCounters& c = loop.counters();
+  const dfcov::agent::VerdictCounters& v = loop.verdicts();
+  std::printf("dfagent %u end: ticks=%llu last_step=%llu missions_applied=%llu missions_rejected=%llu "
+              "mocap_fixes=%llu odometry_ticks=%llu controller_errors=%llu publish_failures=%llu "
+              "loop_overruns=%llu clock_ignored=%llu faults=0x%08x rejected=%u",
+              loop.settings().agent_id, static_cast<unsigned long long>(c.ticks),
+              static_cast<unsigned long long>(c.last_step), static_cast<unsigned long long>(c.missions_applied),
+              static_cast<unsigned long long>(c.missions_rejected), static_cast<unsigned long long>(c.mocap_fixes),
+              static_cast<unsigned long long>(c.odometry_ticks), static_cast<unsigned long long>(c.controller_errors),
+              static_cast<unsigned long long>(c.publish_failures), static_cast<unsigned long long>(c.loop_overruns),
+              static_cast<unsigned long long>(c.clock_ignored), loop.faults(), v.rejected());
+  for (std::size_t i = 1; i < dfcov::agent::kVerdictCount; ++i) {
+    const auto verdict = static_cast<Verdict>(i);
+    std::printf(" %s=%u", dfcov::agent::verdict_name(verdict), v.of(verdict));
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace dfcov;
+  std::string config_path;
+  agent::SettingsOverrides overrides;
+  std::int64_t agent_id = -1;
+  std::string can_interface;
+  std::int64_t domain_id = -1;
+  CLI::App app{"One robot of the team: DDS to the team and the simulator, CAN to its drives"};
+  app.add_option("--config", config_path, "agent file (TOML, docs/processes.md)")->required();
+  auto* id_option = app.add_option("--agent-id", agent_id, "overrides agent_id");
+  auto* can_option = app.add_option("--can-interface", can_interface, "overrides can.interface (\"\" = ideal)");
+  auto* domain_option = app.add_option("--domain-id", domain_id, "overrides dds.domain_id");
+  CLI11_PARSE(app, argc, argv);
+  if (id_option->count() > 0) overrides.agent_id = agent_id;
+  if (can_option->count() > 0) overrides.can_interface = can_interface;
+  if (domain_option->count() > 0) overrides.domain_id = domain_id;
+
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  agent::AgentSettings settings;
+  const std::string error = agent::load_agent_file(config_path, overrides, settings);
+  if (!error.empty()) {
+    std::fprintf(stderr, "%s", error.c_str());
+    return 2;
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  const Status s = g_loop.setup(settings);
+  const char* interface_name = settings.can.ideal() ? "(ideal)" : settings.can.interface_name.data();
+  if (!is_ok(s)) {
+    std::fprintf(stderr, "dfagent %u: set-up failed: %s (dds error %d, interface %s)\n", settings.agent_id,
+                 status_name(s), g_loop.link().last_dds_error(), interface_name);
+    return 3;
+  }
+  std::printf("dfagent %u: clock=%s period_s=%g domain=%u interface=%s\n", settings.agent_id,
+              settings.clock == agent::ClockKind::lockstep ? "lockstep" : "monotonic", settings.period_s,
+              settings.domain_id, interface_name);
+
+  // The run phase: no allocation from here on (the loop is tested for it).
+  if (settings.clock == agent::ClockKind::lockstep) {
+    const timespec nap{0, 100000};  // 100 µs between polls of the inboxes; never inside DDS
+    while (g_stop_requested == 0) {
+      if (!g_loop.poll_lockstep()) nanosleep(&nap, nullptr);
+    }
+  } else {
+    runtime::PeriodicTimer timer(static_cast<std::int64_t>(settings.period_s * 1e9));
+    while (g_stop_requested == 0) {
+      timer.wait_next();
+      g_loop.tick_monotonic(runtime::monotonic_now_s(), timer.overruns());
+    }
+  }
+  g_loop.shutdown();
+  print_counters(g_loop);
+  return 0;
+}

@@ -1,0 +1,42 @@
+# The agent (firmware/agent). Unit tests (label unit;agent) need neither DDS nor CAN; the loop
+# and process tests (dds;agent) run over Cyclone on the loopback configuration, each on a
+# private domain (tests/dds/dds_test_support.hpp), with ideal actuation (no vcan).
+if(TARGET dfcov_agent_core)
+  dfcov_add_test(NAME test_agent_neighbour_table SOURCES test_neighbour_table.cpp
+                 LIBS dfcov_agent_core LABELS unit agent)
+  dfcov_add_test(NAME test_agent_raster_assembler SOURCES test_raster_assembler.cpp
+                 LIBS dfcov_agent_core LABELS unit agent)
+  dfcov_add_test(NAME test_agent_file SOURCES test_agent_file.cpp
+                 LIBS dfcov_agent_file LABELS unit agent)
+  dfcov_add_test(NAME test_agent_mission_decoder SOURCES test_mission_decoder.cpp
+                 LIBS dfcov_agent_io LABELS unit agent)
+
+  # dfcov_add_agent_dds_test(NAME name SOURCES ... [LIBS ...]): + the loopback configuration.
+  function(dfcov_add_agent_dds_test)
+    cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+    dfcov_add_test(NAME ${T_NAME} SOURCES ${T_SOURCES} LIBS ${T_LIBS} LABELS dds agent)
+    target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds ${PROJECT_SOURCE_DIR}/tests/vcan)
+    get_test_property(${T_NAME} ENVIRONMENT _env)
+    set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV}" TIMEOUT 120)
+  endfunction()
+
+  dfcov_add_agent_dds_test(NAME test_agent_loop_allocation
+                           SOURCES test_agent_loop_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/dds/thread_counting_allocator.cpp
+                           LIBS dfcov_agent_loop)
+  dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
+  target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")
+  add_dependencies(test_dfagent_process dfagent)
+endif()
+
+# With drives: dfagent over vcan (scripts/run-with-vcan.sh) against the emulated drives (dfdrives).
+if(TARGET dfcov_agent_core AND TARGET dfdrives)
+  dfcov_add_test(NAME test_dfagent_can SOURCES test_dfagent_can.cpp LIBS dfcov_dds_link dfcov_agent_core
+                 LABELS vcan dds agent RUNNER ${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh)
+  target_include_directories(test_dfagent_can PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds ${PROJECT_SOURCE_DIR}/tests/vcan)
+  target_compile_definitions(test_dfagent_can PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>"
+                                                      DFDRIVES_PATH="$<TARGET_FILE:dfdrives>")
+  add_dependencies(test_dfagent_can dfagent dfdrives)
+  get_test_property(test_dfagent_can ENVIRONMENT _env)
+  set_tests_properties(test_dfagent_can PROPERTIES
+    ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV};DFCOV_VCAN_COUNT=1" TIMEOUT 180)
+endif()

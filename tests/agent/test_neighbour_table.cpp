@@ -1,0 +1,203 @@
+// NeighbourTable (firmware/agent/neighbour_table.hpp): who is known, which poses and messages are
+// used, expiry (covering → false, then forgotten), the R_com filter, and the rejection reasons.
+#include <cmath>
+#include <limits>
+
+#include "dfcov/agent/input_verdict.hpp"
+#include "dfcov/agent/neighbour_table.hpp"
+#include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+
+namespace {
+
+using dfcov::Pose;
+using dfcov::agent::check_stamp;
+using dfcov::agent::kNeighbourCapacity;
+using dfcov::agent::NeighbourDescriptor;
+using dfcov::agent::NeighbourPose;
+using dfcov::agent::NeighbourTable;
+using dfcov::agent::TableParams;
+using dfcov::agent::Verdict;
+using dfcov::agent::VerdictCounters;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+TableParams params(double range_m = 0.0) {
+  TableParams p;
+  p.own_id = 1;
+  p.period_s = 0.05;
+  p.timeout_s = 1.0;
+  p.forget_after_s = 10.0;
+  p.range_m = range_m;
+  return p;
+}
+
+NeighbourDescriptor descriptor(std::uint16_t id) {
+  NeighbourDescriptor d;
+  d.id = id;
+  d.max_speed_mps = 1.0;
+  d.max_turn_radps = 1.0;
+  d.collision_radius_m = 0.5;
+  d.comms_radius_m = 2.0;
+  return d;
+}
+
+NeighbourPose pose(std::uint16_t id, double t_s, double x_m, double y_m = 0.0) {
+  NeighbourPose p;
+  p.id = id;
+  p.time_s = t_s;
+  p.pose = Pose{x_m, y_m, 0.0};
+  return p;
+}
+
+#define ASSERT_VERDICT(expected, actual) assert_string_equal(verdict_name(expected), verdict_name(actual))
+
+void a_pose_needs_a_descriptor_first(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  ASSERT_VERDICT(Verdict::unknown_id, t.add_pose(pose(2, 1.0, 3.0), 1.0));
+  assert_int_equal(t.neighbours(1.0).size(), 0);
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  assert_int_equal(t.neighbours(1.0).size(), 0);  // known, but nowhere yet
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 3.0), 1.0));
+  const auto n = t.neighbours(1.0);
+  assert_int_equal(n.size(), 1);
+  assert_int_equal(n[0].id, 2);
+  assert_true(n[0].covering);
+  assert_close(n[0].adf.pose.x_m, 3.0, 0.0, 0.0);
+  assert_close(n[0].adf.params.sigma_x_m, 1.0, 0.0, 0.0);
+}
+
+void own_id_and_non_finite_are_rejected(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  ASSERT_VERDICT(Verdict::own_id, t.add_descriptor(descriptor(1)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::own_id, t.add_pose(pose(1, 1.0, 0.0), 1.0));
+  ASSERT_VERDICT(Verdict::not_finite, t.add_pose(pose(2, 1.0, kNan), 1.0));
+  ASSERT_VERDICT(Verdict::not_finite, t.add_pose(pose(2, kNan, 0.0), 1.0));
+  NeighbourPose p = pose(2, 1.0, 0.0);
+  p.pose.theta_rad = std::numeric_limits<double>::infinity();
+  ASSERT_VERDICT(Verdict::not_finite, t.add_pose(p, 1.0));
+  assert_int_equal(t.neighbours(1.0).size(), 0);  // nothing bad got in
+  NeighbourDescriptor d = descriptor(3);
+  d.adf.sigma_x_m = kNan;
+  ASSERT_VERDICT(Verdict::not_finite, t.add_descriptor(d));
+  d.adf.sigma_x_m = -1.0;
+  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d));
+  d = descriptor(3);
+  d.dynamics = static_cast<dfcov::ctrl::DynamicsKind>(7);
+  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d));
+  assert_null(t.descriptor(3));
+}
+
+void time_only_moves_forward_and_stays_plausible(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 5.0, 1.0), 5.0));
+  ASSERT_VERDICT(Verdict::stale, t.add_pose(pose(2, 5.0, 2.0), 5.0));   // duplicate
+  ASSERT_VERDICT(Verdict::stale, t.add_pose(pose(2, 4.95, 2.0), 5.0));  // out of order
+  ASSERT_VERDICT(Verdict::future, t.add_pose(pose(2, 5.2, 2.0), 5.1));  // > one period ahead
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 5.15, 2.0), 5.1));  // within one period
+  assert_close(t.neighbours(5.1)[0].adf.pose.x_m, 2.0, 0.0, 0.0);
+  ASSERT_VERDICT(Verdict::too_old, check_stamp(params(), 3.99, 5.0));
+  ASSERT_VERDICT(Verdict::accepted, check_stamp(params(), 4.0, 5.0));
+}
+
+void a_silent_neighbour_stops_covering_then_is_forgotten(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 4.0), 1.0));
+  assert_true(t.neighbours(2.0)[0].covering);         // 1 s: still within the timeout
+  auto n = t.neighbours(2.01);
+  assert_int_equal(n.size(), 1);
+  assert_false(n[0].covering);                        // silent: avoided, not covering
+  assert_close(n[0].adf.pose.x_m, 4.0, 0.0, 0.0);  // where it was last seen
+  assert_int_equal(t.neighbours(11.0).size(), 1);
+  assert_int_equal(t.neighbours(11.01).size(), 0);    // forgotten after 10 s
+  assert_non_null(t.descriptor(2));                   // but still known: it may speak again
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 12.0, 5.0), 12.0));
+  assert_true(t.neighbours(12.0)[0].covering);
+}
+
+void the_comms_range_filters_neighbours_and_their_messages(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params(5.0))), 0);
+  t.set_own_pose(Pose{0.0, 0.0, 0.0});
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(3)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 3.0, 4.0), 1.0));   // 5 m: in range
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(3, 1.0, 3.0, 4.01), 1.0));  // just beyond
+  const auto n = t.neighbours(1.0);
+  assert_int_equal(n.size(), 1);
+  assert_int_equal(n[0].id, 2);
+  ASSERT_VERDICT(Verdict::accepted, t.admit_sample(2, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::out_of_range, t.admit_sample(3, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::out_of_range, t.admit(3, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::out_of_range, t.admit_claim(3, 1.0, 1.0));
+  t.set_own_pose(Pose{1.0, 1.0, 0.0});  // we moved: 3 comes into range
+  assert_int_equal(t.neighbours(1.0).size(), 2);
+  ASSERT_VERDICT(Verdict::accepted, t.admit(3, 1.0, 1.0));
+}
+
+void sample_and_claim_streams_have_their_own_order(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  ASSERT_VERDICT(Verdict::unknown_id, t.admit_sample(2, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::own_id, t.admit_sample(1, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::accepted, t.admit_sample(2, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::stale, t.admit_sample(2, 1.0, 1.0));
+  ASSERT_VERDICT(Verdict::accepted, t.admit_claim(2, 1.0, 1.0));  // not affected by the samples
+  ASSERT_VERDICT(Verdict::stale, t.admit_claim(2, 0.9, 1.0));
+  ASSERT_VERDICT(Verdict::not_finite, t.admit(2, kNan, 1.0));
+  ASSERT_VERDICT(Verdict::future, t.admit(2, 1.1, 1.0));
+  ASSERT_VERDICT(Verdict::too_old, t.admit(2, -0.5, 1.0));
+  ASSERT_VERDICT(Verdict::accepted, t.admit(2, 0.5, 1.0));  // tiles: no per-id order
+  ASSERT_VERDICT(Verdict::accepted, t.admit(2, 0.5, 1.0));
+}
+
+void the_table_has_a_fixed_capacity(void** /*state*/) {
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(params())), 0);
+  for (std::size_t i = 0; i < kNeighbourCapacity; ++i) {
+    const auto id = static_cast<std::uint16_t>(10 + i);
+    ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(id)));
+    ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(id, 1.0, static_cast<double>(i)), 1.0));
+  }
+  ASSERT_VERDICT(Verdict::table_full, t.add_descriptor(descriptor(500)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(10)));  // an update still fits
+  assert_int_equal(t.neighbours(1.0).size(), kNeighbourCapacity);
+  TableParams bad = params();
+  bad.forget_after_s = 0.5;  // shorter than the timeout
+  assert_int_not_equal(static_cast<int>(t.configure(bad)), 0);
+}
+
+void counters_sum_rejections_but_not_range_drops(void** /*state*/) {
+  VerdictCounters c;
+  c.count(Verdict::accepted);
+  c.count(Verdict::not_finite);
+  c.count(Verdict::unknown_id);
+  c.count(Verdict::unknown_id);
+  c.count(Verdict::out_of_range);
+  assert_int_equal(c.rejected(), 3);
+  assert_int_equal(c.of(Verdict::unknown_id), 2);
+  assert_int_equal(c.of(Verdict::out_of_range), 1);
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(a_pose_needs_a_descriptor_first),
+      cmocka_unit_test(own_id_and_non_finite_are_rejected),
+      cmocka_unit_test(time_only_moves_forward_and_stays_plausible),
+      cmocka_unit_test(a_silent_neighbour_stops_covering_then_is_forgotten),
+      cmocka_unit_test(the_comms_range_filters_neighbours_and_their_messages),
+      cmocka_unit_test(sample_and_claim_streams_have_their_own_order),
+      cmocka_unit_test(the_table_has_a_fixed_capacity),
+      cmocka_unit_test(counters_sum_rejections_but_not_range_drops),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
