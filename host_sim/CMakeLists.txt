@@ -23,8 +23,20 @@ target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov
                                PRIVATE nlohmann_json::nlohmann_json)
 dfcov_warnings(dfcov_sim)
 
+# The process mode needs the DDS link and SocketCAN (Linux).
+set(DFCOV_SIM_HAS_PROCESSES OFF)
+if(DFCOV_BUILD_DDS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(DFCOV_SIM_HAS_PROCESSES ON)
+  add_subdirectory(processes)
+endif()
+
 add_executable(dfsim app/dfsim_main.cpp)
 target_link_libraries(dfsim PRIVATE dfcov_sim CLI11::CLI11)
+if(DFCOV_SIM_HAS_PROCESSES)
+  target_link_libraries(dfsim PRIVATE dfcov_sim_processes)
+  target_compile_definitions(dfsim PRIVATE DFCOV_SIM_HAS_PROCESSES=1
+                                           DFCOV_SIM_VCAN_RUNNER="${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh")
+endif()
 dfcov_warnings(dfsim)
 
 # Emulated motor drives on a real SocketCAN interface.

@@ -68,7 +68,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   std::vector<Vec2> bodies;
   std::vector<ctrl::Command> commands(agents.size());
   double xi0 = 0.0;
-  const bool coverage_task = ctrl::is_time_varying(scenario.mission.task.kind);
+  bool coverage_task = ctrl::is_time_varying(scenario.mission.task.kind);
+  std::size_t next_retask = 0;
+  bool reset_xi0 = true;
   std::vector<ctrl::CoverageSample> samples;
   MessageBus bus(scenario.comms);
   std::vector<Vec2> positions(agents.size());
@@ -86,6 +88,23 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       }
     }
 
+    // [[retask]]: every controller gets the new mission; the truth follows the new task and
+    // ξ/ξ0 is measured from its start.
+    while (next_retask < scenario.retasks.size() && t_s + 1e-9 >= scenario.retasks[next_retask].at_s) {
+      const RetaskSpec& retask = scenario.retasks[next_retask++];
+      const ctrl::Mission mission{retask.task, scenario.mission.cost};
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        Status s = agents[i].controller->set_mission(mission);
+        if (is_ok(s) && !retask.raster.empty()) {
+          s = agents[i].controller->set_density_raster(Span<const float>(retask.raster.data(), retask.raster.size()));
+        }
+        if (!is_ok(s)) ++log.controller_errors[i];
+      }
+      truth = GroundTruth(scenario.grid, mission, retask.raster, scenario.agents.front().config.radii.safety_m);
+      coverage_task = ctrl::is_time_varying(mission.task.kind);
+      reset_xi0 = true;
+    }
+
     // The true information I: every covering agent's pose at t, held since the last step.
     if (coverage_task) {
       samples.clear();
@@ -101,7 +120,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     const bool logged = step % scenario.log_every_steps == 0 || step == total_steps;
     bool mapped = false;
     for (std::int64_t s : map_steps) mapped = mapped || s == step;
-    if (logged || mapped) {
+    if (logged || mapped || reset_xi0) {
       covering.clear();
       bodies.clear();
       for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -109,7 +128,8 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         if (!agents[i].dead) covering.push_back({scenario.agents[i].config.adf, agents[i].pose});
       }
       const TruthMetrics m = truth.update(covering, bodies);
-      if (step == 0) xi0 = m.xi;
+      if (reset_xi0) xi0 = m.xi;
+      reset_xi0 = false;
       if (logged) {
         log.metrics.push_back({t_s, m, xi0 > 0.0 ? m.xi / xi0 : 0.0});
         for (std::size_t i = 0; i < agents.size(); ++i) {

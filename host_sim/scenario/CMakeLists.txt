@@ -17,6 +17,7 @@ add_library(dfcov_sim_scenario STATIC
   output_section.cpp
   raster_csv.cpp
   raster_value_check.cpp
+  retask_section.cpp
   scenario_error.cpp
   table_view.cpp
   task_section.cpp

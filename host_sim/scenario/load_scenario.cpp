@@ -11,6 +11,7 @@
 #include "scenario/faults_section.hpp"
 #include "scenario/file_text.hpp"
 #include "scenario/output_section.hpp"
+#include "scenario/retask_section.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/task_section.hpp"
 #include "scenario/time_section.hpp"
@@ -25,7 +26,7 @@ using namespace scenario_read;
 
 const std::vector<std::string_view> kTopLevelKeys = {
     "name", "description", "world", "time", "task", "cost", "collision", "defaults", "agents",
-    "faults", "comms", "output"};
+    "faults", "retask", "comms", "output"};
 
 // A top-level table; a missing required one has no line to point at.
 TableView section(const TableView& root, std::string_view key, Need need, Diagnostics& diag) {
@@ -80,6 +81,7 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   agents_context.radii = radii;
   const AgentsRead agents = read_agents(root, agents_context, diag);
   std::vector<FaultSpec> faults = read_faults(root, agents, timing.duration_s, diag);
+  std::vector<RetaskSpec> retasks = read_retasks(root, grid, base_dir, timing.duration_s, diag);
   const std::optional<CommsSpec> comms = read_comms(root.sub("comms", diag), diag);
   OutputRead output = read_output(root.sub("output", diag), timing.duration_s, diag);
 
@@ -95,6 +97,7 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   if (cost) s.mission.cost = *cost;
   s.agents = agents.agents;
   s.faults = std::move(faults);
+  s.retasks = std::move(retasks);
   if (comms) s.comms = *comms;
   s.task_map_times_s = std::move(output.task_map_times_s);
 }

@@ -26,6 +26,14 @@ struct FaultSpec {
   double at_s = 0.0;
 };
 
+// [[retask]]: at at_s a new mission (a new mission_id) replaces the current task; the cost
+// stays the scenario's.
+struct RetaskSpec {
+  double at_s = 0.0;
+  ctrl::TaskSpec task{};
+  std::vector<float> raster;  // a raster density of the new task, as Scenario::density_raster
+};
+
 // How messages travel between agents in the simulator (pose samples, waypoint claims, tiles).
 struct CommsSpec {
   double range_m = 0.0;           // R_com; 0 means unlimited
@@ -50,6 +58,7 @@ struct Scenario {
 
   std::vector<AgentSpec> agents;
   std::vector<FaultSpec> faults;
+  std::vector<RetaskSpec> retasks;  // in time order
   CommsSpec comms{};
 
   std::vector<double> task_map_times_s;  // when to draw the task map picture

@@ -153,8 +153,11 @@ void flooding_keeps_the_newest_set_point_per_axis(void**) {
   // frames, which would hide exactly what this test checks.
   float last[2] = {0.0f, 0.0f};
   ReceivedFrame received;
+  // attempts = 0: only what has already arrived, without waiting (the flood must outpace the
+  // token bucket, so the sending loop never sleeps).
   const auto drain = [&](int attempts) {
-    while (receive_within(listener, received, attempts)) {
+    while (attempts == 0 ? listener.receive(received) == ReceiveOutcome::frame
+                         : receive_within(listener, received, attempts)) {
       Message m;
       assert_int_equal(dfcov::can::decode(received.frame, m), 0);
       last[m.node_id - 4] = m.input_velocity_revps;
@@ -165,7 +168,7 @@ void flooding_keeps_the_newest_set_point_per_axis(void**) {
     assert_int_equal(robot.send(set_velocity(4, static_cast<float>(i))), 0);
     assert_int_equal(robot.send(set_velocity(5, static_cast<float>(-i))), 0);
     assert_true(robot.queue().size() <= 2);  // one slot per axis, however long the burst
-    drain(1);
+    if (i % 32 == 0) drain(0);
   }
   assert_true(robot.counters().frames_queued > 0);  // the flood did reach ENOBUFS
   assert_true(robot.queue().replaced() > 0);

@@ -1,0 +1,32 @@
+#pragma once
+// The agent file (docs/processes.md, "The agent file") the simulator writes for every robot of
+// a scenario: the robot's own configuration, its CAN base and its DDS domain. Gains, the task
+// and the grid travel with the Mission instead.
+#include <string>
+
+#include "dfcov/drive/base_kinematics.hpp"
+#include "scenario/scenario.hpp"
+
+namespace dfcov::sim {
+
+struct AgentFileOptions {
+  std::string can_interface;      // "<prefix><index>"
+  std::uint32_t domain_id = 0;
+  bool realtime = false;          // clock = "monotonic" instead of "lockstep"
+  double neighbour_timeout_s = 1.0;
+};
+
+// The base every agent of a dynamics gets: unicycle → differential (nodes 1, 2), single
+// integrator → mecanum (nodes 1..4); wheel radius 0.05 m, track 0.3 m, half wheelbase and
+// half track 0.15 m.
+drive::BaseGeometry base_geometry_for(ctrl::DynamicsKind dynamics);
+// The wheel speed limit: the fastest wheel at full speed and full turn rate, with 50 % margin.
+double max_wheel_revps_for(const AgentSpec& agent);
+
+std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, const AgentFileOptions& options);
+
+// DIR/agents/agent_<id>.toml; empty on success, else what failed.
+std::string agent_file_path(const std::string& out_dir, std::uint16_t agent_id);
+std::string write_agent_file(const std::string& path, const std::string& text);
+
+}  // namespace dfcov::sim

@@ -1,0 +1,429 @@
+#include "processes/process_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+#include "processes/agent_file.hpp"
+#include "processes/agent_process.hpp"
+#include "processes/mission_message.hpp"
+#include "processes/robot_plant.hpp"
+#include "processes/world_link.hpp"
+#include "world/ground_truth.hpp"
+
+namespace dfcov::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_interrupt(int) { g_interrupted = 1; }
+
+// Restores the previous handlers however the run ends.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted = 0;
+    old_int_ = std::signal(SIGINT, on_interrupt);
+    old_term_ = std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+
+ private:
+  void (*old_int_)(int) = SIG_DFL;
+  void (*old_term_)(int) = SIG_DFL;
+};
+
+std::int64_t step_of(double t_s, double period_s) { return static_cast<std::int64_t>(std::llround(t_s / period_s)); }
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct WorldAgent {
+  std::uint16_t id = 0;
+  std::unique_ptr<RobotPlant> plant;
+  std::unique_ptr<AgentProcess> process;
+  std::string mode = "stopped";  // until its first AgentPose
+  std::int64_t last_step_done = -1;
+  bool described = false;
+  bool killed_by_fault = false;
+  AgentOutcome outcome;
+};
+
+struct Retask {
+  double at_s = 0.0;
+  ctrl::Mission mission{};
+  std::vector<float> raster;
+  bool done = false;
+};
+
+const char* pose_mode_name(std::uint8_t mode) {
+  return mode <= static_cast<std::uint8_t>(ctrl::Mode::idle) ? ctrl::mode_name(static_cast<ctrl::Mode>(mode))
+                                                              : "unknown";
+}
+
+class World {
+ public:
+  World(const Scenario& scenario, const ProcessRunOptions& options, ProcessResult& result)
+      : scenario_(scenario), options_(options), result_(result), log_(result.log) {}
+  ~World() { stop_all(); }
+
+  std::string run(const ProgressFn& progress);
+
+ private:
+  std::string prepare();
+  std::string publish_mission(std::uint32_t mission_id, const ctrl::Mission& mission, const std::vector<float>& raster);
+  std::string join();
+  void mark_dead(WorldAgent& agent, double t_s);
+  void take_agent_messages();
+  void wait_steps(std::int64_t step, double t_s);
+  void apply_events(double t_s);
+  void record(std::int64_t step, double t_s);
+  void finish_agent(WorldAgent& agent);
+  void stop_all();
+
+  const Scenario& scenario_;
+  const ProcessRunOptions& options_;
+  ProcessResult& result_;
+  RunLog& log_;
+  WorldLink link_;
+  std::vector<WorldAgent> agents_;
+  std::map<std::uint16_t, std::size_t> index_of_;
+  std::vector<Retask> retasks_;
+  std::vector<bool> fault_done_;
+  std::unique_ptr<GroundTruth> truth_;
+  ctrl::Mission mission_{};
+  std::vector<float> raster_;
+  std::uint32_t mission_id_ = 1;
+  double xi0_ = 0.0;
+  bool reset_xi0_ = true;
+  std::vector<std::int64_t> map_steps_;
+};
+
+std::string World::prepare() {
+  const std::uint32_t domain = options_.domain_id >= 0 ? static_cast<std::uint32_t>(options_.domain_id)
+                                                        : 1U + static_cast<std::uint32_t>(getpid() % 99);
+  result_.domain_id = domain;
+  std::error_code ec;
+  std::filesystem::create_directories(options_.out_dir + "/agents", ec);
+  if (ec) return "cannot create " + options_.out_dir + "/agents: " + ec.message();
+  const std::string executable =
+      options_.agent_executable.empty() ? default_agent_executable() : options_.agent_executable;
+  if (access(executable.c_str(), X_OK) != 0) return "no agent executable at " + executable;
+
+  if (const std::string e = link_.start(domain); !e.empty()) return e;
+  mission_ = scenario_.mission;
+  raster_ = scenario_.density_raster;
+  if (const std::string e = publish_mission(mission_id_, mission_, raster_); !e.empty()) return e;
+
+  for (std::size_t i = 0; i < scenario_.agents.size(); ++i) {
+    const AgentSpec& spec = scenario_.agents[i];
+    WorldAgent agent;
+    agent.id = spec.config.id;
+    agent.outcome.id = spec.config.id;
+    AgentFileOptions file;
+    file.can_interface = options_.can_prefix + std::to_string(i);
+    file.domain_id = domain;
+    file.realtime = options_.realtime;
+    const std::string path = agent_file_path(options_.out_dir, spec.config.id);
+    if (const std::string e = write_agent_file(path, agent_file_text(scenario_, spec, file)); !e.empty()) return e;
+
+    RobotPlantConfig plant;
+    plant.interface_name = file.can_interface;
+    plant.geometry = base_geometry_for(spec.config.dynamics);
+    plant.max_wheel_revps = max_wheel_revps_for(spec);
+    plant.start = spec.start;
+    agent.plant = std::make_unique<RobotPlant>();
+    if (const std::string e = agent.plant->open(plant); !e.empty()) return "agent " + std::to_string(agent.id) + ": " + e;
+
+    agent.process = std::make_unique<AgentProcess>();
+    const std::string log_path = options_.out_dir + "/agents/agent_" + std::to_string(agent.id) + ".log";
+    if (const std::string e = agent.process->start(executable, {"--config", path}, log_path); !e.empty()) {
+      return "agent " + std::to_string(agent.id) + ": " + e;
+    }
+    index_of_[agent.id] = agents_.size();
+    agents_.push_back(std::move(agent));
+  }
+  for (const RetaskSpec& r : scenario_.retasks) retasks_.push_back({r.at_s, {r.task, scenario_.mission.cost}, r.raster, false});
+  fault_done_.assign(scenario_.faults.size(), false);
+  return {};
+}
+
+std::string World::publish_mission(std::uint32_t mission_id, const ctrl::Mission& mission,
+                                   const std::vector<float>& density) {
+  const bool raster = mission.task.density_source == ctrl::DensitySource::raster && !density.empty();
+  const ctrl::Gains gains = scenario_.agents.empty() ? ctrl::Gains{} : scenario_.agents.front().config.gains;
+  // The tiles first: an agent that has the mission then finds its raster complete.
+  if (raster) {
+    for (const dfcov_msg_DensityTile& tile : density_tiles(mission_id, scenario_.grid, density)) {
+      if (!link_.publish_density_tile(tile)) return "DensityTile not written";
+    }
+    if (!link_.flush(dds::Topic::density_tile)) return "DensityTile not written";
+  }
+  if (!link_.publish_mission(mission_message(mission_id, mission, gains, scenario_.grid, raster)) ||
+      !link_.flush(dds::Topic::mission)) {
+    return "Mission not written";
+  }
+  return {};
+}
+
+void World::mark_dead(WorldAgent& agent, double t_s) {
+  if (agent.outcome.dead) return;
+  agent.outcome.dead = true;
+  agent.outcome.dead_at_s = t_s;
+  agent.mode = "dead";
+}
+
+void World::take_agent_messages() {
+  dds::DdsLink& link = link_.link();
+  dfcov_msg_StepDone done{};
+  while (link.take(done)) {
+    const auto it = index_of_.find(done.agent_id);
+    if (it == index_of_.end()) continue;
+    WorldAgent& a = agents_[it->second];
+    a.last_step_done = std::max<std::int64_t>(a.last_step_done, static_cast<std::int64_t>(done.step));
+  }
+  dfcov_msg_AgentPose pose{};
+  while (link.take(pose)) {
+    const auto it = index_of_.find(pose.agent_id);
+    if (it == index_of_.end() || agents_[it->second].outcome.dead) continue;
+    agents_[it->second].mode = pose_mode_name(pose.mode);
+  }
+  dfcov_msg_AgentDescriptor descriptor{};
+  while (link.take(descriptor)) {
+    const auto it = index_of_.find(descriptor.agent_id);
+    if (it != index_of_.end()) agents_[it->second].described = true;
+  }
+  dfcov_msg_AgentStatus status{};
+  while (link.take(status)) {
+  }
+}
+
+std::string World::join() {
+  const auto start = Clock::now();
+  for (;;) {
+    take_agent_messages();
+    bool all_ready = true;
+    for (WorldAgent& a : agents_) {
+      if (!a.process->alive()) {
+        return "agent " + std::to_string(a.id) + " exited during the join (see its log in " + options_.out_dir +
+               "/agents)";
+      }
+      // A real-time agent may never say StepDone: its descriptor says it is there.
+      all_ready = all_ready && (a.last_step_done >= 0 || (options_.realtime && a.described));
+    }
+    if (all_ready) return {};
+    if (g_interrupted != 0) return "interrupted";
+    if (seconds_since(start) > options_.join_timeout_s) {
+      std::string missing;
+      for (const WorldAgent& a : agents_) {
+        if (a.last_step_done < 0) missing += " " + std::to_string(a.id);
+      }
+      return "agents not ready after " + std::to_string(options_.join_timeout_s) + " s:" + missing;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+void World::wait_steps(std::int64_t step, double t_s) {
+  const auto start = Clock::now();
+  for (std::int64_t polls = 0;; ++polls) {
+    take_agent_messages();
+    bool all_done = true;
+    for (WorldAgent& a : agents_) {
+      if (a.outcome.dead) continue;
+      if (a.last_step_done >= step) continue;
+      // A process that is gone will never answer.
+      if (polls % 64 == 0 && !a.process->alive()) {
+        mark_dead(a, t_s);
+        continue;
+      }
+      all_done = false;
+    }
+    if (all_done || g_interrupted != 0) return;
+    // Reading the clock is a system call (expensive under user-mode Linux): not every poll.
+    if (polls % 16 == 15 && seconds_since(start) > options_.step_timeout_s) {
+      for (WorldAgent& a : agents_) {
+        if (a.outcome.dead || a.last_step_done >= step) continue;
+        // Dead means dead: a late agent would otherwise go on driving without the world
+        // waiting for it. Its drives' watchdogs then stop its wheels, as for a crash.
+        a.outcome.peak_rss_kb = std::max(a.outcome.peak_rss_kb, a.process->peak_rss_kb());
+        a.process->kill_now();
+        mark_dead(a, t_s);
+      }
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
+void World::apply_events(double t_s) {
+  for (std::size_t f = 0; f < scenario_.faults.size(); ++f) {
+    const FaultSpec& fault = scenario_.faults[f];
+    if (fault_done_[f] || fault.kind != FaultKind::agent_stops || t_s + 1e-9 < fault.at_s) continue;
+    fault_done_[f] = true;
+    const auto it = index_of_.find(fault.agent_id);
+    if (it == index_of_.end()) continue;
+    WorldAgent& a = agents_[it->second];
+    a.outcome.peak_rss_kb = std::max(a.outcome.peak_rss_kb, a.process->peak_rss_kb());
+    a.process->kill_now();
+    a.outcome.killed = true;
+    mark_dead(a, t_s);
+  }
+  for (Retask& r : retasks_) {
+    if (r.done || t_s + 1e-9 < r.at_s) continue;
+    r.done = true;
+    mission_ = r.mission;
+    raster_ = r.raster;
+    ++mission_id_;
+    (void)publish_mission(mission_id_, mission_, raster_);
+    // The truth follows the new task from here; ξ/ξ0 is measured against its start.
+    const double safety_m = scenario_.agents.empty() ? 0.0 : scenario_.agents.front().config.radii.safety_m;
+    truth_ = std::make_unique<GroundTruth>(scenario_.grid, mission_, raster_, safety_m);
+    reset_xi0_ = true;
+  }
+}
+
+void World::record(std::int64_t step, double t_s) {
+  const std::int64_t total_steps = step_of(scenario_.duration_s, scenario_.period_s);
+  if (ctrl::is_time_varying(mission_.task.kind)) {
+    std::vector<ctrl::CoverageSample> samples;
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      if (agents_[i].outcome.dead) continue;
+      samples.push_back({agents_[i].id, t_s, scenario_.period_s, {scenario_.agents[i].config.adf, agents_[i].plant->pose()}});
+    }
+    truth_->integrate(t_s, samples);
+  }
+  const bool logged = step % scenario_.log_every_steps == 0 || step == total_steps;
+  const bool mapped = std::find(map_steps_.begin(), map_steps_.end(), step) != map_steps_.end();
+  if (!logged && !mapped && !reset_xi0_) return;
+  std::vector<ctrl::PlacedAdf> covering;
+  std::vector<Vec2> bodies;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    bodies.push_back(agents_[i].plant->pose().position());
+    if (!agents_[i].outcome.dead) covering.push_back({scenario_.agents[i].config.adf, agents_[i].plant->pose()});
+  }
+  const TruthMetrics m = truth_->update(covering, bodies);
+  if (reset_xi0_) {
+    xi0_ = m.xi;
+    reset_xi0_ = false;
+  }
+  if (logged) {
+    log_.metrics.push_back({t_s, m, xi0_ > 0.0 ? m.xi / xi0_ : 0.0});
+    for (const WorldAgent& a : agents_) log_.agents.push_back({t_s, a.id, a.plant->pose(), a.mode, 0.0});
+  }
+  if (mapped) {
+    MapSnapshot snap{t_s, truth_->desired_map(), truth_->coverage(), {}};
+    for (const WorldAgent& a : agents_) snap.poses.push_back(a.plant->pose());
+    log_.maps.push_back(std::move(snap));
+  }
+}
+
+void World::finish_agent(WorldAgent& a) {
+  a.outcome.peak_rss_kb = std::max(a.outcome.peak_rss_kb, a.process->peak_rss_kb());
+  a.process->stop();
+  a.outcome.exit_status = a.process->exit_status();
+  a.outcome.steps_done = std::max<std::int64_t>(0, a.last_step_done);
+  const DriveBank& bank = a.plant->drives();
+  for (std::size_t k = 0; k < bank.axis_count(); ++k) {
+    a.outcome.axis_errors.push_back(bank.axis(k).axis_error());
+    a.outcome.axis_states.push_back(bank.axis(k).axis_state());
+    a.outcome.watchdog_trips += bank.axis(k).counters().watchdog_trips;
+  }
+}
+
+void World::stop_all() {
+  for (WorldAgent& a : agents_) {
+    if (a.process) a.process->stop();
+  }
+  link_.stop();
+}
+
+std::string World::run(const ProgressFn& progress) {
+  const auto wall_start = Clock::now();
+  log_.mode = "processes";
+  for (const AgentSpec& spec : scenario_.agents) log_.agent_ids.push_back(spec.config.id);
+  log_.controller_errors.assign(scenario_.agents.size(), 0);
+  const double safety_m = scenario_.agents.empty() ? 0.0 : scenario_.agents.front().config.radii.safety_m;
+  truth_ = std::make_unique<GroundTruth>(scenario_.grid, scenario_.mission, scenario_.density_raster, safety_m);
+  for (double t : scenario_.task_map_times_s) map_steps_.push_back(step_of(t, scenario_.period_s));
+
+  if (const std::string e = prepare(); !e.empty()) return e;
+  if (const std::string e = join(); !e.empty()) return e;
+
+  const double period_s = scenario_.period_s;
+  const std::int64_t total_steps = step_of(scenario_.duration_s, period_s);
+  const auto loop_start = Clock::now();
+  for (std::int64_t step = 0; step <= total_steps; ++step) {
+    if (g_interrupted != 0) return "interrupted";
+    const double t_s = static_cast<double>(step) * period_s;
+    if (step > 0) {
+      apply_events(t_s);
+      // 1. The world speaks: every live robot's true pose, then the clock.
+      for (WorldAgent& a : agents_) {
+        if (a.outcome.dead) continue;
+        const Pose& p = a.plant->pose();
+        (void)link_.publish_mocap({a.id, t_s, p.x_m, p.y_m, p.theta_rad});
+      }
+      (void)link_.publish_clock({static_cast<unsigned long long>(step), t_s, period_s});
+      // 2. The agents tick (lockstep), or the world just keeps the wall-clock pace.
+      if (options_.realtime) {
+        std::this_thread::sleep_until(loop_start + std::chrono::duration_cast<Clock::duration>(
+                                                       std::chrono::duration<double>(t_s + period_s)));
+        take_agent_messages();
+        for (WorldAgent& a : agents_) {
+          if (!a.outcome.dead && !a.process->alive()) mark_dead(a, t_s);
+        }
+      } else {
+        wait_steps(step, t_s);
+      }
+      // 3. Their set-points reach the drives at t_k.
+      for (WorldAgent& a : agents_) a.plant->receive_commands(t_s);
+    }
+    record(step, t_s);
+    if (step == total_steps) break;
+    for (WorldAgent& a : agents_) a.plant->advance(t_s + period_s);
+    if (progress) progress(t_s + period_s, scenario_.duration_s);
+  }
+
+  for (WorldAgent& a : agents_) {
+    finish_agent(a);
+    result_.agents.push_back(a.outcome);
+  }
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    log_.controller_errors[i] = 0;  // the agents' own; not visible from here
+  }
+  log_.steps = total_steps;
+  log_.simulated_s = static_cast<double>(total_steps) * period_s;
+  log_.wall_time_s = seconds_since(wall_start);
+  return {};
+}
+
+}  // namespace
+
+std::string default_agent_executable() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "dfagent";
+  return (self.parent_path() / "dfagent").string();
+}
+
+ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& options, const ProgressFn& progress) {
+  ProcessResult result;
+  InterruptGuard interrupts;
+  if (std::getenv("CYCLONEDDS_URI") == nullptr) setenv("CYCLONEDDS_URI", DFCOV_SIM_CYCLONEDDS_URI, 1);
+  World world(scenario, options, result);
+  result.error = world.run(progress);
+  return result;
+}
+
+}  // namespace dfcov::sim

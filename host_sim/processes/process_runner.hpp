@@ -1,0 +1,60 @@
+#pragma once
+// The process mode (docs/processes.md): every robot a `dfagent` process, the simulator the
+// world — emulated drives on one vcan bus per robot, the plant from the drives' wheel
+// velocities, motion capture, the lockstep clock, ground truth and the same RunLog as the
+// in-process mode.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runner/in_process_runner.hpp"
+#include "runner/run_log.hpp"
+#include "scenario/scenario.hpp"
+
+namespace dfcov::sim {
+
+struct ProcessRunOptions {
+  std::string out_dir;           // agent files and logs go to out_dir/agents
+  std::string agent_executable;  // empty: the dfagent next to this program
+  std::string can_prefix;        // interface i is "<prefix><i>", i in scenario order
+  std::int64_t domain_id = -1;   // < 0: 1 + pid mod 99, so parallel runs stay apart
+  bool realtime = false;         // wall-clock pace, agents on their own timers
+  double step_timeout_s = 2.0;   // wall-clock limit for a StepDone
+  double join_timeout_s = 30.0;  // wall-clock limit for every agent's StepDone{0}
+};
+
+// What became of each agent's process and drives, in scenario order.
+struct AgentOutcome {
+  std::uint16_t id = 0;
+  bool killed = false;           // by a fault agent_stops
+  bool dead = false;             // missed a StepDone, exited or was killed
+  double dead_at_s = -1.0;
+  long peak_rss_kb = 0;          // VmHWM just before the process was stopped
+  std::int64_t steps_done = 0;
+  std::vector<std::uint32_t> axis_errors;  // per drive node (1, 2, ...), ODrive bits
+  std::vector<std::uint32_t> axis_states;
+  std::uint64_t watchdog_trips = 0;
+  int exit_status = -1;          // waitpid status
+};
+
+struct ProcessResult {
+  RunLog log;
+  std::vector<AgentOutcome> agents;
+  std::uint32_t domain_id = 0;
+  std::string error;  // empty on success
+};
+
+ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& options,
+                            const ProgressFn& progress = {});
+
+// The dfagent next to this executable (/proc/self/exe's folder).
+std::string default_agent_executable();
+
+// Adds the process-mode facts (per-agent drive errors, peak RSS, deaths) to summary.json
+// under "processes". Empty on success.
+std::string add_process_summary(const std::string& summary_path, const ProcessResult& result);
+
+// Names of the ODrive axis error bits the emulated drives raise ("WATCHDOG_TIMER_EXPIRED", ...).
+std::vector<std::string> axis_error_names(std::uint32_t bits);
+
+}  // namespace dfcov::sim

@@ -1,0 +1,62 @@
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "drives/axis_errors.hpp"
+#include "processes/process_runner.hpp"
+
+namespace dfcov::sim {
+
+std::vector<std::string> axis_error_names(std::uint32_t bits) {
+  static const std::pair<std::uint32_t, const char*> kNames[] = {
+      {kAxisErrorInitializing, "INITIALIZING"},
+      {kAxisErrorBadConfig, "BAD_CONFIG"},
+      {kAxisErrorDrvFault, "DRV_FAULT"},
+      {kAxisErrorMissingInput, "MISSING_INPUT"},
+      {kAxisErrorWatchdogTimerExpired, "WATCHDOG_TIMER_EXPIRED"},
+      {kAxisErrorEstopRequested, "ESTOP_REQUESTED"},
+  };
+  std::vector<std::string> names;
+  std::uint32_t known = 0;
+  for (const auto& [bit, name] : kNames) {
+    known |= bit;
+    if ((bits & bit) != 0) names.emplace_back(name);
+  }
+  if ((bits & ~known) != 0) names.emplace_back("OTHER");
+  return names;
+}
+
+std::string add_process_summary(const std::string& summary_path, const ProcessResult& result) {
+  nlohmann::json j;
+  {
+    std::ifstream in(summary_path);
+    if (!in) return "cannot read " + summary_path;
+    j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) return "cannot parse " + summary_path;
+  }
+  nlohmann::json agents = nlohmann::json::object();
+  long peak_rss_kb = 0;
+  for (const AgentOutcome& a : result.agents) {
+    nlohmann::json drives = nlohmann::json::array();
+    for (std::size_t k = 0; k < a.axis_errors.size(); ++k) {
+      drives.push_back({{"node", k + 1},
+                        {"axis_state", a.axis_states[k]},
+                        {"axis_error", a.axis_errors[k]},
+                        {"errors", axis_error_names(a.axis_errors[k])}});
+    }
+    agents[std::to_string(a.id)] = {{"killed", a.killed},
+                                    {"dead", a.dead},
+                                    {"dead_at_s", a.dead ? nlohmann::json(a.dead_at_s) : nlohmann::json(nullptr)},
+                                    {"steps_done", a.steps_done},
+                                    {"peak_rss_kb", a.peak_rss_kb},
+                                    {"watchdog_trips", a.watchdog_trips},
+                                    {"drives", drives}};
+    peak_rss_kb = std::max(peak_rss_kb, a.peak_rss_kb);
+  }
+  j["processes"] = {{"domain_id", result.domain_id}, {"agent_peak_rss_kb_max", peak_rss_kb}, {"agents", agents}};
+  std::ofstream out(summary_path);
+  if (!out) return "cannot write " + summary_path;
+  out << j.dump(2) << '\n';
+  return out ? std::string() : "error while writing " + summary_path;
+}
+
+}  // namespace dfcov::sim

@@ -1,0 +1,64 @@
+#include "processes/world_link.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "dfcov/dds/message_traits.hpp"
+
+namespace dfcov::sim {
+
+using dds::Topic;
+
+WorldLink::WorldLink() : link_(std::make_unique<dds::DdsLink>()) {}
+WorldLink::~WorldLink() { stop(); }
+
+std::string WorldLink::start(std::uint32_t domain_id) {
+  dds::LinkConfig config;
+  config.agent_id = 0;  // the world writes no agent-keyed topic of its own
+  config.domain_id = domain_id;
+  config.publishes = dds::topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::mission, Topic::density_tile);
+  config.subscribes =
+      dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done, Topic::agent_descriptor);
+  config.own_sensor_data_only = false;
+  if (const Status s = link_->start(config); !is_ok(s)) {
+    return std::string("DDS link: ") + status_name(s) + " (Cyclone " + std::to_string(link_->last_dds_error()) + ")";
+  }
+  return {};
+}
+
+void WorldLink::stop() { link_->stop(); }
+
+bool WorldLink::flush(Topic topic, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (int polls = 0;; ++polls) {
+    const dds::TopicCounters c = link_->counters(topic);
+    if (c.written + c.write_failed + c.outbox_overwritten >= c.published) return c.write_failed == 0;
+    if (polls % 16 == 15 && std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
+}
+
+template <typename T>
+bool WorldLink::publish_chunked(const T& message, Topic topic, std::size_t depth) {
+  const dds::TopicCounters c = link_->counters(topic);
+  const std::uint64_t waiting = c.published - c.written - c.write_failed - c.outbox_overwritten;
+  if (waiting + 1 >= depth && !flush(topic)) return false;
+  return is_ok(link_->publish(message));
+}
+
+bool WorldLink::publish_mission(const dfcov_msg_Mission& mission) {
+  return publish_chunked(mission, Topic::mission, dds::MessageTraits<dfcov_msg_Mission>::kOutboxDepth);
+}
+bool WorldLink::publish_density_tile(const dfcov_msg_DensityTile& tile) {
+  return publish_chunked(tile, Topic::density_tile, dds::MessageTraits<dfcov_msg_DensityTile>::kOutboxDepth);
+}
+bool WorldLink::publish_mocap(const dfcov_msg_MocapPose& pose) {
+  return publish_chunked(pose, Topic::mocap_pose, dds::MessageTraits<dfcov_msg_MocapPose>::kOutboxDepth);
+}
+bool WorldLink::publish_clock(const dfcov_msg_SimClock& clock) {
+  // The step's poses first: the agent ticks on the clock and wants its fix there already.
+  const bool poses_out = flush(Topic::mocap_pose);
+  return is_ok(link_->publish(clock)) && poses_out;
+}
+
+}  // namespace dfcov::sim

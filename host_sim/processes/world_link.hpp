@@ -1,0 +1,39 @@
+#pragma once
+// The simulator's side of DDS: a DdsLink that writes SimClock, MocapPose, Mission and
+// DensityTile and reads what the agents say about themselves. The link's outboxes are small
+// rings (MocapPose 8, DensityTile 32), so the world writes in chunks and waits for each to be
+// on the wire; that also puts every MocapPose of a step on the wire before its SimClock.
+#include <memory>
+#include <string>
+
+#include "dfcov/dds/dds_link.hpp"
+
+namespace dfcov::sim {
+
+class WorldLink {
+ public:
+  WorldLink();
+  ~WorldLink();
+
+  // Empty on success, else what failed.
+  std::string start(std::uint32_t domain_id);
+  void stop();
+
+  // Each returns false when the link refused the message or did not get it written in time.
+  bool publish_mission(const dfcov_msg_Mission& mission);
+  bool publish_density_tile(const dfcov_msg_DensityTile& tile);
+  bool publish_mocap(const dfcov_msg_MocapPose& pose);
+  bool publish_clock(const dfcov_msg_SimClock& clock);
+  // Waits (wall clock, bounded) until everything published on the topic has been written.
+  bool flush(dds::Topic topic, double timeout_s = 1.0);
+
+  dds::DdsLink& link() { return *link_; }
+
+ private:
+  template <typename T>
+  bool publish_chunked(const T& message, dds::Topic topic, std::size_t depth);
+
+  std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
+};
+
+}  // namespace dfcov::sim
