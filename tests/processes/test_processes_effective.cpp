@@ -1,5 +1,5 @@
 // (b) Effective coverage in process mode against the in-process mode. effective_coverage
-// reduced (tests/processes/scenarios/effective_small.toml: a 24 m square, three agents, 16 s)
+// reduced (scenarios/effective_coverage_small.toml: a 24 m square, three agents, 16 s)
 // so that it runs in a few minutes under user-mode Linux; the full scenario (5 agents, 400 s)
 // runs at a real-time factor of a few hundredths there.
 //
@@ -23,7 +23,7 @@ double covered_at(const std::vector<std::map<std::string, std::string>>& metrics
 }
 
 void process_mode_covers_like_in_process(void** /*state*/) {
-  const std::string scenario = dfcov::test::scenario_path("effective_small.toml");
+  const std::string scenario = dfcov::test::repo_scenario_path("effective_coverage_small.toml");
   const std::string in_dir = dfcov::test::fresh_out_dir("effective-in");
   const std::string pr_dir = dfcov::test::fresh_out_dir("effective-pr");
   assert_int_equal(dfcov::test::run_dfsim(scenario, in_dir, "in-process"), 0);
