@@ -2,22 +2,11 @@
 
 #include <algorithm>
 
+#include "dfcov/agent/conversions.hpp"
+
 namespace dfcov::sim {
 
 namespace {
-
-dfcov_msg_AdfParams adf_message(const ctrl::AdfParams& a) {
-  dfcov_msg_AdfParams m{};
-  m.kind = static_cast<std::uint8_t>(a.kind);
-  m.amplitude = a.amplitude;
-  m.sigma_x_m = a.sigma_x_m;
-  m.sigma_y_m = a.sigma_y_m;
-  m.fov_slope_per_m = a.fov_slope_per_m;
-  m.fov_angle_rad = a.fov_angle_rad;
-  m.radius_m = a.radius_m;
-  m.window_sigmas = a.window_sigmas;
-  return m;
-}
 
 std::int32_t tiles_along(std::int32_t cells) { return (cells + kDensityTileSide - 1) / kDensityTileSide; }
 
@@ -39,7 +28,7 @@ dfcov_msg_Mission mission_message(std::uint32_t mission_id, const ctrl::Mission&
   for (std::size_t i = 0; i < targets; ++i) {
     m.targets[i].x_m = t.targets[i].x_m;
     m.targets[i].y_m = t.targets[i].y_m;
-    m.targets[i].descriptor = adf_message(t.targets[i].descriptor);
+    m.targets[i].descriptor = agent::to_msg(t.targets[i].descriptor);
   }
   m.required_coverage = t.required_coverage;
   m.decay_rate_per_s = t.decay_rate_per_s;

@@ -22,6 +22,7 @@ if(TARGET dfcov_agent_core)
 
   dfcov_add_agent_dds_test(NAME test_agent_loop_allocation
                            SOURCES test_agent_loop_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/dds/thread_counting_allocator.cpp
+                           ${PROJECT_SOURCE_DIR}/tests/support/heap_interposer.cpp
                            LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
   target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")

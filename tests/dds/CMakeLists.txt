@@ -15,7 +15,8 @@ if(DFCOV_BUILD_DDS)
   set(DFCOV_DDS_LOOP_ITERATIONS 5000 CACHE STRING
       "Loop iterations of test_dds_zero_allocation while the loop thread's heap use is counted")
   dfcov_add_dds_test(NAME test_dds_zero_allocation
-                     SOURCES test_dds_zero_allocation.cpp thread_counting_allocator.cpp)
+                     SOURCES test_dds_zero_allocation.cpp thread_counting_allocator.cpp
+                             ${PROJECT_SOURCE_DIR}/tests/support/heap_interposer.cpp)
   target_compile_definitions(test_dds_zero_allocation PRIVATE DFCOV_DDS_LOOP_ITERATIONS=${DFCOV_DDS_LOOP_ITERATIONS})
 
   # Not a test: one-way latency of a pose between two processes (docs/benchmarks.md).

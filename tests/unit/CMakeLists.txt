@@ -30,6 +30,7 @@ endif()
 set(DFCOV_ZERO_ALLOC_STEPS ${_dfcov_zero_alloc_default} CACHE STRING
     "Team steps (8 agent ticks each) run by test_zero_allocation while the heap is watched")
 dfcov_add_test(NAME test_zero_allocation SOURCES test_zero_allocation.cpp counting_allocator.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/heap_interposer.cpp
                LIBS dfcov_controller LABELS unit)
 target_compile_definitions(test_zero_allocation PRIVATE DFCOV_ZERO_ALLOC_STEPS=${DFCOV_ZERO_ALLOC_STEPS})
 # Its time-varying case (5 agents on a 100 m × 100 m map, effective then persistent coverage,

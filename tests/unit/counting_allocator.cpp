@@ -1,17 +1,10 @@
-// See counting_allocator.hpp. Test code only: never linked into the controller.
+// See counting_allocator.hpp. Test code only: never linked into the controller. The heap calls
+// reach this counter through tests/support/heap_interposer.cpp.
 #include "counting_allocator.hpp"
 
 #include <cstddef>
-#include <cstdlib>
-#include <new>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define DFCOV_COUNT_WITH_ASAN_HOOKS 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define DFCOV_COUNT_WITH_ASAN_HOOKS 1
-#endif
-#endif
+#include "heap_interposer.hpp"
 
 namespace {
 // Single-threaded tests: plain counters. volatile keeps the compiler from caching `armed`
@@ -19,148 +12,26 @@ namespace {
 volatile bool g_armed = false;
 volatile std::size_t g_allocations = 0;
 volatile std::size_t g_deallocations = 0;
+}  // namespace
 
+namespace dfcov::test::heap {
 void note_allocation() {
   if (g_armed) g_allocations = g_allocations + 1;
 }
 void note_deallocation(const volatile void* p) {
   if (g_armed && p != nullptr) g_deallocations = g_deallocations + 1;
 }
-}  // namespace
-
-#if defined(DFCOV_COUNT_WITH_ASAN_HOOKS)
-
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
-                                                         void (*free_hook)(const volatile void*));
-
-namespace {
-void on_malloc(const volatile void* /*p*/, std::size_t /*size*/) { note_allocation(); }
-void on_free(const volatile void* p) { note_deallocation(p); }
-bool install_hooks() { return __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free) != 0; }
-}  // namespace
+}  // namespace dfcov::test::heap
 
 namespace dfcov::test::alloc {
 void arm() {
-  static const bool installed = install_hooks();
-  (void)installed;
+  (void)heap::install();
   g_allocations = 0;
   g_deallocations = 0;
   g_armed = true;
 }
-const char* mechanism() { return "AddressSanitizer malloc/free hooks"; }
-}  // namespace dfcov::test::alloc
-
-#else  // replace the allocation functions themselves
-
-extern "C" {
-// glibc's own entry points: what the public names resolve to without replacement.
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void* __libc_valloc(std::size_t size);
-void* __libc_pvalloc(std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) noexcept {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_realloc(p, size);
-}
-void free(void* p) noexcept {
-  note_deallocation(p);
-  __libc_free(p);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  note_allocation();
-  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return 22;  // EINVAL
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return 12;  // ENOMEM
-  *out = p;
-  return 0;
-}
-void* memalign(std::size_t alignment, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_memalign(alignment, size);
-}
-void* valloc(std::size_t size) noexcept {
-  note_allocation();
-  return __libc_valloc(size);
-}
-void* pvalloc(std::size_t size) noexcept {
-  note_allocation();
-  return __libc_pvalloc(size);
-}
-}  // extern "C"
-
-namespace {
-void* new_or_null(std::size_t size) {
-  note_allocation();
-  return __libc_malloc(size == 0 ? 1 : size);
-}
-void* aligned_new_or_null(std::size_t size, std::align_val_t alignment) {
-  note_allocation();
-  return __libc_memalign(static_cast<std::size_t>(alignment), size == 0 ? 1 : size);
-}
-void* or_throw(void* p) {
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-void release(void* p) {
-  note_deallocation(p);
-  __libc_free(p);
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return or_throw(new_or_null(size)); }
-void* operator new[](std::size_t size) { return or_throw(new_or_null(size)); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return new_or_null(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return new_or_null(size); }
-void* operator new(std::size_t size, std::align_val_t a) { return or_throw(aligned_new_or_null(size, a)); }
-void* operator new[](std::size_t size, std::align_val_t a) { return or_throw(aligned_new_or_null(size, a)); }
-void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return aligned_new_or_null(size, a);
-}
-void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return aligned_new_or_null(size, a);
-}
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
-
-namespace dfcov::test::alloc {
-void arm() {
-  g_allocations = 0;
-  g_deallocations = 0;
-  g_armed = true;
-}
-const char* mechanism() { return "replaced malloc family and operator new/delete"; }
-}  // namespace dfcov::test::alloc
-
-#endif
-
-namespace dfcov::test::alloc {
 void disarm() { g_armed = false; }
 std::size_t allocations() { return g_allocations; }
 std::size_t deallocations() { return g_deallocations; }
+const char* mechanism() { return heap::mechanism(); }
 }  // namespace dfcov::test::alloc
