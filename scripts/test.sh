@@ -15,6 +15,11 @@ for preset in "${presets[@]}"; do
   echo "=== ${preset}: configure, build, test ==="
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}"
+  if [ "${preset}" = sanitize ]; then
+    # AddressSanitizer cannot run inside user-mode Linux (its shadow memory needs the full
+    # 47-bit address space a UML guest lacks), so the SocketCAN tests run in the host preset.
+    echo "sanitize: tests labelled vcan/processes run in the host preset, not under ASan"
+  fi
   ctest --preset "${preset}" -j "${jobs}"
 done
 echo "=== all presets passed: ${presets[*]} ==="
