@@ -25,6 +25,8 @@ std::string RobotPlant::open(const RobotPlantConfig& config) {
     return "cannot open " + config.interface_name + ": " + status_name(s) + " (errno " +
            std::to_string(bus_.last_errno()) + ")";
   }
+  // Commands act at the step they are read in (simulated time): their wall-clock age is unused.
+  bus_.measure_ages(false);
   // Power-up at t = 0: the first heartbeats are due one period later.
   (void)bank_.advance(0.0, sink_);
   return {};

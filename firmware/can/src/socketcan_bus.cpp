@@ -127,7 +127,8 @@ ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
     out.frame.length = raw.len;
     std::memcpy(out.frame.data.data(), raw.data, out.frame.data.size());
     out.age_s = 0.0;
-    for (cmsghdr* c = CMSG_FIRSTHDR(&message); c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+    for (cmsghdr* c = measure_ages_ ? CMSG_FIRSTHDR(&message) : nullptr; c != nullptr;
+         c = CMSG_NXTHDR(&message, c)) {
       if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
         timeval stamp{};
         std::memcpy(&stamp, CMSG_DATA(c), sizeof(stamp));

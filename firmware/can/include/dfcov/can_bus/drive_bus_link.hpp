@@ -40,7 +40,10 @@ class DriveBusLink {
 
   // true (default): a frame's time is now_s minus its kernel-stamped age. false: now_s itself,
   // for a simulated clock (lockstep), where wall-clock ages mean nothing.
-  void use_receive_age(bool use) { use_receive_age_ = use; }
+  void use_receive_age(bool use) {
+    use_receive_age_ = use;
+    bus_.measure_ages(use);
+  }
 
   bool is_open() const { return bus_.is_open(); }
   const SocketCanBus& bus() const { return bus_; }

@@ -52,6 +52,11 @@ class SocketCanBus {
   // come out as frames (the call goes on to the next one).
   ReceiveOutcome receive(ReceivedFrame& out);
 
+  // true (default): ReceivedFrame::age_s is measured from the kernel's time stamp, which costs
+  // one clock read per frame. false: age_s stays 0, for users on a simulated clock (lockstep),
+  // where wall-clock ages mean nothing and, under user-mode Linux, each clock read is a system call.
+  void measure_ages(bool measure) { measure_ages_ = measure; }
+
   // Sends now or queues (newest frame per id wins). Never blocks. A bus-off controller takes
   // nothing: the frame is dropped and Status::not_configured returned.
   Status send(const can::Frame& frame);
@@ -73,6 +78,7 @@ class SocketCanBus {
 
   int fd_ = -1;
   int last_errno_ = 0;
+  bool measure_ages_ = true;
   BusHealth health_{};
   TxQueue queue_{};
   BusCounters counters_{};
