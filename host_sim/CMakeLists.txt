@@ -13,6 +13,7 @@ add_library(dfcov_sim STATIC
   world/ground_truth.cpp
   runner/in_process_runner.cpp
   runner/message_bus.cpp
+  runner/step_recorder.cpp
   report/csv_outputs.cpp
   report/summary_json.cpp
   report/run_pictures.cpp

@@ -15,7 +15,7 @@
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
 #include "processes/world_link.hpp"
-#include "world/ground_truth.hpp"
+#include "runner/step_recorder.hpp"
 
 namespace dfcov::sim {
 
@@ -43,8 +43,6 @@ class InterruptGuard {
   void (*old_int_)(int) = SIG_DFL;
   void (*old_term_)(int) = SIG_DFL;
 };
-
-std::int64_t step_of(double t_s, double period_s) { return static_cast<std::int64_t>(std::llround(t_s / period_s)); }
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -100,13 +98,11 @@ class World {
   std::map<std::uint16_t, std::size_t> index_of_;
   std::vector<Retask> retasks_;
   std::vector<bool> fault_done_;
-  std::unique_ptr<GroundTruth> truth_;
+  std::unique_ptr<StepRecorder> recorder_;
+  std::vector<TrueAgentState> states_;
   ctrl::Mission mission_{};
   std::vector<float> raster_;
   std::uint32_t mission_id_ = 1;
-  double xi0_ = 0.0;
-  bool reset_xi0_ = true;
-  std::vector<std::int64_t> map_steps_;
 };
 
 std::string World::prepare() {
@@ -209,8 +205,11 @@ void World::take_agent_messages() {
 }
 
 std::string World::join() {
+  constexpr std::int64_t kLook_ns = 20'000'000;
+  dds::DdsLink& link = link_.link();
   const auto start = Clock::now();
   for (;;) {
+    const std::uint64_t seen = link.arrivals();
     take_agent_messages();
     bool all_ready = true;
     for (WorldAgent& a : agents_) {
@@ -230,39 +229,38 @@ std::string World::join() {
       }
       return "agents not ready after " + std::to_string(options_.join_timeout_s) + " s:" + missing;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    (void)link.wait_arrival(seen, kLook_ns);
   }
 }
 
 void World::wait_steps(std::int64_t step, double t_s) {
+  // Blocks on the link between looks; a look that found no progress for kQuiet_ns checks the
+  // processes and the step's deadline (each a system call, dear under user-mode Linux).
+  constexpr std::int64_t kQuiet_ns = 20'000'000;
+  dds::DdsLink& link = link_.link();
   const auto start = Clock::now();
-  for (std::int64_t polls = 0;; ++polls) {
+  for (std::int64_t looks = 0;; ++looks) {
+    const std::uint64_t seen = link.arrivals();
     take_agent_messages();
     bool all_done = true;
-    for (WorldAgent& a : agents_) {
-      if (a.outcome.dead) continue;
-      if (a.last_step_done >= step) continue;
-      // A process that is gone will never answer.
-      if (polls % 64 == 0 && !a.process->alive()) {
-        mark_dead(a, t_s);
-        continue;
-      }
-      all_done = false;
-    }
+    for (WorldAgent& a : agents_) all_done = all_done && (a.outcome.dead || a.last_step_done >= step);
     if (all_done || g_interrupted != 0) return;
-    // Reading the clock is a system call (expensive under user-mode Linux): not every poll.
-    if (polls % 16 == 15 && seconds_since(start) > options_.step_timeout_s) {
-      for (WorldAgent& a : agents_) {
-        if (a.outcome.dead || a.last_step_done >= step) continue;
-        // Dead means dead: a late agent would otherwise go on driving without the world
-        // waiting for it. Its drives' watchdogs then stop its wheels, as for a crash.
-        a.outcome.peak_rss_kb = std::max(a.outcome.peak_rss_kb, a.process->peak_rss_kb());
-        a.process->kill_now();
-        mark_dead(a, t_s);
-      }
-      return;
+    const bool quiet = !link.wait_arrival(seen, kQuiet_ns);
+    if (!quiet && looks % 64 != 63) continue;
+    for (WorldAgent& a : agents_) {
+      // A process that is gone will never answer.
+      if (!a.outcome.dead && a.last_step_done < step && !a.process->alive()) mark_dead(a, t_s);
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
+    if (seconds_since(start) <= options_.step_timeout_s) continue;
+    for (WorldAgent& a : agents_) {
+      if (a.outcome.dead || a.last_step_done >= step) continue;
+      // Dead means dead: a late agent would otherwise go on driving without the world
+      // waiting for it. Its drives' watchdogs then stop its wheels, as for a crash.
+      a.outcome.peak_rss_kb = std::max(a.outcome.peak_rss_kb, a.process->peak_rss_kb());
+      a.process->kill_now();
+      mark_dead(a, t_s);
+    }
+    return;
   }
 }
 
@@ -286,46 +284,16 @@ void World::apply_events(double t_s) {
     raster_ = r.raster;
     ++mission_id_;
     (void)publish_mission(mission_id_, mission_, raster_);
-    // The truth follows the new task from here; ξ/ξ0 is measured against its start.
-    const double safety_m = scenario_.agents.empty() ? 0.0 : scenario_.agents.front().config.radii.safety_m;
-    truth_ = std::make_unique<GroundTruth>(scenario_.grid, mission_, raster_, safety_m);
-    reset_xi0_ = true;
+    recorder_->retask(mission_, raster_);
   }
 }
 
 void World::record(std::int64_t step, double t_s) {
-  const std::int64_t total_steps = step_of(scenario_.duration_s, scenario_.period_s);
-  if (ctrl::is_time_varying(mission_.task.kind)) {
-    std::vector<ctrl::CoverageSample> samples;
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      if (agents_[i].outcome.dead) continue;
-      samples.push_back({agents_[i].id, t_s, scenario_.period_s, {scenario_.agents[i].config.adf, agents_[i].plant->pose()}});
-    }
-    truth_->integrate(t_s, samples);
-  }
-  const bool logged = step % scenario_.log_every_steps == 0 || step == total_steps;
-  const bool mapped = std::find(map_steps_.begin(), map_steps_.end(), step) != map_steps_.end();
-  if (!logged && !mapped && !reset_xi0_) return;
-  std::vector<ctrl::PlacedAdf> covering;
-  std::vector<Vec2> bodies;
+  states_.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    bodies.push_back(agents_[i].plant->pose().position());
-    if (!agents_[i].outcome.dead) covering.push_back({scenario_.agents[i].config.adf, agents_[i].plant->pose()});
+    states_[i] = {agents_[i].plant->pose(), !agents_[i].outcome.dead, agents_[i].mode};
   }
-  const TruthMetrics m = truth_->update(covering, bodies);
-  if (reset_xi0_) {
-    xi0_ = m.xi;
-    reset_xi0_ = false;
-  }
-  if (logged) {
-    log_.metrics.push_back({t_s, m, xi0_ > 0.0 ? m.xi / xi0_ : 0.0});
-    for (const WorldAgent& a : agents_) log_.agents.push_back({t_s, a.id, a.plant->pose(), a.mode, 0.0});
-  }
-  if (mapped) {
-    MapSnapshot snap{t_s, truth_->desired_map(), truth_->coverage(), {}};
-    for (const WorldAgent& a : agents_) snap.poses.push_back(a.plant->pose());
-    log_.maps.push_back(std::move(snap));
-  }
+  recorder_->record(step, t_s, states_);
 }
 
 void World::finish_agent(WorldAgent& a) {
@@ -353,9 +321,7 @@ std::string World::run(const ProgressFn& progress) {
   log_.mode = "processes";
   for (const AgentSpec& spec : scenario_.agents) log_.agent_ids.push_back(spec.config.id);
   log_.controller_errors.assign(scenario_.agents.size(), 0);
-  const double safety_m = scenario_.agents.empty() ? 0.0 : scenario_.agents.front().config.radii.safety_m;
-  truth_ = std::make_unique<GroundTruth>(scenario_.grid, scenario_.mission, scenario_.density_raster, safety_m);
-  for (double t : scenario_.task_map_times_s) map_steps_.push_back(step_of(t, scenario_.period_s));
+  recorder_ = std::make_unique<StepRecorder>(scenario_, log_);
 
   if (const std::string e = prepare(); !e.empty()) return e;
   if (const std::string e = join(); !e.empty()) return e;
@@ -368,13 +334,15 @@ std::string World::run(const ProgressFn& progress) {
     const double t_s = static_cast<double>(step) * period_s;
     if (step > 0) {
       apply_events(t_s);
-      // 1. The world speaks: every live robot's true pose, then the clock.
+      // 1. The world speaks: every live robot's true pose, then the clock, in one round.
+      link_.link().hold_wakes();
       for (WorldAgent& a : agents_) {
         if (a.outcome.dead) continue;
         const Pose& p = a.plant->pose();
         (void)link_.publish_mocap({a.id, t_s, p.x_m, p.y_m, p.theta_rad});
       }
       (void)link_.publish_clock({static_cast<unsigned long long>(step), t_s, period_s});
+      link_.link().release_wakes();
       // 2. The agents tick (lockstep), or the world just keeps the wall-clock pace.
       if (options_.realtime) {
         std::this_thread::sleep_until(loop_start + std::chrono::duration_cast<Clock::duration>(

@@ -1,7 +1,6 @@
 #include "processes/world_link.hpp"
 
 #include <chrono>
-#include <thread>
 
 #include "dfcov/dds/message_traits.hpp"
 
@@ -20,6 +19,8 @@ std::string WorldLink::start(std::uint32_t domain_id) {
   config.subscribes =
       dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done, Topic::agent_descriptor);
   config.own_sensor_data_only = false;
+  // The world waits for the agents' StepDone, and at the join for their descriptors.
+  config.wake_on = dds::topic_mask(Topic::step_done, Topic::agent_descriptor);
   if (const Status s = link_->start(config); !is_ok(s)) {
     return std::string("DDS link: ") + status_name(s) + " (Cyclone " + std::to_string(link_->last_dds_error()) + ")";
   }
@@ -30,11 +31,14 @@ void WorldLink::stop() { link_->stop(); }
 
 bool WorldLink::flush(Topic topic, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  for (int polls = 0;; ++polls) {
+  link_->wake_now();
+  for (;;) {
+    const std::uint64_t seen = link_->io_rounds();
     const dds::TopicCounters c = link_->counters(topic);
     if (c.written + c.write_failed + c.outbox_overwritten >= c.published) return c.write_failed == 0;
-    if (polls % 16 == 15 && std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::microseconds(20));
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::steady_clock::duration::zero()) return false;
+    (void)link_->wait_io_round(seen, std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
   }
 }
 
@@ -56,9 +60,8 @@ bool WorldLink::publish_mocap(const dfcov_msg_MocapPose& pose) {
   return publish_chunked(pose, Topic::mocap_pose, dds::MessageTraits<dfcov_msg_MocapPose>::kOutboxDepth);
 }
 bool WorldLink::publish_clock(const dfcov_msg_SimClock& clock) {
-  // The step's poses first: the agent ticks on the clock and wants its fix there already.
-  const bool poses_out = flush(Topic::mocap_pose);
-  return is_ok(link_->publish(clock)) && poses_out;
+  // The link writes (and the agents deliver) a round's MocapPose before its SimClock.
+  return is_ok(link_->publish(clock));
 }
 
 }  // namespace dfcov::sim

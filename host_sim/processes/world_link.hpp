@@ -2,7 +2,7 @@
 // The simulator's side of DDS: a DdsLink that writes SimClock, MocapPose, Mission and
 // DensityTile and reads what the agents say about themselves. The link's outboxes are small
 // rings (MocapPose 8, DensityTile 32), so the world writes in chunks and waits for each to be
-// on the wire; that also puts every MocapPose of a step on the wire before its SimClock.
+// on the wire. Every MocapPose of a step goes out before its SimClock (the link's round order).
 #include <memory>
 #include <string>
 

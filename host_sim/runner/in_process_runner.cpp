@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "runner/message_bus.hpp"
+#include "runner/step_recorder.hpp"
 #include "world/plant.hpp"
 
 namespace dfcov::sim {
@@ -38,10 +39,6 @@ std::string configure_agents(const Scenario& scenario, std::vector<SimAgent>& ag
   return {};
 }
 
-std::int64_t step_of(double t_s, double period_s) {
-  return static_cast<std::int64_t>(std::llround(t_s / period_s));
-}
-
 }  // namespace
 
 InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progress) {
@@ -56,22 +53,14 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   for (const AgentSpec& spec : scenario.agents) log.agent_ids.push_back(spec.config.id);
   log.controller_errors.assign(agents.size(), 0);
 
-  GroundTruth truth(scenario.grid, scenario.mission, scenario.density_raster,
-                    scenario.agents.empty() ? 0.0 : scenario.agents.front().config.radii.safety_m);
-  std::vector<std::int64_t> map_steps;
-  for (double t : scenario.task_map_times_s) map_steps.push_back(step_of(t, scenario.period_s));
+  StepRecorder recorder(scenario, log);
+  std::vector<TrueAgentState> states(agents.size());
 
   const std::int64_t total_steps = step_of(scenario.duration_s, scenario.period_s);
   std::vector<ctrl::NeighbourState> neighbours;
   neighbours.reserve(agents.size());
-  std::vector<ctrl::PlacedAdf> covering;
-  std::vector<Vec2> bodies;
   std::vector<ctrl::Command> commands(agents.size());
-  double xi0 = 0.0;
-  bool coverage_task = ctrl::is_time_varying(scenario.mission.task.kind);
   std::size_t next_retask = 0;
-  bool reset_xi0 = true;
-  std::vector<ctrl::CoverageSample> samples;
   MessageBus bus(scenario.comms);
   std::vector<Vec2> positions(agents.size());
   std::vector<bool> alive(agents.size());
@@ -100,52 +89,16 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         }
         if (!is_ok(s)) ++log.controller_errors[i];
       }
-      truth = GroundTruth(scenario.grid, mission, retask.raster, scenario.agents.front().config.radii.safety_m);
-      coverage_task = ctrl::is_time_varying(mission.task.kind);
-      reset_xi0 = true;
-    }
-
-    // The true information I: every covering agent's pose at t, held since the last step.
-    if (coverage_task) {
-      samples.clear();
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        if (agents[i].dead) continue;
-        samples.push_back({scenario.agents[i].config.id, t_s, scenario.period_s,
-                           {scenario.agents[i].config.adf, agents[i].pose}});
-      }
-      truth.integrate(t_s, samples);
+      recorder.retask(mission, retask.raster);
     }
 
     // Tell: the truth and the logs describe the state at t, before this step's commands.
-    const bool logged = step % scenario.log_every_steps == 0 || step == total_steps;
-    bool mapped = false;
-    for (std::int64_t s : map_steps) mapped = mapped || s == step;
-    if (logged || mapped || reset_xi0) {
-      covering.clear();
-      bodies.clear();
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        bodies.push_back(agents[i].pose.position());
-        if (!agents[i].dead) covering.push_back({scenario.agents[i].config.adf, agents[i].pose});
-      }
-      const TruthMetrics m = truth.update(covering, bodies);
-      if (reset_xi0) xi0 = m.xi;
-      reset_xi0 = false;
-      if (logged) {
-        log.metrics.push_back({t_s, m, xi0 > 0.0 ? m.xi / xi0 : 0.0});
-        for (std::size_t i = 0; i < agents.size(); ++i) {
-          log.agents.push_back({t_s, scenario.agents[i].config.id, agents[i].pose, agents[i].mode, 0.0});
-        }
-      }
-      if (mapped) {
-        MapSnapshot snap{t_s, truth.desired_map(), truth.coverage(), {}};
-        for (const SimAgent& a : agents) snap.poses.push_back(a.pose);
-        log.maps.push_back(std::move(snap));
-      }
-    }
+    for (std::size_t i = 0; i < agents.size(); ++i) states[i] = {agents[i].pose, !agents[i].dead, agents[i].mode};
+    recorder.record(step, t_s, states);
     if (step == total_steps) {
       // No tick follows the last logged state: its estimates are those of the step before.
       const std::size_t n = agents.size();
-      if (coverage_task && log.agents.size() >= 2 * n) {
+      if (recorder.coverage_task() && log.agents.size() >= 2 * n) {
         for (std::size_t i = 0; i < n; ++i) {
           log.agents[log.agents.size() - n + i].estimate_error = log.agents[log.agents.size() - 2 * n + i].estimate_error;
         }
@@ -173,7 +126,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     }
     // Tell: pose samples, waypoint claims and tiles go out over the simulated radio; what is
     // due is delivered after the ticks, for the receivers' next tick (at least one period late).
-    if (coverage_task) {
+    if (recorder.coverage_task()) {
       for (std::size_t i = 0; i < agents.size(); ++i) {
         positions[i] = agents[i].pose.position();
         alive[i] = !agents[i].dead;
@@ -203,11 +156,11 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
 
     // Each estimate against the truth, both at t: after the tick (which brings an estimate to
     // t) and after the deliveries (which complete what it can know of t).
-    if (coverage_task && logged) {
+    if (recorder.coverage_task() && recorder.logged()) {
       // The error that matters is in the task map the agent works from, d̂* = max(0, C* − Î):
       // coverage beyond C* changes nothing, so both sides are clipped at C* for the error.
       const double required = scenario.mission.task.required_coverage;
-      const std::vector<double> information = truth.information_map();
+      const std::vector<double> information = recorder.information_map();
       const std::size_t first_row = log.agents.size() - agents.size();
       for (std::size_t i = 0; i < agents.size(); ++i) {
         const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();

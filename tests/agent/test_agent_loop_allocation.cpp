@@ -6,8 +6,6 @@
 // Only allocations made on the loop thread are counted (tests/dds/thread_counting_allocator.hpp):
 // Cyclone's and the links' I/O threads allocate as they like. Messages must have flowed and the
 // second mission must have been applied, or the test proves nothing.
-#include <time.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -136,11 +134,11 @@ void run_phase_never_allocates(void** /*state*/) {
   std::atomic<bool> stop{false};
   std::thread world([&] { play_simulator(*sim, answered, stop); });
 
-  const timespec nap{0, 100000};
+  // dfagent's own lockstep loop, waits on the link included.
   const auto poll_until = [&](std::uint64_t ticks) {
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (loop->counters().ticks < ticks && std::chrono::steady_clock::now() < give_up) {
-      if (!loop->poll_lockstep()) nanosleep(&nap, nullptr);
+      (void)loop->serve_lockstep(100'000'000);
     }
   };
   poll_until(kWarmSteps);

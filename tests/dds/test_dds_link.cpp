@@ -1,7 +1,9 @@
 // Two DdsLinks over Cyclone on the loopback configuration (CYCLONEDDS_URI set by ctest):
 //  - what agent 1 publishes (pose, tile, claim, descriptor) reaches agent 2 field by field;
 //  - a mission written reliable + transient-local before a late joiner starts still reaches it;
-//  - a full inbox drops its oldest sample and counts it.
+//  - a full inbox drops its oldest sample and counts it;
+//  - wait_arrival() wakes for a `wake_on` topic and not for others, and a SimClock in the
+//    inbox always has the MocapPose written before it there too (the link's round order).
 // Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
 #include <cstdint>
 #include <cstring>
@@ -21,13 +23,14 @@ using dfcov::dds::topic_mask;
 using dfcov::test::wait_until;
 
 std::unique_ptr<DdsLink> started_link(std::uint16_t agent_id, dfcov::dds::TopicMask publishes,
-                                      dfcov::dds::TopicMask subscribes) {
+                                      dfcov::dds::TopicMask subscribes, dfcov::dds::TopicMask wake_on = 0) {
   auto link = std::make_unique<DdsLink>();
   LinkConfig config;
   config.agent_id = agent_id;
   config.domain_id = dfcov::test::private_domain_id();
   config.publishes = publishes;
   config.subscribes = subscribes;
+  config.wake_on = wake_on;
   const Status status = link->start(config);
   if (status != Status::ok) {
     std::printf("start(agent %u): %s, dds error %d\n", agent_id, dfcov::status_name(status),
@@ -288,6 +291,54 @@ void full_inbox_drops_the_oldest_and_counts(void** /*state*/) {
   launcher->stop();
 }
 
+// The lockstep agent's view: it sleeps in wait_arrival() until a clock is there, and must find
+// that step's fix with it.
+void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) {
+  auto world = started_link(0, topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::agent_pose), 0);
+  auto agent = started_link(1, 0, topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::agent_pose),
+                            topic_mask(Topic::sim_clock));
+  // Matched once a pose gets through (the pose topic does not wake the agent).
+  dfcov_msg_AgentPose pose{};
+  pose.agent_id = 0;
+  const std::uint64_t arrivals_before = agent->arrivals();
+  bool matched = wait_until([&] { return agent->pending<dfcov_msg_AgentPose>() > 0; },
+                            [&] { (void)world->publish(pose); });
+  assert_true(matched);
+  assert_int_equal(agent->arrivals(), arrivals_before);
+  assert_false(agent->wait_arrival(agent->arrivals(), 50'000'000));  // nothing it waits for
+  while (agent->take(pose)) {
+  }
+
+  constexpr std::uint64_t kSteps = 200;
+  std::uint64_t clocks = 0;
+  std::uint64_t clocks_without_fix = 0;
+  for (std::uint64_t step = 1; step <= kSteps; ++step) {
+    world->hold_wakes();
+    (void)world->publish(dfcov_msg_MocapPose{1, 0.05 * step, 1.0, 2.0, 0.5});
+    (void)world->publish(dfcov_msg_SimClock{step, 0.05 * step, 0.05});
+    world->release_wakes();
+    dfcov_msg_SimClock clock{};
+    bool got = false;
+    for (int waits = 0; waits < 40 && !got; ++waits) {
+      const std::uint64_t seen = agent->arrivals();
+      got = agent->take(clock);
+      if (!got) (void)agent->wait_arrival(seen, 200'000'000);
+    }
+    if (!got) continue;  // best effort: a lost clock is allowed, a clock before its fix is not
+    ++clocks;
+    dfcov_msg_MocapPose fix{};
+    bool have_fix = false;
+    while (agent->take(fix)) have_fix = have_fix || fix.time_s == clock.time_s;
+    if (!have_fix) ++clocks_without_fix;
+  }
+  std::printf("%llu of %llu clocks arrived; %llu without their fix\n", static_cast<unsigned long long>(clocks),
+              static_cast<unsigned long long>(kSteps), static_cast<unsigned long long>(clocks_without_fix));
+  assert_true(clocks >= kSteps * 9 / 10);
+  assert_int_equal(clocks_without_fix, 0);
+  agent->stop();
+  world->stop();
+}
+
 void mailbox_keeps_the_newest_in_order(void** /*state*/) {
   dfcov::dds::Mailbox<int, 3> box;
   int out = 0;
@@ -317,6 +368,7 @@ int main() {
       cmocka_unit_test(published_messages_arrive_intact),
       cmocka_unit_test(late_joiner_receives_the_mission),
       cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
+      cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -12,7 +12,9 @@ namespace {
 
 // Polls between two re-sends of StepDone{0}: a StepDone written before the simulator's reader
 // matched ours is lost (the topic is volatile), so "ready" is repeated until the first step.
-constexpr std::uint64_t kReadyRepeatPolls = 2000;
+// dfagent polls when a clock or mission arrives and otherwise every 0.1 s: while it waits for
+// the first step, that is a repeat every ~0.4 s.
+constexpr std::uint64_t kReadyRepeatPolls = 4;
 
 drive::BaseGeometry geometry_of(const CanSettings& can) {
   drive::BaseGeometry g;
@@ -65,6 +67,8 @@ Status AgentLoop::setup(const AgentSettings& settings) {
   link_config.publishes = dds::kAgentPublishes;
   link_config.subscribes = dds::kAgentSubscribes;
   link_config.own_sensor_data_only = true;
+  // What a lockstep agent waits for: the next step, or (before it joins) its mission.
+  link_config.wake_on = dds::topic_mask(dds::Topic::sim_clock, dds::Topic::mission, dds::Topic::density_tile);
   s = link_.start(link_config);
   if (!is_ok(s)) return s;
   set_up_ = true;
@@ -116,8 +120,18 @@ bool AgentLoop::poll_lockstep() {
     return false;
   }
   counters_.last_step = latest.step;
+  // The step's MocapPose was delivered before its clock, possibly after the take above.
+  take_mocap();
   tick(latest.time_s, latest.step, true);
   return true;
+}
+
+bool AgentLoop::serve_lockstep(std::int64_t max_wait_ns) {
+  // Read before looking, so an arrival between the look and the wait is not slept through.
+  const std::uint64_t seen = link_.arrivals();
+  if (poll_lockstep()) return true;
+  if (set_up_ && !shut_down_) (void)link_.wait_arrival(seen, max_wait_ns);
+  return false;
 }
 
 void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
@@ -202,7 +216,8 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     ++counters_.base_unhealthy_ticks;
   }
   if (mission_fault_) tick_faults_ |= kFaultMissionRejected;
-  // (f) tell, StepDone last
+  // (f) tell, StepDone last; all of it in one round of the I/O thread
+  link_.hold_wakes();
   tell(t_s, report);
   if (lockstep) {
     dfcov_msg_StepDone done{};
@@ -210,6 +225,7 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     done.step = step;
     publish(done);
   }
+  link_.release_wakes();
 }
 
 void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {

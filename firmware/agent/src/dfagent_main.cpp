@@ -6,7 +6,7 @@
 // the CAN bus cannot be opened.
 #include <csignal>
 #include <cstdio>
-#include <ctime>
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -86,10 +86,11 @@ int main(int argc, char** argv) {
 
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {
-    const timespec nap{0, 100000};  // 100 µs between polls of the inboxes; never inside DDS
-    while (g_stop_requested == 0) {
-      if (!g_loop.poll_lockstep()) nanosleep(&nap, nullptr);
-    }
+    // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock
+    // (or, before the join, the mission); the bound lets a stop request and the ready repeats
+    // through.
+    constexpr std::int64_t kMaxWait_ns = 100'000'000;
+    while (g_stop_requested == 0) (void)g_loop.serve_lockstep(kMaxWait_ns);
   } else {
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(settings.period_s * 1e9));
     while (g_stop_requested == 0) {

@@ -12,6 +12,37 @@ namespace {
 constexpr dds_duration_t kIdleWait_ns = DDS_MSECS(100);
 constexpr dds_attach_t kGuardTag = 1;
 
+// Write and delivery order within a round: sensor data before the clock it belongs to, the
+// clock and StepDone last (see dds_link.hpp).
+constexpr std::array<Topic, kTopicCount> kRoundOrder = {
+    Topic::mission,        Topic::density_tile,  Topic::agent_descriptor, Topic::agent_pose,
+    Topic::agent_status,   Topic::coverage_sample, Topic::coverage_tile,  Topic::waypoint_claim,
+    Topic::mocap_pose,     Topic::proximity_scan, Topic::sim_clock,       Topic::step_done};
+
+constexpr bool lists_every_topic_once() {
+  std::uint32_t seen = 0;
+  for (const Topic t : kRoundOrder) seen |= topic_bit(t);
+  return seen == (TopicMask{1} << kTopicCount) - 1;
+}
+static_assert(lists_every_topic_once(), "kRoundOrder must list every topic once");
+
+// The topics that close a batch, staged first and handled last, on both sides. Out: what the
+// loop published before a clock (or a StepDone) is in its outbox when the clock is staged, so
+// it is written first. In: what was written before a clock reached its reader before it (one
+// socket, one receive thread), so it is taken in the same round, and the inbox never shows the
+// clock without it. (Handling the topics in this order alone is not enough: a round under way
+// while the loop publishes can pass the earlier topics before they are filled.)
+constexpr std::array<Topic, 2> kClosingTopics = {Topic::sim_clock, Topic::step_done};
+
+constexpr bool is_closing(Topic topic) {
+  for (const Topic t : kClosingTopics) {
+    if (t == topic) return true;
+  }
+  return false;
+}
+static_assert(kRoundOrder[kTopicCount - 2] == kClosingTopics[0] && kRoundOrder[kTopicCount - 1] == kClosingTopics[1],
+              "the closing topics come last in the round");
+
 }  // namespace
 
 template <std::size_t... I>
@@ -75,6 +106,8 @@ void DdsLink::stop() {
   dds_set_guardcondition(guard_, true);
   if (io_thread_.joinable()) io_thread_.join();
   running_.store(false, std::memory_order_release);
+  rounds_.release_all();
+  arrivals_.release_all();
   delete_entities();
 }
 
@@ -92,6 +125,28 @@ void DdsLink::wake_io() {
   if (!wake_pending_.exchange(true, std::memory_order_acq_rel)) dds_set_guardcondition(guard_, true);
 }
 
+void DdsLink::release_wakes() {
+  wakes_held_ = false;
+  if (wake_while_held_) {
+    wake_while_held_ = false;
+    wake_io();
+  }
+}
+
+void DdsLink::wake_now() {
+  if (!running()) return;
+  wake_while_held_ = false;
+  wake_io();
+}
+
+bool DdsLink::wait_io_round(std::uint64_t seen, std::int64_t timeout_ns) {
+  return running() && rounds_.wait_past(seen, timeout_ns, [this] { return !running(); });
+}
+
+bool DdsLink::wait_arrival(std::uint64_t seen, std::int64_t timeout_ns) {
+  return running() && arrivals_.wait_past(seen, timeout_ns, [this] { return !running(); });
+}
+
 void DdsLink::run_io() {
   std::array<dds_attach_t, kTopicCount + 1> triggered{};
   while (!stop_requested_.load()) {
@@ -101,11 +156,26 @@ void DdsLink::run_io() {
     bool ignored = false;
     (void)dds_take_guardcondition(guard_, &ignored);
     wake_pending_.store(false, std::memory_order_release);
-    for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).send_all();
-    for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).take_all();
+    for (const Topic t : kClosingTopics) channel(t).stage_sends();
+    for (const Topic t : kRoundOrder) {
+      if (is_closing(t)) {
+        channel(t).send_staged();
+      } else {
+        channel(t).send_all();
+      }
+    }
+    for (const Topic t : kClosingTopics) channel(t).stage();
+    bool arrived = false;
+    for (const Topic t : kRoundOrder) {
+      const bool delivered = is_closing(t) ? channel(t).deliver_staged() : channel(t).take_all();
+      if (delivered && has_topic(config_.wake_on, t)) arrived = true;
+    }
+    rounds_.advance();
+    if (arrived) arrivals_.advance();
   }
   // Flush what the loop published last so a final status or StepDone is not lost.
-  for (std::size_t i = 0; i < kTopicCount; ++i) channel(static_cast<Topic>(i)).send_all();
+  for (const Topic t : kRoundOrder) channel(t).send_all();
+  rounds_.advance();
 }
 
 }  // namespace dfcov::dds

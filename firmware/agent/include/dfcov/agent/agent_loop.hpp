@@ -48,6 +48,9 @@ class AgentLoop {
   // and then publishes AgentDescriptor and StepDone{0}; after, it runs one tick per new SimClock
   // step. True when it ticked.
   bool poll_lockstep();
+  // poll_lockstep(), and when it did not tick, sleeps until the link delivers a clock or a
+  // mission (or max_wait_ns passes). What dfagent's lockstep loop calls; true when it ticked.
+  bool serve_lockstep(std::int64_t max_wait_ns);
   bool joined() const { return joined_; }
 
   // Monotonic, called once per timer period at monotonic time now_s; `overruns` is the

@@ -18,6 +18,14 @@
 // preallocated samples, and writes what the outboxes hold. Cyclone allocates inside its own
 // threads and in this one; that never reaches the loop.
 //
+// Waiting: a caller with nothing to do until the team speaks (the lockstep agent waiting for
+// the next SimClock, the simulator waiting for every StepDone) blocks in wait_arrival() until
+// the I/O thread has delivered one of the config's `wake_on` topics, instead of polling: under
+// user-mode Linux every poll is a context switch and a timer, and every other agent's message
+// would be one more. Within a round, SimClock is written and delivered after
+// the sensor topics and StepDone after everything else, so a clock in the inbox means its step's
+// MocapPose is there too, and a StepDone means the agent's other messages of that tick are.
+//
 // The object is large (its mailboxes, ~0.5 MB): give it static storage or allocate it before
 // the run phase. Bytes are carried intact; the agent validates meaning (finite, in range).
 #include <array>
@@ -31,6 +39,7 @@
 #include "dfcov/common/status.hpp"
 #include "dfcov/dds/counters.hpp"
 #include "dfcov/dds/detail/channel.hpp"
+#include "dfcov/dds/round_signal.hpp"
 #include "dfcov/dds/topics.hpp"
 
 namespace dfcov::dds {
@@ -41,6 +50,7 @@ struct LinkConfig {
   TopicMask publishes = 0;
   TopicMask subscribes = 0;
   bool own_sensor_data_only = true;  // MocapPose / ProximityScan about other agents are ignored
+  TopicMask wake_on = 0;             // a round that delivers one of these ends wait_arrival()
 };
 
 class DdsLink {
@@ -63,7 +73,13 @@ class DdsLink {
   Status publish(const T& message) {
     if (!running()) return Status::not_configured;
     const Status status = channel<T>().publish(message);
-    if (status == Status::ok) wake_io();
+    if (status == Status::ok) {
+      if (wakes_held_) {
+        wake_while_held_ = true;
+      } else {
+        wake_io();
+      }
+    }
     return status;
   }
   // Loop thread. Oldest first; false when nothing is waiting (or not subscribed).
@@ -75,6 +91,24 @@ class DdsLink {
   std::size_t pending() const {
     return channel<T>().inbox_size();
   }
+
+  // Loop thread. Between hold_wakes() and release_wakes() publishes do not wake the I/O thread;
+  // release_wakes() wakes it once if any did, so one tick's messages go out in one round
+  // (otherwise on one CPU the woken I/O thread can run, and switch back, after each publish).
+  void hold_wakes() { wakes_held_ = true; }
+  void release_wakes();
+  // Wakes the I/O thread now if anything was published, held or not (before waiting for it).
+  void wake_now();
+
+  // Completed I/O rounds (each: everything published written, everything received delivered).
+  std::uint64_t io_rounds() const { return rounds_.count(); }
+  // Rounds that delivered a `wake_on` topic.
+  std::uint64_t arrivals() const { return arrivals_.count(); }
+  // Block until the count passes `seen` or timeout_ns passed (or the link stops); true when it
+  // moved. Read the count before looking at the inboxes, then wait on it: nothing is missed.
+  // Lockstep and tools only: a periodic control loop never calls them.
+  bool wait_io_round(std::uint64_t seen, std::int64_t timeout_ns);
+  bool wait_arrival(std::uint64_t seen, std::int64_t timeout_ns);
 
   TopicCounters counters(Topic topic) const;
   std::int32_t last_dds_error() const { return last_dds_error_.load(std::memory_order_relaxed); }
@@ -119,6 +153,10 @@ class DdsLink {
   std::atomic<bool> wake_pending_{false};
   std::atomic<std::int32_t> last_dds_error_{0};
   std::atomic<std::uint64_t> io_wakeups_{0};
+  RoundSignal rounds_;
+  RoundSignal arrivals_;
+  bool wakes_held_ = false;       // loop thread only
+  bool wake_while_held_ = false;  // loop thread only
 };
 
 }  // namespace dfcov::dds

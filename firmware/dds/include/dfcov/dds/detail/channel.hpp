@@ -43,7 +43,17 @@ class ChannelBase {
   virtual ~ChannelBase() = default;
   // I/O thread only.
   virtual dds_return_t open(const ChannelSetup& setup) = 0;
-  virtual void take_all() = 0;
+  // True when it delivered at least one sample to the inbox.
+  virtual bool take_all() = 0;
+  // Two phases for a topic that closes a batch (SimClock, StepDone): stage() takes what is
+  // there now (up to one batch) without delivering it; deliver_staged() delivers it later in
+  // the round, after the topics whose samples were sent before it.
+  virtual void stage() = 0;
+  virtual bool deliver_staged() = 0;
+  // The same on the way out: what the loop had published when stage_sends() ran is written by
+  // send_staged(), after the topics it published before it.
+  virtual void stage_sends() = 0;
+  virtual void send_staged() = 0;
   virtual void send_all() = 0;
   TopicCounters counters() const { return counters_.snapshot(); }
 
@@ -96,14 +106,15 @@ class Channel final : public ChannelBase {
     return rc;
   }
 
-  void take_all() override {
-    if (reader_ <= 0) return;
+  bool take_all() override {
+    if (reader_ <= 0) return false;
+    bool delivered = false;
     for (;;) {
       const dds_return_t n = dds_take(reader_, take_ptrs_.data(), infos_.data(), kTakeBatch, kTakeBatch);
       if (n <= 0) break;
       for (dds_return_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        if (infos_[k].valid_data) deliver(take_buffer_[k]);
+        if (infos_[k].valid_data && deliver(take_buffer_[k])) delivered = true;
       }
       if (static_cast<std::size_t>(n) < kTakeBatch) break;
     }
@@ -113,17 +124,39 @@ class Channel final : public ChannelBase {
         AtomicTopicCounters::add(counters_.deadline_missed, status.total_count_change);
       }
     }
+    return delivered;
+  }
+
+  void stage() override {
+    staged_ = 0;
+    if (reader_ <= 0) return;
+    const dds_return_t n = dds_take(reader_, take_ptrs_.data(), infos_.data(), kTakeBatch, kTakeBatch);
+    if (n > 0) staged_ = static_cast<std::size_t>(n);
+  }
+
+  bool deliver_staged() override {
+    bool delivered = false;
+    for (std::size_t k = 0; k < staged_; ++k) {
+      if (infos_[k].valid_data && deliver(take_buffer_[k])) delivered = true;
+    }
+    staged_ = 0;
+    return delivered;
   }
 
   void send_all() override {
     if (writer_ <= 0) return;
-    while (outbox_.pop(write_buffer_)) {
-      if (dds_write(writer_, &write_buffer_) == DDS_RETCODE_OK) {
-        AtomicTopicCounters::add(counters_.written, 1);
-      } else {
-        AtomicTopicCounters::add(counters_.write_failed, 1);
-      }
-    }
+    while (outbox_.pop(write_buffer_)) write_one(write_buffer_);
+  }
+
+  void stage_sends() override {
+    staged_sends_ = 0;
+    if (writer_ <= 0) return;
+    while (staged_sends_ < kStagedSends && outbox_.pop(send_stage_[staged_sends_])) ++staged_sends_;
+  }
+
+  void send_staged() override {
+    for (std::size_t k = 0; k < staged_sends_; ++k) write_one(send_stage_[k]);
+    staged_sends_ = 0;
   }
 
   // Loop thread.
@@ -140,18 +173,27 @@ class Channel final : public ChannelBase {
   std::size_t inbox_size() const { return inbox_.size(); }
 
  private:
-  void deliver(const T& sample) {
+  void write_one(const T& sample) {
+    if (dds_write(writer_, &sample) == DDS_RETCODE_OK) {
+      AtomicTopicCounters::add(counters_.written, 1);
+    } else {
+      AtomicTopicCounters::add(counters_.write_failed, 1);
+    }
+  }
+
+  bool deliver(const T& sample) {
     if (Traits::kAddressing == Addressing::sensor && setup_.own_sensor_data_only &&
         Traits::id(sample) != setup_.agent_id) {
       AtomicTopicCounters::add(counters_.ignored, 1);
-      return;
+      return false;
     }
     if (!counts_fit(sample)) {
       AtomicTopicCounters::add(counters_.rejected, 1);
-      return;
+      return false;
     }
     if (inbox_.push(sample)) AtomicTopicCounters::add(counters_.inbox_dropped, 1);
     AtomicTopicCounters::add(counters_.received, 1);
+    return true;
   }
 
   ChannelSetup setup_{};
@@ -165,6 +207,10 @@ class Channel final : public ChannelBase {
   std::array<T, kTakeBatch> take_buffer_{};
   std::array<void*, kTakeBatch> take_ptrs_{};
   std::array<dds_sample_info_t, kTakeBatch> infos_{};
+  std::size_t staged_ = 0;
+  static constexpr std::size_t kStagedSends = Traits::kOutboxDepth;
+  std::array<T, kStagedSends> send_stage_{};
+  std::size_t staged_sends_ = 0;
   T write_buffer_{};
 };
 

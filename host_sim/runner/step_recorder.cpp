@@ -1,0 +1,71 @@
+#include "runner/step_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dfcov::sim {
+
+namespace {
+
+double safety_radius_m(const Scenario& scenario) {
+  return scenario.agents.empty() ? 0.0 : scenario.agents.front().config.radii.safety_m;
+}
+
+}  // namespace
+
+std::int64_t step_of(double t_s, double period_s) { return static_cast<std::int64_t>(std::llround(t_s / period_s)); }
+
+StepRecorder::StepRecorder(const Scenario& scenario, RunLog& log)
+    : scenario_(scenario),
+      log_(log),
+      truth_(scenario.grid, scenario.mission, scenario.density_raster, safety_radius_m(scenario)),
+      total_steps_(step_of(scenario.duration_s, scenario.period_s)),
+      coverage_task_(ctrl::is_time_varying(scenario.mission.task.kind)) {
+  for (double t : scenario.task_map_times_s) map_steps_.push_back(step_of(t, scenario.period_s));
+}
+
+void StepRecorder::retask(const ctrl::Mission& mission, const std::vector<float>& raster) {
+  truth_ = GroundTruth(scenario_.grid, mission, raster, safety_radius_m(scenario_));
+  coverage_task_ = ctrl::is_time_varying(mission.task.kind);
+  reset_xi0_ = true;
+}
+
+void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueAgentState>& agents) {
+  // The true information I: every covering agent's pose at t, held since the last step.
+  if (coverage_task_) {
+    samples_.clear();
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (!agents[i].covering) continue;
+      const ctrl::AgentConfig& config = scenario_.agents[i].config;
+      samples_.push_back({config.id, t_s, scenario_.period_s, {config.adf, agents[i].pose}});
+    }
+    truth_.integrate(t_s, samples_);
+  }
+  const bool logged = step % scenario_.log_every_steps == 0 || step == total_steps_;
+  const bool mapped = std::find(map_steps_.begin(), map_steps_.end(), step) != map_steps_.end();
+  logged_ = logged;
+  if (!logged && !mapped && !reset_xi0_) return;
+
+  covering_.clear();
+  bodies_.clear();
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    bodies_.push_back(agents[i].pose.position());
+    if (agents[i].covering) covering_.push_back({scenario_.agents[i].config.adf, agents[i].pose});
+  }
+  const TruthMetrics m = truth_.update(covering_, bodies_);
+  if (reset_xi0_) xi0_ = m.xi;
+  reset_xi0_ = false;
+  if (logged) {
+    log_.metrics.push_back({t_s, m, xi0_ > 0.0 ? m.xi / xi0_ : 0.0});
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      log_.agents.push_back({t_s, scenario_.agents[i].config.id, agents[i].pose, std::string(agents[i].mode), 0.0});
+    }
+  }
+  if (mapped) {
+    MapSnapshot snap{t_s, truth_.desired_map(), truth_.coverage(), {}};
+    for (const TrueAgentState& a : agents) snap.poses.push_back(a.pose);
+    log_.maps.push_back(std::move(snap));
+  }
+}
+
+}  // namespace dfcov::sim

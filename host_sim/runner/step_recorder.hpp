@@ -1,0 +1,55 @@
+#pragma once
+// What both run modes record at every step, from the true state: the true information I
+// (time-varying tasks), and when due the metrics and agent rows of the log and the task-map
+// snapshots. A retask makes the truth follow the new task, and ξ/ξ0 is measured from its start.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dfcov/controller/agent_controller.hpp"
+#include "runner/run_log.hpp"
+#include "scenario/scenario.hpp"
+#include "world/ground_truth.hpp"
+
+namespace dfcov::sim {
+
+// One agent as the world sees it at a step, in scenario order.
+struct TrueAgentState {
+  Pose pose{};
+  bool covering = true;  // alive: its ADF counts in the coverage, its samples in I
+  std::string_view mode;
+};
+
+class StepRecorder {
+ public:
+  StepRecorder(const Scenario& scenario, RunLog& log);
+
+  // From the next record() on, the truth follows `mission` (its raster, when not empty).
+  void retask(const ctrl::Mission& mission, const std::vector<float>& raster);
+  // The state at t_s = step · period, before this step's commands. `agents` in scenario order.
+  void record(std::int64_t step, double t_s, const std::vector<TrueAgentState>& agents);
+  bool coverage_task() const { return coverage_task_; }
+  // Whether the last record() wrote log rows (their agent rows are the last agents.size()).
+  bool logged() const { return logged_; }
+  // The true I per cell (time-varying tasks; empty otherwise).
+  std::vector<double> information_map() const { return truth_.information_map(); }
+
+ private:
+  const Scenario& scenario_;
+  RunLog& log_;
+  GroundTruth truth_;
+  std::vector<std::int64_t> map_steps_;
+  std::int64_t total_steps_ = 0;
+  bool coverage_task_ = false;
+  bool reset_xi0_ = true;
+  bool logged_ = false;
+  double xi0_ = 0.0;
+  std::vector<ctrl::CoverageSample> samples_;
+  std::vector<ctrl::PlacedAdf> covering_;
+  std::vector<Vec2> bodies_;
+};
+
+std::int64_t step_of(double t_s, double period_s);
+
+}  // namespace dfcov::sim
