@@ -7,13 +7,14 @@
 #     unlimited and 30 m range, persistent coverage).
 # Writes metrics, logs and pictures under OUT_DIR (default out/).   Usage: scripts/demo.sh [OUT_DIR]
 #
-# Step 1 runs a reduced effective-coverage scenario (3 agents, 24 m square, 16 s): under
-# user-mode Linux every system call is ~100× dearer and the full thesis scenario (5 agents,
-# 400 s) takes hours in process mode there; DFCOV_DEMO_PROCESS_SCENARIO picks another one.
+# Step 1 runs the thesis effective-coverage scenario (5 agents, 100 m square, 400 s simulated).
+# Inside user-mode Linux every system call is ~30× dearer than natively and that run takes
+# about 10 minutes on a 2-core machine (docs/benchmarks.md); DFCOV_DEMO_PROCESS_SCENARIO picks
+# another scenario, e.g. scenarios/effective_coverage_small.toml (3 agents, 16 s, ~20 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out_root=${1:-out}
-process_scenario=${DFCOV_DEMO_PROCESS_SCENARIO:-scenarios/effective_coverage_small.toml}
+process_scenario=${DFCOV_DEMO_PROCESS_SCENARIO:-scenarios/effective_coverage.toml}
 
 bash scripts/install-deps.sh
 cmake --preset host >/dev/null

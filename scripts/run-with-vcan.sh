@@ -62,11 +62,12 @@ sync
 halt -f
 INIT
   chmod +x "$work/init"
-  # The UML kernel's own console noise is dropped (quiet); the command's output arrives on stdout.
+  # The UML kernel's own console noise is dropped (quiet); the command's output arrives on stdout,
+  # line by line (sed -u: a progress line must not wait for a buffer to fill).
   # DFCOV_UML_ARGS: extra kernel arguments (e.g. time-travel=inf-cpu), for experiments.
   linux.uml mem=768M loglevel=1 ${DFCOV_UML_ARGS:-} rootfstype=hostfs rootflags=/ rw init="$work/init" \
-    con=null con0=fd:0,fd:1 </dev/null 2>"$work/uml.log" | tr -d '\r' |
-    grep --line-buffered -v -E '^(SELinux: |mmapper_init|Failed to initialize ubd|Halting\.$|reboot: System halted)'
+    con=null con0=fd:0,fd:1 </dev/null 2>"$work/uml.log" |
+    sed -u -E -e 's/\r//g' -e '/^(SELinux: |mmapper_init|Failed to initialize ubd|Halting\.$|reboot: System halted)/d'
   local rc=1
   if [ -s "$work/status" ]; then
     rc=$(cat "$work/status")

@@ -201,6 +201,8 @@ void World::take_agent_messages() {
   }
   dfcov_msg_AgentStatus status{};
   while (link.take(status)) {
+    const auto it = index_of_.find(status.agent_id);
+    if (it != index_of_.end()) log_.controller_errors[it->second] = status.controller_errors;
   }
 }
 
@@ -319,6 +321,7 @@ void World::stop_all() {
 std::string World::run(const ProgressFn& progress) {
   const auto wall_start = Clock::now();
   log_.mode = "processes";
+  log_.inside_view = false;
   for (const AgentSpec& spec : scenario_.agents) log_.agent_ids.push_back(spec.config.id);
   log_.controller_errors.assign(scenario_.agents.size(), 0);
   recorder_ = std::make_unique<StepRecorder>(scenario_, log_);
@@ -366,9 +369,6 @@ std::string World::run(const ProgressFn& progress) {
   for (WorldAgent& a : agents_) {
     finish_agent(a);
     result_.agents.push_back(a.outcome);
-  }
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    log_.controller_errors[i] = 0;  // the agents' own; not visible from here
   }
   log_.steps = total_steps;
   log_.simulated_s = static_cast<double>(total_steps) * period_s;

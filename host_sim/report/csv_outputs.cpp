@@ -33,7 +33,7 @@ std::string write_agents_csv(const RunLog& log, const std::string& path) {
   for (const AgentRow& row : log.agents) {
     out << number(row.t_s) << ',' << row.id << ',' << number(row.pose.x_m) << ','
         << number(row.pose.y_m) << ',' << number(row.pose.theta_rad) << ',' << row.mode << ','
-        << number(row.estimate_error) << '\n';
+        << (log.inside_view ? number(row.estimate_error) : std::string()) << '\n';
   }
   return out ? std::string() : "error while writing " + path;
 }

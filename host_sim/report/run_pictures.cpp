@@ -90,7 +90,7 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
   }
   keep(out_dir + "/pair_distances.png", write_line_plot_png(out_dir + "/pair_distances.png", pairs));
 
-  if (ctrl::is_time_varying(scenario.mission.task.kind)) {
+  if (ctrl::is_time_varying(scenario.mission.task.kind) && log.inside_view) {
     LinePlot errors;
     errors.title = scenario.name + ": coverage estimation error";
     errors.x_label = "t [s]";

@@ -53,8 +53,14 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
     errors[std::to_string(log.agent_ids[i])] = log.controller_errors[i];
   }
   j["controller_errors"] = errors;
-  j["estimate_max_excess"] = log.estimate_max_excess;
-  j["messages"] = {{"sent", log.messages_sent}, {"lost", log.messages_lost}, {"out_of_range", log.messages_out_of_range}};
+  if (log.inside_view) {
+    j["estimate_max_excess"] = log.estimate_max_excess;
+    j["messages"] = {{"sent", log.messages_sent}, {"lost", log.messages_lost}, {"out_of_range", log.messages_out_of_range}};
+  } else {
+    // Process mode: the estimates and the radio are inside the dfagents (their logs count).
+    j["estimate_max_excess"] = nullptr;
+    j["messages"] = nullptr;
+  }
   nlohmann::json final_modes = nlohmann::json::object();
   const std::size_t n = log.agent_ids.size();
   for (std::size_t k = log.agents.size() >= n ? log.agents.size() - n : 0; k < log.agents.size(); ++k) {

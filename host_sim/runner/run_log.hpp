@@ -41,6 +41,9 @@ struct RunLog {
   std::vector<std::uint16_t> agent_ids;          // scenario order
   std::vector<std::int64_t> controller_errors;   // ticks that returned an error, per agent
   double estimate_max_excess = 0.0;  // largest Î − I over agents, cells and logged steps (must stay ≤ 0)
+  // False in process mode: the agents' estimates stay inside the dfagents, so estimate_error,
+  // estimate_max_excess and the message counters are not measured (written empty / null).
+  bool inside_view = true;
   std::int64_t messages_sent = 0;
   std::int64_t messages_lost = 0;
   std::int64_t messages_out_of_range = 0;

@@ -222,6 +222,7 @@ void dfagent_runs_lockstep(void** /*state*/) {
   // Rejections: the NaN pose and at least one of the unknown agent's (best effort may lose some).
   assert_true(seen.has_status);
   assert_true(seen.status.rejected_samples >= 2);
+  assert_int_equal(seen.status.controller_errors, 0);
   assert_true(counter_in(output, "not_finite") >= 1);
   assert_true(counter_in(output, "unknown_id") >= 1);
   // The second mission: applied at run time; effective coverage makes the agent broadcast samples.

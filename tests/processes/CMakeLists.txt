@@ -22,6 +22,7 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   dfcov_add_processes_test(NAME test_processes_agent_stops SOURCES test_processes_agent_stops.cpp INTERFACES 3)
   dfcov_add_processes_test(NAME test_processes_effective SOURCES test_processes_effective.cpp INTERFACES 3)
   dfcov_add_processes_test(NAME test_processes_retask SOURCES test_processes_retask.cpp INTERFACES 4)
+  dfcov_add_processes_test(NAME test_processes_realtime SOURCES test_processes_realtime.cpp INTERFACES 2)
 endif()
 
 # The [[retask]] table of the scenario loader (no processes, no CAN).

@@ -30,17 +30,23 @@ inline std::string fresh_out_dir(const char* tag) {
   return dir;
 }
 
-// dfsim run SCENARIO --out DIR --mode MODE --quiet; its output in DIR/dfsim.log. Exit status.
-inline int run_dfsim(const std::string& scenario, const std::string& out_dir, const std::string& mode) {
+// dfsim run SCENARIO --out DIR --mode MODE --quiet [EXTRA ...]; its output in DIR/dfsim.log.
+// Exit status.
+inline int run_dfsim(const std::string& scenario, const std::string& out_dir, const std::string& mode,
+                     const std::vector<std::string>& extra = {}) {
   const std::string log = out_dir + "/dfsim.log";
   std::printf("dfsim %s %s -> %s\n", mode.c_str(), scenario.c_str(), out_dir.c_str());
   std::fflush(stdout);
+  std::vector<std::string> args = {"dfsim", "run", scenario, "--out", out_dir, "--mode", mode, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     std::FILE* f = std::freopen(log.c_str(), "w", stdout);
     if (f == nullptr || dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(126);
-    execl(DFCOV_DFSIM_PATH, "dfsim", "run", scenario.c_str(), "--out", out_dir.c_str(), "--mode", mode.c_str(),
-          "--quiet", static_cast<char*>(nullptr));
+    execv(DFCOV_DFSIM_PATH, argv.data());
     _exit(127);
   }
   int status = 0;

@@ -255,6 +255,7 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.loop_overruns = static_cast<std::uint32_t>(counters_.loop_overruns);
   status.faults = faults_;
   status.rejected_samples = verdicts_.rejected();
+  status.controller_errors = static_cast<std::uint32_t>(counters_.controller_errors);
   publish(status);
 }
 
