@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "can_frames.hpp"
 #include "dfcov/can_bus/socketcan_bus.hpp"
 #include "dfcov/runtime/monotonic_clock.hpp"
 
@@ -35,18 +36,8 @@ using dfcov::can_bus::ReceiveOutcome;
 using dfcov::can_bus::SocketCanBus;
 using dfcov::runtime::monotonic_now_s;
 
-Frame encode(const Message& m) {
-  Frame f;
-  dfcov::can::encode(m, f);
-  return f;
-}
-
-Message command(CommandId id, std::uint8_t node) {
-  Message m;
-  m.node_id = node;
-  m.command = id;
-  return m;
-}
+using dfcov::test::command_message;
+using dfcov::test::frame_of;
 
 void print_distribution(const char* name, std::vector<double> samples_s) {
   if (samples_s.empty()) {
@@ -80,7 +71,7 @@ int main(int argc, char** argv) {
   std::vector<double> frame_s;
   for (int i = 0; i < samples; ++i) {
     const double sent_s = monotonic_now_s();
-    a.send(encode(command(CommandId::clear_errors, 60)));
+    a.send(frame_of(command_message(60, CommandId::clear_errors)));
     ReceivedFrame r;
     while (b.receive(r) != ReceiveOutcome::frame) {
     }
@@ -107,16 +98,16 @@ int main(int argc, char** argv) {
   SocketCanBus robot;
   robot.open(interface.c_str(), dfcov::Span<const std::uint8_t>(nodes));
   // Bring-up: ask until a heartbeat confirms closed loop (the emulator may still be starting).
-  Message mode = command(CommandId::set_controller_mode, kNode);
+  Message mode = command_message(kNode, CommandId::set_controller_mode);
   mode.control_mode = dfcov::can::kControlModeVelocity;
   mode.input_mode = dfcov::can::kInputModePassthrough;
-  Message closed = command(CommandId::set_axis_state, kNode);
+  Message closed = command_message(kNode, CommandId::set_axis_state);
   closed.requested_state = dfcov::can::kAxisStateClosedLoop;
   bool running = false;
   for (int attempt = 0; attempt < 50 && !running; ++attempt) {
-    robot.send(encode(mode));
-    robot.send(encode(command(CommandId::set_input_vel, kNode)));
-    robot.send(encode(closed));
+    robot.send(frame_of(mode));
+    robot.send(frame_of(command_message(kNode, CommandId::set_input_vel)));
+    robot.send(frame_of(closed));
     const double until_s = monotonic_now_s() + 0.2;
     ReceivedFrame hb;
     while (!running && monotonic_now_s() < until_s) {
@@ -142,17 +133,17 @@ int main(int argc, char** argv) {
     // Let the motor settle (τ = 50 ms), draining the bus so the next reading is fresh.
     const double settle_end_s = monotonic_now_s() + 0.3;
     while (monotonic_now_s() < settle_end_s) {
-      Message keep = command(CommandId::set_input_vel, kNode);
+      Message keep = command_message(kNode, CommandId::set_input_vel);
       keep.input_velocity_revps = static_cast<float>(current_revps);
-      robot.send(encode(keep));
+      robot.send(frame_of(keep));
       while (robot.receive(r) == ReceiveOutcome::frame) {
       }
       usleep(5000);
     }
-    Message set = command(CommandId::set_input_vel, kNode);
+    Message set = command_message(kNode, CommandId::set_input_vel);
     set.input_velocity_revps = static_cast<float>(target_revps);
     const double sent_s = monotonic_now_s();
-    robot.send(encode(set));
+    robot.send(frame_of(set));
     const double threshold = 0.01 * std::fabs(target_revps - current_revps);
     for (;;) {
       if (monotonic_now_s() - sent_s > 1.0) {

@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "can_frames.hpp"
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "dfcov/drive/frame_outbox.hpp"
 #include "dfcov/drive/robot_base.hpp"
@@ -88,26 +89,15 @@ struct FakeDrive {
       raise_error(can::kAxisErrorWatchdogExpired);
     }
     if (silent) return;
-    can::Frame frame;
     // The small allowance keeps the sums of 0.1 and 0.01 from slipping a millisecond.
     if (now_s + 1e-9 >= next_heartbeat_s) {
       next_heartbeat_s += 0.1;
-      can::Message hb;
-      hb.node_id = node_id;
-      hb.command = can::CommandId::heartbeat;
-      hb.axis_error = axis_error;
-      hb.axis_state = axis_state;
-      hb.flags = 1;
-      if (is_ok(can::encode(hb, frame))) out.push_back(frame);
+      out.push_back(dfcov::test::heartbeat(node_id, axis_state, axis_error, 1));
     }
     if (now_s + 1e-9 >= next_encoder_s) {
       next_encoder_s += 0.01;
-      can::Message enc;
-      enc.node_id = node_id;
-      enc.command = can::CommandId::get_encoder_estimates;
-      enc.position_rev = static_cast<float>(position_rev);
-      enc.velocity_revps = static_cast<float>(velocity_revps());
-      if (is_ok(can::encode(enc, frame))) out.push_back(frame);
+      out.push_back(dfcov::test::encoder_estimates(node_id, static_cast<float>(position_rev),
+                                                   static_cast<float>(velocity_revps())));
     }
   }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Helpers of the emulated-drive tests: command frames built through the real codec, a sink
+// Helpers of the emulated-drive tests: command frames (tests/support/can_frames.hpp), a sink
 // that records everything, and counts by command. Include before dfcov_test.hpp.
 #include <cstdint>
 #include <vector>
 
+#include "can_frames.hpp"
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "drives/emulated_axis.hpp"
 
@@ -27,43 +28,10 @@ class RecordingSink final : public FrameSink {
   std::vector<TimedFrame> frames;
 };
 
-inline can::Frame command_frame(const can::Message& m) {
-  can::Frame frame;
-  (void)can::encode(m, frame);
-  return frame;
-}
-
-inline can::Frame set_axis_state(std::uint8_t node, std::uint32_t state) {
-  can::Message m;
-  m.node_id = node;
-  m.command = can::CommandId::set_axis_state;
-  m.requested_state = state;
-  return command_frame(m);
-}
-
-inline can::Frame set_controller_mode(std::uint8_t node, std::uint32_t control, std::uint32_t input) {
-  can::Message m;
-  m.node_id = node;
-  m.command = can::CommandId::set_controller_mode;
-  m.control_mode = control;
-  m.input_mode = input;
-  return command_frame(m);
-}
-
-inline can::Frame set_input_vel(std::uint8_t node, float velocity_revps) {
-  can::Message m;
-  m.node_id = node;
-  m.command = can::CommandId::set_input_vel;
-  m.input_velocity_revps = velocity_revps;
-  return command_frame(m);
-}
-
-inline can::Frame bare_command(std::uint8_t node, can::CommandId command) {
-  can::Message m;
-  m.node_id = node;
-  m.command = command;
-  return command_frame(m);
-}
+using dfcov::test::bare_command;
+using dfcov::test::set_axis_state;
+using dfcov::test::set_controller_mode;
+using dfcov::test::set_input_vel;
 
 inline EmulatedAxisConfig axis_config(std::uint8_t node) {
   EmulatedAxisConfig config;

@@ -270,7 +270,7 @@ void closed_loop_needs_a_velocity_mode(void** /*state*/) {
   m.node_id = kNode;
   m.command = CommandId::set_input_torque;
   m.input_torque_nm = 0.75f;
-  assert_status(axis.on_frame(dfcov::sim::test::command_frame(m), 0.0), Status::ok);
+  assert_status(axis.on_frame(dfcov::test::frame_of(m), 0.0), Status::ok);
   assert_close(axis.input_torque_nm(), 0.75, 0.0, 0.0);
   // Switching to torque while in closed loop drops out with BAD_CONFIG.
   RecordingSink sink;
@@ -347,7 +347,7 @@ void malformed_frames_counted_and_ignored(void** /*state*/) {
   Message hb_message;
   hb_message.node_id = kNode;
   hb_message.command = CommandId::heartbeat;
-  const Frame heartbeat = dfcov::sim::test::command_frame(hb_message);  // only drives send these
+  const Frame heartbeat = dfcov::test::frame_of(hb_message);  // only drives send these
 
   const double t = 0.1;
   assert_status(axis.on_frame(short_vel, t), Status::invalid_argument);

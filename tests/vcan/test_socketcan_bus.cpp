@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 
+#include "can_frames.hpp"
 #include "dfcov/can_bus/socketcan_bus.hpp"
 #include "vcan_env.hpp"
 #include "dfcov_test.hpp"
@@ -23,25 +24,8 @@ using namespace dfcov::can_bus;
 
 namespace {
 
-Frame heartbeat(std::uint8_t node, std::uint8_t state) {
-  Message m;
-  m.node_id = node;
-  m.command = CommandId::heartbeat;
-  m.axis_state = state;
-  Frame f;
-  assert_int_equal(dfcov::can::encode(m, f), 0);
-  return f;
-}
-
-Frame set_velocity(std::uint8_t node, float revps) {
-  Message m;
-  m.node_id = node;
-  m.command = CommandId::set_input_vel;
-  m.input_velocity_revps = revps;
-  Frame f;
-  assert_int_equal(dfcov::can::encode(m, f), 0);
-  return f;
-}
+using dfcov::test::heartbeat;
+using dfcov::test::set_input_vel;
 
 // Waits (bounded) for the next frame; the kernel delivers vcan frames within microseconds,
 // the bound only keeps a broken build from hanging.
@@ -123,7 +107,7 @@ void error_frames_drive_the_bus_state(void**) {
   write_raw(raw, CAN_ERR_FLAG | CAN_ERR_BUSOFF, CAN_ERR_DLC);
   assert_false(receive_within(robot, received, 100));
   assert_int_equal(static_cast<int>(robot.health().state()), static_cast<int>(BusState::bus_off));
-  assert_int_equal(robot.send(set_velocity(1, 1.0f)), static_cast<int>(Status::not_configured));
+  assert_int_equal(robot.send(set_input_vel(1, 1.0f)), static_cast<int>(Status::not_configured));
   assert_int_equal(robot.health().counters().bus_off_events, 1);
 
   write_raw(raw, CAN_ERR_FLAG | CAN_ERR_RESTARTED, CAN_ERR_DLC);
@@ -131,7 +115,7 @@ void error_frames_drive_the_bus_state(void**) {
   assert_int_equal(static_cast<int>(robot.health().state()), static_cast<int>(BusState::error_active));
   assert_true(robot.health().take_restart_event());
   assert_false(robot.health().take_restart_event());
-  assert_int_equal(robot.send(set_velocity(1, 1.0f)), 0);
+  assert_int_equal(robot.send(set_input_vel(1, 1.0f)), 0);
   close(raw);
 }
 
@@ -165,8 +149,8 @@ void flooding_keeps_the_newest_set_point_per_axis(void**) {
   };
   constexpr int kSetPoints = 3000;
   for (int i = 1; i <= kSetPoints; ++i) {
-    assert_int_equal(robot.send(set_velocity(4, static_cast<float>(i))), 0);
-    assert_int_equal(robot.send(set_velocity(5, static_cast<float>(-i))), 0);
+    assert_int_equal(robot.send(set_input_vel(4, static_cast<float>(i))), 0);
+    assert_int_equal(robot.send(set_input_vel(5, static_cast<float>(-i))), 0);
     assert_true(robot.queue().size() <= 2);  // one slot per axis, however long the burst
     if (i % 32 == 0) drain(0);
   }
