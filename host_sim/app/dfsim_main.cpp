@@ -82,6 +82,10 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
 #endif
   if (options.mode == "processes") {
 #if DFCOV_SIM_HAS_PROCESSES
+    if (const std::string refusal = dfcov::sim::process_mode_refusal(scenario); !refusal.empty()) {
+      std::cerr << path << ": " << refusal << '\n';
+      return kExitBadInput;
+    }
     std::string prefix = dfcov::sim::vcan_prefix_from_environment();
     if (prefix.empty()) {
       if (!options.quiet) {

@@ -116,6 +116,7 @@ std::string World::prepare() {
       options_.agent_executable.empty() ? default_agent_executable() : options_.agent_executable;
   if (access(executable.c_str(), X_OK) != 0) return "no agent executable at " + executable;
 
+  if (const std::string e = process_mode_refusal(scenario_); !e.empty()) return e;
   if (const std::string e = link_.start(domain); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;
@@ -377,6 +378,21 @@ std::string World::run(const ProgressFn& progress) {
 }
 
 }  // namespace
+
+std::string process_mode_refusal(const Scenario& scenario) {
+  // The Mission carries one set of gains for the team: a scenario that gives agents different
+  // ones cannot run this way (yet) and must not run with the first agent's silently.
+  for (const AgentSpec& spec : scenario.agents) {
+    const ctrl::Gains& g = spec.config.gains;
+    const ctrl::Gains& first = scenario.agents.front().config.gains;
+    if (g.coverage != first.coverage || g.collision != first.collision || g.waypoint != first.waypoint) {
+      return "agent " + std::to_string(spec.config.id) + " has gains other than agent " +
+             std::to_string(scenario.agents.front().config.id) +
+             "'s: process mode sends one set of gains with the Mission (docs/processes.md)";
+    }
+  }
+  return {};
+}
 
 std::string default_agent_executable() {
   std::error_code ec;

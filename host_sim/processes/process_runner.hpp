@@ -50,6 +50,9 @@ ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& o
 // The dfagent next to this executable (/proc/self/exe's folder).
 std::string default_agent_executable();
 
+// Why the scenario cannot run in process mode, or empty (checked before anything starts).
+std::string process_mode_refusal(const Scenario& scenario);
+
 // Adds the process-mode facts (per-agent drive errors, peak RSS, deaths) to summary.json
 // under "processes". Empty on success.
 std::string add_process_summary(const std::string& summary_path, const ProcessResult& result);

@@ -23,6 +23,9 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   dfcov_add_processes_test(NAME test_processes_effective SOURCES test_processes_effective.cpp INTERFACES 3)
   dfcov_add_processes_test(NAME test_processes_retask SOURCES test_processes_retask.cpp INTERFACES 4)
   dfcov_add_processes_test(NAME test_processes_realtime SOURCES test_processes_realtime.cpp INTERFACES 2)
+  # Refusals checked before anything starts (no DDS traffic, no CAN).
+  dfcov_add_test(NAME test_process_mode_refusal SOURCES test_process_mode_refusal.cpp LIBS dfcov_sim_processes
+                 LABELS scenario)
 endif()
 
 # The [[retask]] table of the scenario loader (no processes, no CAN).

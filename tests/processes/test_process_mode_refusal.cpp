@@ -1,0 +1,59 @@
+// What process mode refuses before it starts anything: a team whose agents have different
+// gains (the Mission carries one set). The same team with equal gains is accepted.
+#include <string>
+
+#include "processes/process_runner.hpp"
+#include "scenario/scenario.hpp"
+#include "dfcov_test.hpp"  // last
+
+namespace {
+
+std::string team(const char* second_agent_gains) {
+  return std::string(R"(name = "g"
+[world]
+origin_m = [0.0, 0.0]
+size_m = [10.0, 10.0]
+cell_m = 0.5
+[time]
+duration_s = 1.0
+period_s = 0.05
+[task]
+kind = "uniform"
+level = 1.0
+[defaults]
+gains = { coverage = 1.0, collision = 1.0 }
+[[agents]]
+id = 1
+dynamics = "single_integrator"
+start = [1.0, 1.0, 0.0]
+adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
+[[agents]]
+id = 2
+dynamics = "single_integrator"
+start = [5.0, 5.0, 0.0]
+adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
+)") + second_agent_gains;
+}
+
+void equal_gains_are_accepted(void** /*state*/) {
+  const auto load = dfcov::sim::load_scenario_text(team(""), "equal.toml");
+  assert_true(load.scenario.has_value());
+  assert_string_equal(dfcov::sim::process_mode_refusal(*load.scenario).c_str(), "");
+}
+
+void different_gains_are_refused_by_name(void** /*state*/) {
+  const auto load = dfcov::sim::load_scenario_text(team("gains = { coverage = 2.0, collision = 1.0 }\n"), "differ.toml");
+  for (const auto& e : load.errors) std::printf("%s\n", e.to_string().c_str());
+  assert_true(load.scenario.has_value());
+  const std::string refusal = dfcov::sim::process_mode_refusal(*load.scenario);
+  std::printf("%s\n", refusal.c_str());
+  assert_true(refusal.find("agent 2 has gains other than agent 1's") != std::string::npos);
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(equal_gains_are_accepted),
+                                     cmocka_unit_test(different_gains_are_refused_by_name)};
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
