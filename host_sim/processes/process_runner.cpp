@@ -10,6 +10,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "dfcov/agent/agent_settings.hpp"
 #include "processes/agent_file.hpp"
 #include "processes/agent_process.hpp"
 #include "processes/mission_message.hpp"
@@ -380,6 +381,10 @@ std::string World::run(const ProgressFn& progress) {
 }  // namespace
 
 std::string process_mode_refusal(const Scenario& scenario) {
+  if (scenario.comms.tiles_per_tick > agent::kMaxTilesPerTick) {
+    return "comms.tiles_per_tick = " + std::to_string(scenario.comms.tiles_per_tick) + ": a dfagent sends at most " +
+           std::to_string(agent::kMaxTilesPerTick) + " tiles per tick (docs/processes.md)";
+  }
   // The Mission carries one set of gains for the team: a scenario that gives agents different
   // ones cannot run this way (yet) and must not run with the first agent's silently.
   for (const AgentSpec& spec : scenario.agents) {

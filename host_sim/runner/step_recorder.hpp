@@ -18,7 +18,7 @@ namespace dfcov::sim {
 struct TrueAgentState {
   Pose pose{};
   bool covering = true;  // alive: its ADF counts in the coverage, its samples in I
-  std::string_view mode;
+  std::string_view mode;  // read during record() only
 };
 
 class StepRecorder {

@@ -1,5 +1,6 @@
 // What process mode refuses before it starts anything: a team whose agents have different
-// gains (the Mission carries one set). The same team with equal gains is accepted.
+// gains (the Mission carries one set), more tiles per tick than a dfagent's link sends in one
+// round. The same team with equal gains and 16 tiles per tick is accepted.
 #include <string>
 
 #include "processes/process_runner.hpp"
@@ -50,10 +51,22 @@ void different_gains_are_refused_by_name(void** /*state*/) {
   assert_true(refusal.find("agent 2 has gains other than agent 1's") != std::string::npos);
 }
 
+void more_tiles_per_tick_than_the_link_sends_are_refused(void** /*state*/) {
+  const auto fits = dfcov::sim::load_scenario_text(team("[comms]\ntiles_per_tick = 16\n"), "fits.toml");
+  assert_true(fits.scenario.has_value());
+  assert_string_equal(dfcov::sim::process_mode_refusal(*fits.scenario).c_str(), "");
+  const auto load = dfcov::sim::load_scenario_text(team("[comms]\ntiles_per_tick = 17\n"), "tiles.toml");
+  assert_true(load.scenario.has_value());
+  const std::string refusal = dfcov::sim::process_mode_refusal(*load.scenario);
+  std::printf("%s\n", refusal.c_str());
+  assert_true(refusal.find("at most 16 tiles per tick") != std::string::npos);
+}
+
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {cmocka_unit_test(equal_gains_are_accepted),
-                                     cmocka_unit_test(different_gains_are_refused_by_name)};
+                                     cmocka_unit_test(different_gains_are_refused_by_name),
+                                     cmocka_unit_test(more_tiles_per_tick_than_the_link_sends_are_refused)};
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -232,7 +232,7 @@ void read_comms(Reader& r, const toml::table* comms, CommsSettings& c) {
   r.number(comms, "comms", "range_m", Bound::non_negative, c.range_m);
   r.number(comms, "comms", "neighbour_timeout_s", Bound::positive, c.neighbour_timeout_s);
   std::int64_t tiles = 0;
-  if (r.integer(comms, "comms", "tiles_per_tick", 0, 256, tiles)) c.tiles_per_tick = static_cast<std::int32_t>(tiles);
+  if (r.integer(comms, "comms", "tiles_per_tick", 0, kMaxTilesPerTick, tiles)) c.tiles_per_tick = static_cast<std::int32_t>(tiles);
 }
 
 std::string explain(Status s) {

@@ -8,6 +8,9 @@
 
 namespace dfcov::agent {
 
+static_assert(kMaxTilesPerTick <= static_cast<std::int32_t>(dds::MessageTraits<dfcov_msg_CoverageTile>::kOutboxDepth),
+              "a tick's tiles must fit the link's tile outbox (they go out in one round)");
+
 namespace {
 
 // Polls between two re-sends of StepDone{0}: a StepDone written before the simulator's reader

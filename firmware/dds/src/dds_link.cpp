@@ -12,10 +12,10 @@ namespace {
 constexpr dds_duration_t kIdleWait_ns = DDS_MSECS(100);
 constexpr dds_attach_t kGuardTag = 1;
 
-// Write and delivery order within a round: sensor data before the clock it belongs to, the
-// clock and StepDone last (see dds_link.hpp).
+// Write and delivery order within a round: a mission's density tiles before it, sensor data
+// before the clock it belongs to, the clock and StepDone last (see dds_link.hpp).
 constexpr std::array<Topic, kTopicCount> kRoundOrder = {
-    Topic::mission,        Topic::density_tile,  Topic::agent_descriptor, Topic::agent_pose,
+    Topic::density_tile,   Topic::mission,       Topic::agent_descriptor, Topic::agent_pose,
     Topic::agent_status,   Topic::coverage_sample, Topic::coverage_tile,  Topic::waypoint_claim,
     Topic::mocap_pose,     Topic::proximity_scan, Topic::sim_clock,       Topic::step_done};
 
@@ -40,6 +40,8 @@ constexpr bool is_closing(Topic topic) {
   }
   return false;
 }
+static_assert(MessageTraits<dfcov_msg_SimClock>::kOutboxDepth == 1 && MessageTraits<dfcov_msg_StepDone>::kOutboxDepth == 1,
+              "a closing topic stages one sample per round (Channel::kStagedSends)");
 static_assert(kRoundOrder[kTopicCount - 2] == kClosingTopics[0] && kRoundOrder[kTopicCount - 1] == kClosingTopics[1],
               "the closing topics come last in the round");
 

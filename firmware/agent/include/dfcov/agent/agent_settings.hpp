@@ -34,10 +34,14 @@ struct CanSettings {
   bool ideal() const { return interface_name[0] == '\0'; }
 };
 
+// A tick's tiles leave in one I/O round of the DDS link, so they must fit its tile outbox
+// (dds::MessageTraits<dfcov_msg_CoverageTile>::kOutboxDepth; asserted in agent_loop.cpp).
+inline constexpr std::int32_t kMaxTilesPerTick = 16;
+
 struct CommsSettings {
   double range_m = 0.0;              // R_com; 0 = unlimited
   double neighbour_timeout_s = 1.0;  // not heard for this long: no longer covering
-  std::int32_t tiles_per_tick = 1;
+  std::int32_t tiles_per_tick = 1;  // ≤ kMaxTilesPerTick
 };
 
 struct AgentSettings {

@@ -22,9 +22,12 @@
 // the next SimClock, the simulator waiting for every StepDone) blocks in wait_arrival() until
 // the I/O thread has delivered one of the config's `wake_on` topics, instead of polling: under
 // user-mode Linux every poll is a context switch and a timer, and every other agent's message
-// would be one more. Within a round, SimClock is written and delivered after
-// the sensor topics and StepDone after everything else, so a clock in the inbox means its step's
-// MocapPose is there too, and a StepDone means the agent's other messages of that tick are.
+// would be one more. This wait is the second place the loop thread blocks (after the mailbox
+// copy), and only in lockstep, where waiting for the clock is the loop's period. Within a round,
+// SimClock is written and delivered after the sensor topics and StepDone after everything else,
+// so a clock in the inbox means its step's MocapPose is there too, and a StepDone means the
+// agent's other messages of that tick are — unless one of them was lost (best effort) or is
+// being repaired (reliable). The order holds for one writer participant and one reader.
 //
 // The object is large (its mailboxes, ~0.5 MB): give it static storage or allocate it before
 // the run phase. Bytes are carried intact; the agent validates meaning (finite, in range).
@@ -97,10 +100,11 @@ class DdsLink {
   // (otherwise on one CPU the woken I/O thread can run, and switch back, after each publish).
   void hold_wakes() { wakes_held_ = true; }
   void release_wakes();
-  // Wakes the I/O thread now if anything was published, held or not (before waiting for it).
+  // Wakes the I/O thread now, wakes held or not (before waiting for what it writes).
   void wake_now();
 
-  // Completed I/O rounds (each: everything published written, everything received delivered).
+  // Completed I/O rounds (each: everything published before it began written — a SimClock or
+  // StepDone published during a round waits for the next — and everything received delivered).
   std::uint64_t io_rounds() const { return rounds_.count(); }
   // Rounds that delivered a `wake_on` topic.
   std::uint64_t arrivals() const { return arrivals_.count(); }

@@ -12,18 +12,15 @@ namespace dfcov::dds {
 
 class RoundSignal {
  public:
-  std::uint64_t count() const { return count_.load(std::memory_order_acquire); }
+  std::uint64_t count() const { return count_.load(std::memory_order_seq_cst); }
 
   void advance() {
-    if (waiters_.load(std::memory_order_acquire) == 0) {
-      count_.fetch_add(1, std::memory_order_acq_rel);
-      return;
-    }
-    // Under the mutex, so a waiter between its check and its sleep cannot miss it.
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      count_.fetch_add(1, std::memory_order_acq_rel);
-    }
+    // Count first, then look for waiters (both sequentially consistent, as in wait_past): a
+    // waiter either sees the new count before it sleeps, or is seen here and woken — the
+    // notify comes after taking the mutex it holds from its check until it sleeps.
+    count_.fetch_add(1, std::memory_order_seq_cst);
+    if (waiters_.load(std::memory_order_seq_cst) == 0) return;
+    { std::lock_guard<std::mutex> lock(mutex_); }
     changed_.notify_all();
   }
 
@@ -34,9 +31,11 @@ class RoundSignal {
   }
 
   // Until count() > seen, `stop()` is true or timeout_ns passed; true when the count moved.
+  // The object must outlive every waiter (DdsLink: the thread that stops it is the one that
+  // waits, or has returned from its wait).
   template <typename StopFn>
   bool wait_past(std::uint64_t seen, std::int64_t timeout_ns, StopFn stop) {
-    waiters_.fetch_add(1, std::memory_order_acq_rel);
+    waiters_.fetch_add(1, std::memory_order_seq_cst);
     {
       std::unique_lock<std::mutex> lock(mutex_);
       (void)changed_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), [&] { return count() > seen || stop(); });

@@ -208,7 +208,8 @@ class Channel final : public ChannelBase {
   std::array<void*, kTakeBatch> take_ptrs_{};
   std::array<dds_sample_info_t, kTakeBatch> infos_{};
   std::size_t staged_ = 0;
-  static constexpr std::size_t kStagedSends = Traits::kOutboxDepth;
+  // Only the closing topics stage (both keep one sample in their outbox); one slot is enough.
+  static constexpr std::size_t kStagedSends = 1;
   std::array<T, kStagedSends> send_stage_{};
   std::size_t staged_sends_ = 0;
   T write_buffer_{};
