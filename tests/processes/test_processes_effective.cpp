@@ -1,7 +1,7 @@
 // (b) Effective coverage in process mode against the in-process mode. effective_coverage
 // reduced (scenarios/effective_coverage_small.toml: a 24 m square, three agents, 16 s)
-// so that it runs in a few minutes under user-mode Linux; the full scenario (5 agents, 400 s)
-// runs at a real-time factor of a few hundredths there.
+// so that it runs in about 20 s under user-mode Linux; the full scenario (5 agents, 400 s)
+// takes about 10 minutes there, which is the demo's job (scripts/demo.sh, docs/benchmarks.md).
 //
 // Tolerances: the covered share at 5, 10 and 16 s within ±0.10 and the final ξ/ξ0 within ±0.05
 // of the in-process run (measured: see the report).
