@@ -32,7 +32,7 @@ for scenario in "${scenarios[@]}"; do
 done
 echo
 echo "Pictures and logs (xi.png, pair_distances.png, trajectories.png, task_map_*.png, ctdf_*.png,"
-echo "metrics.csv, agents.csv, summary.json; estimate_error.png for coverage tasks):"
+echo "metrics.csv, agents.csv, summary.json; estimate_error.png for coverage tasks run in-process):"
 echo "  ${process_out}/  (process mode; agents/agent_<id>.log and .toml: each robot's log and file)"
 for scenario in "${scenarios[@]}"; do
   echo "  ${out_root}/${scenario}/"
