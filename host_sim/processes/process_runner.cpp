@@ -45,6 +45,10 @@ class InterruptGuard {
   void (*old_term_)(int) = SIG_DFL;
 };
 
+// The longest the world sleeps on its link before it looks at its processes and deadlines
+// (each look a system call, dear under user-mode Linux).
+constexpr std::int64_t kLookEvery_ns = 20'000'000;
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct WorldAgent {
@@ -209,7 +213,6 @@ void World::take_agent_messages() {
 }
 
 std::string World::join() {
-  constexpr std::int64_t kLook_ns = 20'000'000;
   dds::DdsLink& link = link_.link();
   const auto start = Clock::now();
   for (;;) {
@@ -233,14 +236,13 @@ std::string World::join() {
       }
       return "agents not ready after " + std::to_string(options_.join_timeout_s) + " s:" + missing;
     }
-    (void)link.wait_arrival(seen, kLook_ns);
+    (void)link.wait_arrival(seen, kLookEvery_ns);
   }
 }
 
 void World::wait_steps(std::int64_t step, double t_s) {
-  // Blocks on the link between looks; a look that found no progress for kQuiet_ns checks the
-  // processes and the step's deadline (each a system call, dear under user-mode Linux).
-  constexpr std::int64_t kQuiet_ns = 20'000'000;
+  // Blocks on the link between looks; a look that found no progress for kLookEvery_ns (or
+  // every 64th) checks the processes and the step's deadline.
   dds::DdsLink& link = link_.link();
   const auto start = Clock::now();
   for (std::int64_t looks = 0;; ++looks) {
@@ -249,7 +251,7 @@ void World::wait_steps(std::int64_t step, double t_s) {
     bool all_done = true;
     for (WorldAgent& a : agents_) all_done = all_done && (a.outcome.dead || a.last_step_done >= step);
     if (all_done || g_interrupted != 0) return;
-    const bool quiet = !link.wait_arrival(seen, kQuiet_ns);
+    const bool quiet = !link.wait_arrival(seen, kLookEvery_ns);
     if (!quiet && looks % 64 != 63) continue;
     for (WorldAgent& a : agents_) {
       // A process that is gone will never answer.

@@ -138,7 +138,7 @@ void run_phase_never_allocates(void** /*state*/) {
   const auto poll_until = [&](std::uint64_t ticks) {
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (loop->counters().ticks < ticks && std::chrono::steady_clock::now() < give_up) {
-      (void)loop->serve_lockstep(100'000'000);
+      (void)loop->serve_lockstep();
     }
   };
   poll_until(kWarmSteps);

@@ -15,8 +15,8 @@ namespace {
 
 // Polls between two re-sends of StepDone{0}: a StepDone written before the simulator's reader
 // matched ours is lost (the topic is volatile), so "ready" is repeated until the first step.
-// dfagent polls when a clock or mission arrives and otherwise every 0.1 s: while it waits for
-// the first step, that is a repeat every ~0.4 s.
+// serve_lockstep() polls when a clock or mission arrives and otherwise every kLockstepWait_ns
+// (0.1 s): while it waits for the first step, that is a repeat every ~0.4 s.
 constexpr std::uint64_t kReadyRepeatPolls = 4;
 
 drive::BaseGeometry geometry_of(const CanSettings& can) {
@@ -129,11 +129,11 @@ bool AgentLoop::poll_lockstep() {
   return true;
 }
 
-bool AgentLoop::serve_lockstep(std::int64_t max_wait_ns) {
+bool AgentLoop::serve_lockstep() {
   // Read before looking, so an arrival between the look and the wait is not slept through.
   const std::uint64_t seen = link_.arrivals();
   if (poll_lockstep()) return true;
-  if (set_up_ && !shut_down_) (void)link_.wait_arrival(seen, max_wait_ns);
+  if (set_up_ && !shut_down_) (void)link_.wait_arrival(seen, kLockstepWait_ns);
   return false;
 }
 

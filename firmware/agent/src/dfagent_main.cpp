@@ -86,11 +86,8 @@ int main(int argc, char** argv) {
 
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {
-    // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock
-    // (or, before the join, the mission); the bound lets a stop request and the ready repeats
-    // through.
-    constexpr std::int64_t kMaxWait_ns = 100'000'000;
-    while (g_stop_requested == 0) (void)g_loop.serve_lockstep(kMaxWait_ns);
+    // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock.
+    while (g_stop_requested == 0) (void)g_loop.serve_lockstep();
   } else {
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(settings.period_s * 1e9));
     while (g_stop_requested == 0) {

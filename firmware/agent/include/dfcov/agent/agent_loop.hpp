@@ -49,8 +49,10 @@ class AgentLoop {
   // step. True when it ticked.
   bool poll_lockstep();
   // poll_lockstep(), and when it did not tick, sleeps until the link delivers a clock or a
-  // mission (or max_wait_ns passes). What dfagent's lockstep loop calls; true when it ticked.
-  bool serve_lockstep(std::int64_t max_wait_ns);
+  // mission, or kLockstepWait_ns passes (so a stop request and the "ready" repeats get
+  // through). What dfagent's lockstep loop calls; true when it ticked.
+  static constexpr std::int64_t kLockstepWait_ns = 100'000'000;
+  bool serve_lockstep();
   bool joined() const { return joined_; }
 
   // Monotonic, called once per timer period at monotonic time now_s; `overruns` is the
