@@ -1,6 +1,7 @@
 # The DF controller library: pure computation, restricted C++ (see cmake/dfcov_flags.cmake).
 add_library(dfcov_controller STATIC
   src/adf/adf.cpp
+  src/adf/adf_raster.cpp
   src/adf/field_of_view.cpp
   src/adf/gaussian.cpp
   src/adf/polynomial.cpp
@@ -16,6 +17,7 @@ add_library(dfcov_controller STATIC
   src/decide/waypoint_term.cpp
   src/decide/motion_model.cpp
   src/decide/descent_check.cpp
+  src/decide/work_area.cpp
   src/estimate/coverage_estimate.cpp
   src/estimate/coverage_tile.cpp
   src/agent_controller.cpp
@@ -23,3 +25,6 @@ add_library(dfcov_controller STATIC
 target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dfcov_controller PUBLIC dfcov_common)
 dfcov_restricted(dfcov_controller)
+# The window loops' reductions are marked `omp simd`: this enables those pragmas only (no
+# OpenMP runtime, no threads), so the compiler may reorder the sums and vectorise them.
+target_compile_options(dfcov_controller PRIVATE -fopenmp-simd)

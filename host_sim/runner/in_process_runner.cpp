@@ -113,8 +113,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       neighbours.clear();
       for (std::size_t j = 0; j < agents.size(); ++j) {
         if (j == i) continue;
-        neighbours.push_back(
-            {scenario.agents[j].config.id, {scenario.agents[j].config.adf, agents[j].pose}, !agents[j].dead});
+        // Same-instant poses (age 0): the world is one snapshot for every controller.
+        neighbours.push_back({scenario.agents[j].config.id, {scenario.agents[j].config.adf, agents[j].pose},
+                              !agents[j].dead, 0.0, scenario.agents[j].config.limits});
       }
       ctrl::TickReport report;
       const Status s = agents[i].controller->tick(

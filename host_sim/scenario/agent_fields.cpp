@@ -7,7 +7,7 @@ namespace dfcov::sim::scenario_read {
 const std::vector<std::string_view>& shared_agent_keys() {
   static const std::vector<std::string_view> keys = {
       "dynamics", "adf", "steering", "look_ahead_m", "limits", "gains", "guard_share",
-      "switching"};
+      "descent_check", "switching"};
   return keys;
 }
 
@@ -25,6 +25,8 @@ AgentFieldsRead read_agent_fields(const TableView& agent, AdfUse use, Diagnostic
         "look_ahead_m");
   store(get_number(agent, "guard_share", Need::optional, diag), c.guard_share, out.origins,
         "guard_share");
+  const Field<std::size_t> descent = get_choice(agent, "descent_check", {"on", "off"}, Need::optional, diag);
+  if (descent.value) c.descent_check = *descent.value == 0;
 
   // Inline tables merge key by key over [defaults]: an agent that sets only max_speed_mps
   // keeps the default max_turn_radps.

@@ -14,6 +14,8 @@
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
 namespace {
+// Large (the work area of a tick): static, like the controllers of the other tests.
+dfcov::ctrl::WorkArea g_work;
 
 using dfcov::GridSpec;
 using dfcov::kPi;
@@ -138,7 +140,7 @@ void happy_path_reports_the_terms_it_used(void** /*state*/) {
   const PlacedAdf all[] = {list[0].adf, list[1].adf, list[2].adf};
   const dfcov::ctrl::CoverageTerm expected = dfcov::ctrl::coverage_term(
       g_controller.task(), target_mission(16.0, 12.0).cost, g_controller.weights(), PlacedAdf{config.adf, pose},
-      Span<const PlacedAdf>(all));
+      Span<const PlacedAdf>(all), g_work);
   assert_vec_close(report.xi_gradient, expected.gradient, 1e-300, 1e-12);
   assert_close(report.xi_local, expected.xi_local, 1e-300, 1e-12);
   assert_true(report.xi_local > 0.0);

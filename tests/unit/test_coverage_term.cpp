@@ -35,6 +35,8 @@
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
 namespace {
+// Large (the work area of a tick): static, like the controllers of the other tests.
+dfcov::ctrl::WorkArea g_work;
 
 using dfcov::Box;
 using dfcov::CellWindow;
@@ -262,7 +264,7 @@ void check_against_global_fd(const Case& c, std::uint64_t seed, int poses) {
     }
     ++checked;
     const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, weights, team[0],
-                                                         Span<const PlacedAdf>(team + 1, n - 1));
+                                                         Span<const PlacedAdf>(team + 1, n - 1), g_work);
     const Vec3 fd = dfcov::test::pose_gradient_fd(
         [&](const Pose& p) {
           PlacedAdf moved[kMaxTeam];
@@ -340,7 +342,7 @@ void check_truncation(double window_sigmas, double tol, std::uint64_t seed, int 
     if (!gaussian_family) continue;
     ++checked;
     const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[0],
-                                                         Span<const PlacedAdf>(team + 1, n - 1));
+                                                         Span<const PlacedAdf>(team + 1, n - 1), g_work);
     const Vec3 fd = dfcov::test::pose_gradient_fd(
         [&](const Pose& p) {
           PlacedAdf moved[kMaxTeam];
@@ -401,9 +403,9 @@ void decentralised_equals_centralised(void** /*state*/) {
         }
         if (n_overlap < n_all) ++strict_subsets;
         const CoverageTerm all = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[i],
-                                                            Span<const PlacedAdf>(everyone, n_all));
+                                                            Span<const PlacedAdf>(everyone, n_all), g_work);
         const CoverageTerm local = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[i],
-                                                              Span<const PlacedAdf>(overlapping, n_overlap));
+                                                              Span<const PlacedAdf>(overlapping, n_overlap), g_work);
         assert_int_equal(all.neighbours_overlapping, n_overlap);
         assert_int_equal(local.neighbours_overlapping, n_overlap);
         assert_vec_close(local.gradient, all.gradient, 1e-300, 1e-12);
@@ -411,7 +413,7 @@ void decentralised_equals_centralised(void** /*state*/) {
         // Neighbour order must not matter either (beyond rounding).
         std::reverse(overlapping, overlapping + n_overlap);
         const CoverageTerm reversed = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[i],
-                                                                 Span<const PlacedAdf>(overlapping, n_overlap));
+                                                                 Span<const PlacedAdf>(overlapping, n_overlap), g_work);
         assert_vec_close(reversed.gradient, all.gradient, 1e-300, 1e-12);
 
         // Centralised: −∫ f'(e) ∂d_i/∂p_i σ dq over agent i's window, with e from the global map.
@@ -487,7 +489,7 @@ void window_edge_on_a_cell_centre_counts_the_same_cells(void** /*state*/) {
   central *= grid.cell_area_m2();
   xi_window *= grid.cell_area_m2();
   const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[0],
-                                                       Span<const PlacedAdf>(team + 1, 1));
+                                                       Span<const PlacedAdf>(team + 1, 1), g_work);
   assert_close(term.xi_local, xi_window, 1e-300, 1e-12);
   assert_vec_close(term.gradient, central, 1e-300, 1e-12);
 }
@@ -514,7 +516,7 @@ void xi_local_equals_total_cost_when_window_covers_all_cost(void** /*state*/) {
         }
       }
       const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, weights_view(grid), team[0],
-                                                           Span<const PlacedAdf>(team + 1, n - 1));
+                                                           Span<const PlacedAdf>(team + 1, n - 1), g_work);
       assert_true(term.xi_local > 0.0);
       assert_close(term.xi_local, global_xi(grid, cost, weights_view(grid), team, n), 1e-300, 1e-12);
     }
@@ -530,7 +532,7 @@ void xi_local_equals_total_cost_when_window_covers_all_cost(void** /*state*/) {
   team[1].pose = Pose{12.0, 11.0, -1.0};
   CostParams cost;
   const CoverageTerm term = dfcov::ctrl::coverage_term(g_task, cost, Span<const float>(), team[0],
-                                                       Span<const PlacedAdf>(team + 1, 1));
+                                                       Span<const PlacedAdf>(team + 1, 1), g_work);
   assert_int_equal(term.cells, tiny.cell_count());
   assert_close(term.xi_local, global_xi(tiny, cost, Span<const float>(), team, 2), 1e-300, 1e-12);
 }

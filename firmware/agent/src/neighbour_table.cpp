@@ -66,7 +66,8 @@ Verdict NeighbourTable::add_descriptor(const NeighbourDescriptor& d) {
   }
   const bool dynamics_ok =
       d.dynamics == ctrl::DynamicsKind::single_integrator || d.dynamics == ctrl::DynamicsKind::unicycle;
-  if (!is_ok(ctrl::validate(d.adf)) || !dynamics_ok || d.max_speed_mps < 0.0 || d.max_turn_radps < 0.0 ||
+  // The guards need a real speed bound of every neighbour (docs/framework.md §9.1).
+  if (!is_ok(ctrl::validate(d.adf)) || !dynamics_ok || d.max_speed_mps <= 0.0 || d.max_turn_radps <= 0.0 ||
       d.collision_radius_m < 0.0 || d.comms_radius_m < 0.0) {
     return Verdict::bad_params;
   }
@@ -145,6 +146,9 @@ Span<const ctrl::NeighbourState> NeighbourTable::neighbours(double now_s) {
     s.adf.params = e.descriptor.adf;
     s.adf.pose = e.pose.pose;
     s.covering = age_s <= params_.timeout_s;
+    // The guards widen the neighbour by how far it may have moved since its pose was taken.
+    s.age_s = age_s > 0.0 ? age_s : 0.0;
+    s.limits = ctrl::Limits{e.descriptor.max_speed_mps, e.descriptor.max_turn_radps};
     (void)states_.push_back(s);  // same capacity as entries_: cannot fail
   }
   return states_.view();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dfcov/controller/decide/coverage_term.hpp"
 #include "dfcov/controller/decide/descent_check.hpp"
@@ -13,8 +14,8 @@ namespace {
 // Below 1/64 of a step the move is under any pose resolution that matters: the agent waits.
 constexpr double kSmallestDescentScale = 1.0 / 64.0;
 constexpr std::int32_t kMaxDescentAttempts = 4;
-constexpr double kMinDescentShrink = 0.1;
-constexpr double kMaxDescentShrink = 0.5;
+constexpr double kMinDescentShrink = 0.05;
+constexpr double kMaxDescentShrink = 0.9;
 
 // The guard closes a share of the gap every step, so two agents pressing together approach its
 // radius geometrically; guarding 2% of (R − r) outside r keeps rounding from ever reaching r.
@@ -56,11 +57,16 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   has_mission_ = false;
   Status s = validate(config);
   if (is_ok(s)) s = task_.configure(grid);
+  // The work area of a tick must hold the window grown by one period's reach.
+  if (is_ok(s) && !WorkArea::fits(grid, config.adf, config.limits.max_speed_mps * config.period_s)) {
+    s = Status::capacity_exceeded;
+  }
   if (!is_ok(s)) return s;
   config_ = config;
   grid_ = grid;
   claims_.clear();
   mode_ = Mode::coverage;
+  allowed_fraction_ = 1.0;
   task_.attach_estimate(&estimate_);
   for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
   configured_ = true;
@@ -157,8 +163,12 @@ Vec3 AgentController::switch_and_guide(const TickInput& input, const Vec3& cover
   const double threshold = sw.uncovered_share * mission_.task.required_coverage;
   SwitchingInput in;
   in.mode = mode_;
-  in.gradient_norm = config_.gains.coverage * coverage_gradient.norm();
-  in.crowded = !nearby_positions_.empty();
+  // The stall test reads the motion the guards let through in the last coverage tick: an
+  // agent that the step guard or the descent check holds still is stalled, whatever its raw
+  // gradient says. Once it has left that place (by a waypoint), the raw gradient counts again.
+  if ((input.pose.position() - allowed_at_).norm() > sw.reach_m) allowed_fraction_ = 1.0;
+  in.gradient_norm = config_.gains.coverage * coverage_gradient.norm() * allowed_fraction_;
+  in.crowded = !guarded_.empty();
   const Vec2 own = input.pose.position();
   if (mode_ == Mode::waypoint) {
     in.waypoint_reached = (own - waypoint_).norm() < sw.reach_m;
@@ -207,46 +217,77 @@ Steering AgentController::effective_steering() const {
 }
 
 void AgentController::sense_neighbours(const TickInput& input, TickReport& report) {
-  // Keep the neighbours that can be used, once each.
-  overlap_candidates_.clear();
-  nearby_positions_.clear();
-  accepted_ids_.clear();
+  // Keep the usable neighbours once each, the nearest when there are more than the capacity.
+  kept_.clear();
   const Vec2 own = input.pose.position();
-  const double detection_m = config_.radii.detection_m;
+  double nearest_dropped_m = std::numeric_limits<double>::infinity();
   for (const NeighbourState& n : input.neighbours) {
-    bool usable = n.id != config_.id && is_finite(n.adf.pose) && is_ok(validate(n.adf.params));
-    // Duplicates are judged against accepted entries only: a broken sample must not hide a
-    // good one that carries the same id.
-    for (std::uint16_t id : accepted_ids_) usable = usable && id != n.id;
-    if (!usable || accepted_ids_.full()) {
+    bool usable = n.id != config_.id && is_finite(n.adf.pose) && is_ok(validate(n.adf.params)) &&
+                  std::isfinite(n.age_s) && is_ok(validate(n.limits));
+    // Duplicates are judged against kept entries only: a broken sample must not hide a good
+    // one that carries the same id.
+    for (const KeptNeighbour& k : kept_) usable = usable && k.state.id != n.id;
+    if (!usable) {
       ++report.neighbours_rejected;
       continue;
     }
-    (void)accepted_ids_.push_back(n.id);
-    if (n.covering) (void)overlap_candidates_.push_back(n.adf);
-    if ((n.adf.pose.position() - own).norm() < detection_m) {
-      (void)nearby_positions_.push_back(n.adf.pose.position());
+    // A pose stamped later than now (clocks a little apart) is taken as fresh.
+    const double moved_m = n.limits.max_speed_mps * std::max(0.0, n.age_s);
+    const KeptNeighbour entry{n, (n.adf.pose.position() - own).norm() - moved_m};
+    if (!kept_.full()) {
+      (void)kept_.push_back(entry);
+      continue;
     }
+    ++report.neighbours_dropped;
+    KeptNeighbour* farthest = kept_.begin();
+    for (KeptNeighbour& k : kept_) farthest = k.lower_distance_m > farthest->lower_distance_m ? &k : farthest;
+    if (entry.lower_distance_m < farthest->lower_distance_m) {
+      nearest_dropped_m = std::min(nearest_dropped_m, farthest->lower_distance_m);
+      *farthest = entry;
+    } else {
+      nearest_dropped_m = std::min(nearest_dropped_m, entry.lower_distance_m);
+    }
+  }
+  report.overflow_stop = nearest_dropped_m < config_.radii.detection_m;
+
+  covering_.clear();
+  guarded_.clear();
+  nearby_positions_.clear();
+  barrier_bodies_.clear();
+  const double detection_m = config_.radii.detection_m;
+  for (const KeptNeighbour& k : kept_) {
+    const NeighbourState& n = k.state;
+    const double reach = n.limits.max_speed_mps * config_.period_s;
+    if (n.covering) {
+      (void)covering_.push_back(CoveringNeighbour{n.adf, reach, n.limits.max_turn_radps * config_.period_s});
+    }
+    const Vec2 position = n.adf.pose.position();
+    if (k.lower_distance_m < detection_m) {
+      (void)guarded_.push_back(GuardBody{position, (position - own).norm() - k.lower_distance_m});
+      (void)nearby_positions_.push_back(position);
+    }
+    if ((position - own).norm() < detection_m + 2.0 * reach_m()) (void)barrier_bodies_.push_back(position);
   }
 }
 
-double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, Command& command) const {
+double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, Command& command, TickReport& report) {
   // Shorten the step until the charged potential change is ≤ 0. A quadratic model through the
   // linear prediction ∇Φ·Δp and the failed trial picks the next length, so a tick costs one or
-  // two extra window passes, not a long halving chain.
+  // two extra own-ADF rows passes, not a long halving chain.
+  const DescentParams params{config_.gains.coverage, config_.gains.collision, config_.radii};
   double scale = 1.0;
   for (std::int32_t attempt = 0;; ++attempt) {
     const Pose next = predict_pose(pose, command, config_.period_s);
-    const PotentialChange change = potential_change(
-        task_, mission_.cost, weights(), config_.adf, pose, next, overlap_candidates_.view(),
-        nearby_positions_.view(), config_.radii, config_.gains.coverage, config_.gains.collision,
-        penalty_curvature_);
+    const PotentialChange change =
+        potential_change(work_, mission_.cost, config_.adf, pose, next, barrier_bodies_.view(), params);
+    ++report.descent_passes;
+    report.descent = change;
     if (change.charged() <= 0.0) return scale;
     const Vec3 step(next.x_m - pose.x_m, next.y_m - pose.y_m, wrap_angle_rad(next.theta_rad - pose.theta_rad));
     const double linear = total.dot(step);  // < 0 along a descent direction
     const double curvature = change.charged() - linear;
     double shrink = kMinDescentShrink;
-    if (linear < 0.0 && curvature > 0.0) {
+    if (linear < 0.0 && curvature > 0.0 && std::isfinite(curvature)) {
       shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, -linear / (2.0 * curvature)));
     }
     scale *= shrink;
@@ -276,10 +317,12 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   sense_neighbours(input, report);
   const Vec2 own = input.pose.position();
 
-  // Decide: weighted sum of the terms' pose gradients, mapped through the dynamics.
+  // Decide: weighted sum of the terms' pose gradients, mapped through the dynamics. The work
+  // area (d*, σ and the neighbours' coverage around the agent) serves every pass of the tick.
   const PlacedAdf self{config_.adf, input.pose};
-  const CoverageTerm coverage = coverage_term(task_, mission_.cost, weights(), self,
-                                              overlap_candidates_.view());
+  const Status prepared = work_.prepare(task_, weights(), self, reach_m(), covering_.view());
+  if (!is_ok(prepared)) return prepared;
+  const CoverageTerm coverage = coverage_term(work_, mission_.cost, prepare_adf(config_.adf, input.pose));
   const bool switching = is_time_varying(mission_.task.kind);
   if (!switching) mode_ = Mode::coverage;
   Vec3 total = switching ? switch_and_guide(input, coverage.gradient) : config_.gains.coverage * coverage.gradient;
@@ -292,17 +335,23 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
                                             config_.look_ahead_m, input.pose, total);
   report.saturation_scale = saturate(config_.limits, command);
   const StepGuardParams guard{guarded_radius_m(config_.radii), config_.period_s, config_.guard_share};
-  report.guard_scale = step_guard_scale(guard, input.pose, command, nearby_positions_.view());
+  report.guard_scale = report.overflow_stop ? 0.0 : step_guard_scale(guard, input.pose, command, guarded_.view());
   command.scale(report.guard_scale);
 
   // Only coverage mode descends ξ; the waypoint law does not, by design.
-  if (mode_ == Mode::coverage) report.descent_scale = limit_to_descent(input.pose, total, command);
+  if (mode_ == Mode::coverage && config_.descent_check && report.guard_scale > 0.0) {
+    report.descent_scale = limit_to_descent(input.pose, total, command, report);
+  }
+  if (mode_ == Mode::coverage) {
+    allowed_fraction_ = report.guard_scale * report.descent_scale;
+    allowed_at_ = own;
+  }
 
   report.xi_local = coverage.xi_local;
   report.xi_gradient = coverage.gradient;
   report.total_gradient = total;
   report.neighbours_used = static_cast<std::uint16_t>(coverage.neighbours_overlapping);
-  report.neighbours_in_range = static_cast<std::uint16_t>(nearby_positions_.size());
+  report.neighbours_in_range = static_cast<std::uint16_t>(guarded_.size());
   if (!is_finite(command.velocity_mps) || !std::isfinite(command.forward_mps) ||
       !std::isfinite(command.turn_radps)) {
     return Status::not_finite;  // report.command is still the stop command

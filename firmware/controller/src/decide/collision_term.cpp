@@ -19,7 +19,10 @@ double collision_barrier(const CollisionRadii& radii, double distance_m) {
   const double rho2 = distance_m * distance_m;
   const double r2 = radii.safety_m * radii.safety_m;
   const double big_r2 = radii.detection_m * radii.detection_m;
-  const double ratio = (rho2 - big_r2) / (rho2 - r2);
+  // (2.9) as written: the min(0, ·) makes l vanish inside r (the ratio turns positive there),
+  // so nothing downstream may read a smaller l as "safer" once r is crossed; the step guard
+  // keeps every pair outside r, and the descent check refuses a step that ends inside it.
+  const double ratio = std::fmin(0.0, (rho2 - big_r2) / (rho2 - r2));
   return ratio * ratio;
 }
 

@@ -1,37 +1,160 @@
 #include "dfcov/controller/decide/coverage_term.hpp"
 
-#include "dfcov/controller/decide/partial_ctdf.hpp"
+#include <array>
+
+#include "dfcov/common/fixed_vector.hpp"
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/task/penalty_kernel.hpp"
 #include "dfcov/controller/task/task_field.hpp"
-#include "dfcov/controller/task/weighted_cells.hpp"
 
 namespace dfcov::ctrl {
 
-CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<const float> weights,
-                           const PlacedAdf& own, Span<const PlacedAdf> neighbours) {
-  const GridSpec& grid = task.grid();
-  const PreparedAdf mine_adf = prepare_adf(own.params, own.pose);
-  const Box own_box = mine_adf.window;
+namespace {
 
-  OverlappingAdfs overlapping;
-  collect_overlapping(grid, neighbours, own_box, overlapping);
+// Σ over the window of h = σ·∂f/∂d·(own value) times 1, dx, dy, dx², dx·dy, dy², and for the
+// field of view the same first moments of h·(1 − s1) and h·(1 − s2); polynomial: of h·f1/d.
+struct Moments {
+  double x = 0.0, y = 0.0, xx = 0.0, xy = 0.0, yy = 0.0;
+  double n1 = 0.0, n1x = 0.0, n1y = 0.0;
+  double n2 = 0.0, n2x = 0.0, n2y = 0.0;
+};
 
+struct RowBuffers {
+  std::array<double, kMaxWindowSideCells> value{};
+  std::array<double, kMaxWindowSideCells> f1{};
+  std::array<double, kMaxWindowSideCells> f2{};
+};
+
+template <typename Penalty>
+double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& raster, Moments& m) {
+  RowBuffers rows;
+  const CellWindow& w = raster.cells();
+  const std::int32_t n = raster.width();
+  const double* dx = raster.dx_table();
+  const AdfKind kind = raster.adf().params.kind;
+  double xi = 0.0;
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    double* v = rows.value.data();
+    double* f1 = rows.f1.data();
+    double* f2 = rows.f2.data();
+    raster.values_and_factors(row, v, RowFactors{f1, f2});
+    const std::size_t at = work.offset(w.col_begin, row);
+    const double* desired = work.desired() + at;
+    const double* weight = work.weight() + at;
+    const double* others = work.others() + at;
+    double* own = work.own_now() + at;
+    double r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
+    if (kind == AdfKind::field_of_view) {
+#pragma omp simd reduction(+ : xi, r0, rx, r1, r1x, r2, r2x)
+      for (std::int32_t i = 0; i < n; ++i) {
+        own[i] = v[i];
+        const double d = others[i] + v[i];
+        xi += weight[i] * penalty.cost(desired[i], d);
+        const double h = weight[i] * penalty.slope(desired[i], d) * v[i];
+        r0 += h;
+        rx += h * dx[i];
+        r1 += h * f1[i];
+        r1x += h * f1[i] * dx[i];
+        r2 += h * f2[i];
+        r2x += h * f2[i] * dx[i];
+      }
+    } else if (kind == AdfKind::polynomial) {
+#pragma omp simd reduction(+ : xi, r0, rx)
+      for (std::int32_t i = 0; i < n; ++i) {
+        own[i] = v[i];
+        const double d = others[i] + v[i];
+        xi += weight[i] * penalty.cost(desired[i], d);
+        const double h = weight[i] * penalty.slope(desired[i], d) * f1[i];
+        r0 += h;
+        rx += h * dx[i];
+      }
+    } else {
+#pragma omp simd reduction(+ : xi, r0, rx, rxx)
+      for (std::int32_t i = 0; i < n; ++i) {
+        own[i] = v[i];
+        const double d = others[i] + v[i];
+        xi += weight[i] * penalty.cost(desired[i], d);
+        const double h = weight[i] * penalty.slope(desired[i], d) * v[i];
+        r0 += h;
+        rx += h * dx[i];
+        rxx += h * dx[i] * dx[i];
+      }
+    }
+    const double dy = raster.dy(row);
+    m.x += rx;
+    m.y += dy * r0;
+    m.xx += rxx;
+    m.xy += dy * rx;
+    m.yy += dy * dy * r0;
+    m.n1 += r1;
+    m.n1x += r1x;
+    m.n1y += dy * r1;
+    m.n2 += r2;
+    m.n2x += r2x;
+    m.n2y += dy * r2;
+  }
+  return xi;
+}
+
+// ∂ξ/∂p from the moments (docs/framework.md §4.3 gives each ADF's gradient in this form).
+Vec3 gradient_from(const PreparedAdf& adf, const Moments& m) {
+  const double c = adf.cos_theta;
+  const double s = adf.sin_theta;
+  switch (adf.params.kind) {
+    case AdfKind::gaussian: {
+      // ∂d/∂x = d(a·dx + b·dy), ∂d/∂y = d(b·dx + c·dy), ∂d/∂θ = d·κ·(−cs·dx² + (c² − s²)·dx·dy + cs·dy²).
+      const double a = c * c * adf.inv_sigma_x2 + s * s * adf.inv_sigma_y2;
+      const double b = c * s * (adf.inv_sigma_x2 - adf.inv_sigma_y2);
+      const double cc = s * s * adf.inv_sigma_x2 + c * c * adf.inv_sigma_y2;
+      const double kappa = adf.inv_sigma_y2 - adf.inv_sigma_x2;
+      return Vec3(a * m.x + b * m.y, b * m.x + cc * m.y,
+                  kappa * (-c * s * m.xx + (c * c - s * s) * m.xy + c * s * m.yy));
+    }
+    case AdfKind::field_of_view: {
+      const double k = adf.params.fov_slope_per_m;
+      const double ch = adf.cos_half_fov;
+      const double sh = adf.sin_half_fov;
+      const double alpha1 = k * (s * ch + c * sh);
+      const double beta1 = k * (-c * ch + s * sh);
+      const double alpha2 = k * (-s * ch + c * sh);
+      const double beta2 = k * (c * ch + s * sh);
+      // ∂u1/∂θ = k(cos(φ/2)·r2 − sin(φ/2)·r1), ∂u2/∂θ = k(−cos(φ/2)·r2 − sin(φ/2)·r1).
+      const double p1x = ch * c - sh * s;
+      const double p1y = ch * s + sh * c;
+      const double p2x = -(ch * c + sh * s);
+      const double p2y = sh * c - ch * s;
+      const double g = adf.inv_sigma_x2;
+      return Vec3(g * m.x - alpha1 * m.n1 - alpha2 * m.n2, g * m.y - beta1 * m.n1 - beta2 * m.n2,
+                  k * (p1x * m.n1x + p1y * m.n1y + p2x * m.n2x + p2y * m.n2y));
+    }
+    case AdfKind::polynomial:
+      return Vec3(m.x, m.y, 0.0);
+  }
+  return Vec3::Zero();
+}
+
+}  // namespace
+
+CoverageTerm coverage_term(WorkArea& work, const CostParams& cost, const PreparedAdf& own) {
   CoverageTerm term;
-  term.neighbours_overlapping = overlapping.size();
-  const CellWindow w = grid.window_of(own_box);
-  for_each_weighted_cell(grid, w, weights, [&](std::int32_t col, std::int32_t row, std::size_t cell, const Vec2& q,
-                                              double weight) {
-    const AdfSample mine = adf_sample(mine_adf, q);
-    const double coverage = mine.value + others_coverage(overlapping, col, row, q);
-    const CellCost c = cell_cost(cost, task.desired(cell, q), coverage);
-    term.xi_local += weight * c.cost;
-    term.gradient += (weight * c.dcost_dcoverage) * mine.gradient;
-  });
-  term.cells = w.cell_count();
-  term.xi_local *= grid.cell_area_m2();
-  term.gradient *= grid.cell_area_m2();
+  term.neighbours_overlapping = work.neighbours_overlapping();
+  const AdfRaster raster(own, work.grid(), work.block());
+  Moments m;
+  const double xi = dispatch_penalty(cost, [&](const auto& penalty) { return window_pass(penalty, work, raster, m); });
+  const double area = work.grid().cell_area_m2();
+  term.cells = raster.cells().cell_count();
+  term.xi_local = xi * area;
+  term.gradient = gradient_from(own, m) * area;
   return term;
+}
+
+CoverageTerm coverage_term(const TaskField& task, const CostParams& cost, Span<const float> weights,
+                           const PlacedAdf& own, Span<const PlacedAdf> neighbours, WorkArea& work) {
+  FixedVector<CoveringNeighbour, kMaxNeighbours> covering;
+  for (const PlacedAdf& n : neighbours) (void)covering.push_back(CoveringNeighbour{n, 0.0, 0.0});
+  if (!is_ok(work.prepare(task, weights, own, 0.0, covering.view()))) return CoverageTerm{};
+  return coverage_term(work, cost, prepare_adf(own.params, own.pose));
 }
 
 }  // namespace dfcov::ctrl

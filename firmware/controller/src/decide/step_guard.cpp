@@ -31,33 +31,58 @@ Status validate(const StepGuardParams& params) {
 }
 
 double approach_bound_m(const Pose& pose, const Command& command, double period_s,
-                        double towards_rad) {
+                        double towards_rad, double cone_rad) {
   if (command.dynamics == DynamicsKind::single_integrator) {
     // Straight line: the projection grows linearly, so the end of the step is the worst.
-    const Vec2 direction(std::cos(towards_rad), std::sin(towards_rad));
-    return std::max(0.0, command.velocity_mps.dot(direction) * period_s);
+    const double speed = command.velocity_mps.norm();
+    if (speed == 0.0) return 0.0;
+    if (cone_rad == 0.0) {
+      const Vec2 direction(std::cos(towards_rad), std::sin(towards_rad));
+      return std::max(0.0, command.velocity_mps.dot(direction) * period_s);
+    }
+    const double off = std::fabs(wrap_angle_rad(std::atan2(command.velocity_mps.y(), command.velocity_mps.x()) - towards_rad));
+    return speed * period_s * std::max(0.0, std::cos(std::max(0.0, off - cone_rad)));
   }
   // Unicycle: the velocity direction sweeps [θ, θ + ω T]; the projection of the displacement
-  // at any instant is at most |v|·T times the largest cosine met on that sweep.
+  // at any instant is at most |v|·T times the largest cosine met on that sweep, widened by
+  // the cone on both sides.
   double heading = pose.theta_rad;
   if (command.forward_mps < 0.0) heading += kPi;
-  const double cos_max =
-      max_cos_over_interval(heading, command.turn_radps * period_s, towards_rad);
+  double start = heading;
+  double sweep = command.turn_radps * period_s;
+  if (sweep < 0.0) {
+    start += sweep;
+    sweep = -sweep;
+  }
+  const double cos_max = max_cos_over_interval(start - cone_rad, sweep + 2.0 * cone_rad, towards_rad);
   return std::fabs(command.forward_mps) * period_s * std::max(0.0, cos_max);
 }
 
 double step_guard_scale(const StepGuardParams& params, const Pose& pose, const Command& command,
                         Span<const Vec2> neighbours) {
   double scale = 1.0;
-  const Vec2 own = pose.position();
   for (const Vec2& other : neighbours) {
-    const Vec2 delta = other - own;
+    const GuardBody body{other, 0.0};
+    scale = std::min(scale, step_guard_scale(params, pose, command, Span<const GuardBody>(&body, 1)));
+  }
+  return scale;
+}
+
+double step_guard_scale(const StepGuardParams& params, const Pose& pose, const Command& command,
+                        Span<const GuardBody> bodies) {
+  double scale = 1.0;
+  const Vec2 own = pose.position();
+  for (const GuardBody& body : bodies) {
+    const Vec2 delta = body.position - own;
     const double distance_m = delta.norm();
-    if (distance_m == 0.0) continue;  // coincident: no direction to guard; cannot happen safely
-    const double towards_rad = std::atan2(delta.y(), delta.x());
-    const double approach_m = approach_bound_m(pose, command, params.period_s, towards_rad);
+    const double uncertainty_m = std::max(0.0, body.uncertainty_m);
+    // Coincident, or so uncertain that it may be anywhere: no direction is safe.
+    const bool anywhere = distance_m == 0.0 || uncertainty_m >= distance_m;
+    const double towards_rad = distance_m == 0.0 ? 0.0 : std::atan2(delta.y(), delta.x());
+    const double cone_rad = anywhere ? kPi : std::asin(uncertainty_m / distance_m);
+    const double approach_m = approach_bound_m(pose, command, params.period_s, towards_rad, cone_rad);
     if (approach_m <= 0.0) continue;
-    const double allowance_m = params.share * (distance_m - params.safety_m);
+    const double allowance_m = params.share * (distance_m - uncertainty_m - params.safety_m);
     if (allowance_m <= 0.0) return 0.0;
     // Scaling the command shrinks both |v| and the heading sweep, so the bound scales at
     // least linearly: the factor below is conservative.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dfcov/controller/adf/adf_raster.hpp"
+
 namespace dfcov::ctrl {
 
 Status CoverageEstimate::configure(const GridSpec& grid, double decay_rate_per_s,
@@ -27,6 +29,27 @@ void CoverageEstimate::clear() {
   }
   sources_.clear();
   time_s_ = 0.0;
+  scale_ = 1.0;
+}
+
+namespace {
+// Below this the stored values (Î/scale) would approach overflow within a few more decades.
+constexpr double kSmallestScale = 1e-150;
+}  // namespace
+
+void CoverageEstimate::renormalise() {
+  const std::size_t n = grid_.cell_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    direct_[i] *= scale_;
+    merged_[i] *= scale_;
+  }
+  scale_ = 1.0;
+}
+
+void CoverageEstimate::values_row(std::size_t first, std::int32_t count, double* out) const {
+  const double* d = direct_.data() + first;
+  const double* m = merged_.data() + first;
+  for (std::int32_t i = 0; i < count; ++i) out[i] = (d[i] > m[i] ? d[i] : m[i]) * scale_;
 }
 
 Status CoverageEstimate::advance_to(double time_s) {
@@ -34,12 +57,8 @@ Status CoverageEstimate::advance_to(double time_s) {
   if (!std::isfinite(time_s)) return Status::not_finite;
   if (time_s < time_s_) return Status::invalid_argument;
   if (decay_rate_per_s_ < 0.0 && time_s > time_s_) {
-    const double factor = std::exp(decay_rate_per_s_ * (time_s - time_s_));
-    const std::size_t n = grid_.cell_count();
-    for (std::size_t i = 0; i < n; ++i) {
-      direct_[i] *= factor;
-      merged_[i] *= factor;
-    }
+    scale_ *= std::exp(decay_rate_per_s_ * (time_s - time_s_));
+    if (scale_ < kSmallestScale) renormalise();
   }
   time_s_ = time_s;
   return Status::ok;
@@ -53,10 +72,12 @@ double CoverageEstimate::credit(double duration_s, double age_s) const {
 
 void CoverageEstimate::add_adf(const PlacedAdf& placed, double gain) {
   const PreparedAdf adf = prepare_adf(placed.params, placed.pose);
-  const CellWindow w = grid_.window_of(adf.window);
+  const double stored_gain = gain / scale_;
+  if (ctrl::add_adf(AdfRaster(adf, grid_, grid_.whole()), stored_gain, CellBuffer{direct_.data(), grid_.whole()})) return;
+  const CellWindow w = grid_.window_of(adf.window);  // wider than the row kernel: cell by cell
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
     for (std::int32_t col = w.col_begin; col < w.col_end; ++col) {
-      direct_[grid_.index(col, row)] += gain * adf_value(adf, grid_.cell_centre(col, row));
+      direct_[grid_.index(col, row)] += stored_gain * adf_value(adf, grid_.cell_centre(col, row));
     }
   }
 }
@@ -102,7 +123,7 @@ Status CoverageEstimate::merge_tile(const CoverageTile& tile) {
       const std::int32_t col = tile.tile_col * kTileSideCells + c;
       if (col >= grid_.cols) break;
       const double value = tile.counts[static_cast<std::size_t>(r * kTileSideCells + c)] *
-                           tile.coverage_per_count * age_factor;
+                           tile.coverage_per_count * age_factor / scale_;
       double& merged = merged_[grid_.index(col, row)];
       if (value > merged) merged = value;
     }

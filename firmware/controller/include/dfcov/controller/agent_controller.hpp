@@ -11,6 +11,8 @@
 #include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/decide/collision_term.hpp"
+#include "dfcov/controller/decide/descent_check.hpp"
+#include "dfcov/controller/decide/work_area.hpp"
 #include "dfcov/controller/decide/input_mapping.hpp"
 #include "dfcov/controller/decide/step_guard.hpp"
 #include "dfcov/controller/decide/switching_policy.hpp"
@@ -38,6 +40,9 @@ struct AgentConfig {
   CollisionRadii radii{};
   double period_s = 0.05;
   double guard_share = 0.45;
+  // The discrete-time descent check (docs/framework.md §9.2). Off only to measure what it
+  // costs: without it ξ may rise.
+  bool descent_check = true;
   SwitchingParams switching{};  // used by effective and persistent tasks
 };
 
@@ -59,6 +64,10 @@ struct NeighbourState {
   // False for a body that is sensed but does not cover (a dead robot): it is avoided, but it
   // adds nothing to the partial cTDF.
   bool covering = true;
+  // How old the pose is (0: measured at this tick's instant). The guards assume the
+  // neighbour may have moved age_s·limits.max_speed_mps since.
+  double age_s = 0.0;
+  Limits limits{};  // the neighbour's own speed and turn limits
 };
 
 struct TickInput {
@@ -75,10 +84,16 @@ struct TickReport {
   Vec3 total_gradient = Vec3::Zero();  // β ∂ξ/∂p_i + γ ∂v/∂p_i
   double saturation_scale = 1.0;
   double guard_scale = 1.0;
-  double descent_scale = 1.0;  // halvings of the step taken so the own potential does not rise
+  double descent_scale = 1.0;  // the part of the step the descent check kept (0: waits)
+  std::uint8_t descent_passes = 0;  // evaluations of the charged potential change this tick
+  PotentialChange descent{};        // the last one evaluated
   std::uint16_t neighbours_used = 0;      // windows overlapping: entered the partial cTDF
-  std::uint16_t neighbours_in_range = 0;  // within R: entered collision avoidance
-  std::uint16_t neighbours_rejected = 0;  // non-finite, duplicate or own id: ignored
+  std::uint16_t neighbours_in_range = 0;  // within R (lower-bound distance): guarded and avoided
+  std::uint16_t neighbours_rejected = 0;  // non-finite, invalid, duplicate or own id: ignored
+  // More neighbours than kMaxNeighbours: the nearest were kept and this many dropped. If one
+  // of the dropped could be within R, the agent stops for this tick (overflow_stop).
+  std::uint16_t neighbours_dropped = 0;
+  bool overflow_stop = false;
 };
 
 class AgentController {
@@ -116,11 +131,13 @@ class AgentController {
 
  private:
   Steering effective_steering() const;
-  // Fills the tick's neighbour scratch (cTDF candidates, bodies within R); counts rejections.
+  double reach_m() const { return config_.limits.max_speed_mps * config_.period_s; }
+  // Fills the tick's neighbour scratch (cTDF candidates, guarded and barrier bodies), keeping
+  // the nearest when there are more than the capacity; counts rejections and drops.
   void sense_neighbours(const TickInput& input, TickReport& report);
   // Discrete-time descent (descent_check.hpp): shortens `command` until the agent's charged
   // potential change is ≤ 0; returns the factor applied (0: the agent waits this tick).
-  double limit_to_descent(const Pose& pose, const Vec3& total, Command& command) const;
+  double limit_to_descent(const Pose& pose, const Vec3& total, Command& command, TickReport& report);
   // Applies the switching policy; returns the pose gradient of the mode's own control term.
   Vec3 switch_and_guide(const TickInput& input, const Vec3& coverage_gradient);
 
@@ -138,13 +155,24 @@ class AgentController {
   Vec2 waypoint_ = Vec2::Zero();
   double last_search_s_ = 0.0;
   double last_time_s_ = 0.0;
+  // The part of the law's step the guards let through last tick: the stall test of the
+  // switching policy reads the motion actually allowed, not the raw gradient.
+  double allowed_fraction_ = 1.0;
+  Vec2 allowed_at_ = Vec2::Zero();  // where it was measured
   FixedVector<WaypointClaim, kMaxNeighbours> claims_{};
   FixedVector<Vec2, kMaxNeighbours> claimed_points_{};
   std::array<float, kMaxMapCells> weights_{};
   // Scratch of one tick, kept as members so a tick touches no stack arrays of unknown size.
-  FixedVector<PlacedAdf, kMaxNeighbours> overlap_candidates_{};
+  struct KeptNeighbour {
+    NeighbourState state{};
+    double lower_distance_m = 0.0;  // distance seen minus how far it may have moved since
+  };
+  FixedVector<KeptNeighbour, kMaxNeighbours> kept_{};
+  FixedVector<CoveringNeighbour, kMaxNeighbours> covering_{};
+  FixedVector<GuardBody, kMaxNeighbours> guarded_{};
   FixedVector<Vec2, kMaxNeighbours> nearby_positions_{};
-  FixedVector<std::uint16_t, kMaxNeighbours> accepted_ids_{};
+  FixedVector<Vec2, kMaxNeighbours> barrier_bodies_{};  // within R + 2·reach: the descent check's barrier
+  WorkArea work_{};
 };
 
 }  // namespace dfcov::ctrl

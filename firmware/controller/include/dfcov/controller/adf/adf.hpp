@@ -20,6 +20,21 @@ AdfSample adf_sample(const AdfParams& params, const Pose& pose, const Vec2& q);
 // World-coordinate box that contains the ADF's support (1.7).
 Box adf_window(const AdfParams& params, const Pose& pose);
 
+// How much the (window-truncated) ADF can change at any one cell when its pose moves:
+// |δd| ≤ per_m·|Δq| + per_rad·|Δθ| + edge_value(|Δq|) (docs/framework.md §9.2).
+struct AdfChangeBound {
+  double per_m = 0.0;    // a Lipschitz constant of d in the position
+  double per_rad = 0.0;  // … in the heading
+};
+AdfChangeBound adf_change_bound(const AdfParams& params);
+// The largest value the truncated ADF has at a cell that its window can gain or lose when
+// the position moves by at most reach_m (the jump at the window edge).
+double adf_edge_value(const AdfParams& params, double reach_m);
+// b: how much the ADF can change any one cell in a period in which its position moves at
+// most reach_m and its heading at most turn_rad. Every agent computes the bound of itself and
+// of its neighbours with this one function, so the two sides of a pair agree on it.
+double adf_period_bound(const AdfParams& params, double reach_m, double turn_rad);
+
 // An ADF at a pose with its per-placement constants worked out once, so a window pass does no
 // trigonometry per cell. The hot loops prepare each placement once per tick.
 struct PreparedAdf {

@@ -14,7 +14,8 @@ struct CollisionRadii {
 
 Status validate(const CollisionRadii& radii);
 
-// l(ρ) = (min(0, (ρ² − R²)/(ρ² − r²)))² for ρ > r.
+// l(ρ) = (min(0, (ρ² − R²)/(ρ² − r²)))²: 0 beyond R, unbounded as ρ → r⁺, and 0 again at
+// ρ ≤ r (where the pair has already collided; see descent_check for how that is treated).
 double collision_barrier(const CollisionRadii& radii, double distance_m);
 
 // ∂v/∂q_i of v = Σ_i Σ_{j≠i} l(‖q_i − q_j‖) (2.12): every pair counts twice in v.

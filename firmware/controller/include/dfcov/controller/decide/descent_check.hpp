@@ -1,9 +1,18 @@
 #pragma once
-// Discrete-time descent. The continuous law makes Φ = βξ + γv decrease, but one explicit step
-// of gradient descent overshoots where Φ curves faster than the period allows (β·T·L > 2: a
-// field-of-view agent rotating at its optimum chatters). Before a command is sent, the agent
-// predicts its next pose and halves the command until its own potential does not increase,
-// with the neighbours held where they are now.
+// Discrete-time descent (docs/framework.md §9.2). The continuous law makes the team potential
+// Φ = βξ + γv decrease, but one explicit step can overshoot where Φ curves faster than the
+// period allows, and every neighbour moves in the same tick. Before a command is sent the
+// agent predicts its next pose and evaluates
+//   - its own change Δ_i of Φ with the others held still, exactly, over its work area; and
+//   - a charge for the cross terms with the neighbours' simultaneous moves: at a cell c the
+//     mixed difference of f is at most L_c·|δ_i(c)|·|δ_j(c)| ≤ ½L_c(δ_i² + δ_j²), L_c bounding
+//     f'' over the coverages reachable this period (0 where the penalty cannot be curved, found
+//     from b_j(c), what the neighbour's pose, ADF and limits allow it to change); each agent
+//     charges its own half for every neighbour that can change the cell, so the charge is
+//     quadratic in its own step;
+//   - for the barrier, pair by pair, the half of a convexity bound that depends on its own
+//     move only (descent_check.cpp), so no neighbour's move needs to be known.
+// When every agent's charged change is ≤ 0, Φ of the team cannot rise.
 #include "dfcov/common/span.hpp"
 #include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/decide/collision_term.hpp"
@@ -11,25 +20,24 @@
 
 namespace dfcov::ctrl {
 
-class TaskField;
+class WorkArea;
 
-// Neighbours move in the same tick, so agent i's own change Δ_i is not the whole story: for a
-// pair (i, j) whose ADFs change a cell by δ_i and δ_j, ξ changes by Δ_i + Δ_j plus a cross term
-// of at most L·|δ_i||δ_j| ≤ (L/2)(δ_i² + δ_j²) at each cell both windows hold, L bounding f''.
-// Each agent therefore charges itself (L/2)·Σ_c n_c·δ_i(c)², n_c the neighbours whose windows
-// hold cell c; when every agent's charged change is ≤ 0, ξ of the whole team cannot rise.
-struct PotentialChange {
-  double own = 0.0;         // β Δξ_i + γ Δv_i with the neighbours held still
-  double interaction = 0.0;  // β (L/2)·Σ n_c σ δ_i² A: the bound on the cross terms
-  double charged() const { return own + interaction; }
+struct DescentParams {
+  double coverage_gain = 1.0;   // β
+  double collision_gain = 1.0;  // γ
+  CollisionRadii radii{};
 };
 
-// ξ is compared over the same cells (both windows), so a moving window does not count as a
-// change. `penalty_curvature` is L, a bound of f'' over the errors that can occur.
-PotentialChange potential_change(const TaskField& task, const CostParams& cost, Span<const float> weights,
-                        const AdfParams& own, const Pose& now, const Pose& next,
-                        Span<const PlacedAdf> neighbours, Span<const Vec2> nearby,
-                        const CollisionRadii& radii, double coverage_gain, double collision_gain,
-                        double penalty_curvature);
+struct PotentialChange {
+  double own = 0.0;          // β Δξ_i with the others held still
+  double interaction = 0.0;  // β · the charge for the cross terms with the neighbours' moves
+  double barrier = 0.0;      // γ · this agent's share of every pair's change of v
+  double charged() const { return own + interaction + barrier; }
+};
+
+// `work` must have been prepared for this tick and hold the own ADF at `now` (coverage_term).
+// `bodies`: every other body within R + 2·(own reach) of the agent.
+PotentialChange potential_change(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
+                                 const Pose& next, Span<const Vec2> bodies, const DescentParams& params);
 
 }  // namespace dfcov::ctrl

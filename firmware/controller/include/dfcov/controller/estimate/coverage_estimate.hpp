@@ -54,8 +54,10 @@ class CoverageEstimate {
   double value(std::size_t cell) const {
     const double d = direct_[cell];
     const double m = merged_[cell];
-    return d > m ? d : m;
+    return (d > m ? d : m) * scale_;
   }
+  // Î of `count` consecutive cells from map index `first` into out.
+  void values_row(std::size_t first, std::int32_t count, double* out) const;
   const GridSpec& grid() const { return grid_; }
   double time_s() const { return time_s_; }
   std::int32_t tile_cols() const { return (grid_.cols + kTileSideCells - 1) / kTileSideCells; }
@@ -73,8 +75,13 @@ class CoverageEstimate {
   double credit(double duration_s, double age_s) const;
   void add_adf(const PlacedAdf& adf, double gain);
 
+  // Persistent decay is lazy: both layers hold Î/scale_, and advance_to only shrinks scale_
+  // (no pass over the map per tick); a rare renormalisation keeps the stored values finite.
+  void renormalise();
+
   GridSpec grid_{};
   double decay_rate_per_s_ = 0.0;
+  double scale_ = 1.0;
   double tile_step_ = 1.0;
   double time_s_ = 0.0;
   bool configured_ = false;

@@ -1,6 +1,7 @@
 #pragma once
 // The agent's copy of d* on its own map. Static densities are rasterised once when the mission
-// arrives, so a tick only reads memory; targets are evaluated where needed because they move.
+// arrives and targets whenever one moves, so a tick only reads memory; time-varying tasks
+// derive d* from the coverage estimate.
 #include <array>
 #include <cstddef>
 
@@ -33,10 +34,12 @@ class TaskField {
 
   // d* at map cell `cell` whose centre is q.
   double desired(std::size_t cell, const Vec2& q) const;
+  // d* of `count` cells of one map row from column col_begin, into out (the window loops).
+  void desired_row(std::int32_t row, std::int32_t col_begin, std::int32_t count, double* out) const;
 
  private:
   void rasterise_sinusoid();
-  void prepare_targets();
+  void rasterise_targets();
 
   GridSpec grid_{};
   TaskSpec task_{};
@@ -44,8 +47,9 @@ class TaskField {
   bool ready_ = false;
   double max_desired_ = 0.0;
   const CoverageEstimate* estimate_ = nullptr;
-  std::array<float, kMaxMapCells> raster_{};
-  FixedVector<PreparedAdf, kMaxTargets> prepared_targets_{};  // targets' descriptors, ready to evaluate
+  // d* of the static density or of the targets. Doubles: the targets' sum is exact as the
+  // straightforward evaluation would give it, and rasters read from files lose nothing.
+  std::array<double, kMaxMapCells> raster_{};
 };
 
 }  // namespace dfcov::ctrl

@@ -1,0 +1,210 @@
+#include "dfcov/controller/adf/adf_raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dfcov::ctrl {
+
+namespace {
+// e^340 squared stays below DBL_MAX (≈ e^709): the product (1 + e1)(1 + e2) of the
+// field-of-view kernel cannot overflow while every |u| ≤ 340.
+constexpr double kMaxSeparableExponent = 340.0;
+
+CellWindow intersect(const CellWindow& a, const CellWindow& b) {
+  CellWindow w;
+  w.col_begin = std::max(a.col_begin, b.col_begin);
+  w.col_end = std::min(a.col_end, b.col_end);
+  w.row_begin = std::max(a.row_begin, b.row_begin);
+  w.row_end = std::min(a.row_end, b.row_end);
+  if (w.empty()) return CellWindow{};
+  return w;
+}
+
+// Numerically safe logistic and its complement for any argument.
+double logistic(double u) {
+  if (u >= 0.0) return 1.0 / (1.0 + std::exp(-u));
+  const double e = std::exp(u);
+  return e / (1.0 + e);
+}
+}  // namespace
+
+AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region)
+    : adf_(adf), grid_(grid) {
+  cells_ = intersect(grid.window_of(adf.window), region);
+  if (cells_.col_end - cells_.col_begin > kMaxWindowSideCells) {
+    fits_ = false;
+    cells_ = CellWindow{};
+    return;
+  }
+  const std::int32_t n = width();
+  double max_dx = 0.0;
+  for (std::int32_t i = 0; i < n; ++i) {
+    dx_[static_cast<std::size_t>(i)] = grid.cell_centre(cells_.col_begin + i, 0).x() - adf.pose.x_m;
+    max_dx = std::max(max_dx, std::fabs(dx_[static_cast<std::size_t>(i)]));
+  }
+  const double max_dy = std::max(std::fabs(dy(cells_.row_begin)), std::fabs(dy(cells_.row_end - 1)));
+  const double c = adf.cos_theta;
+  const double s = adf.sin_theta;
+  switch (adf.params.kind) {
+    case AdfKind::gaussian:
+      quad_a_ = c * c * adf.inv_sigma_x2 + s * s * adf.inv_sigma_y2;
+      quad_b_ = c * s * (adf.inv_sigma_x2 - adf.inv_sigma_y2);
+      quad_c_ = s * s * adf.inv_sigma_x2 + c * c * adf.inv_sigma_y2;
+      break;
+    case AdfKind::field_of_view: {
+      quad_a_ = adf.inv_sigma_x2;
+      quad_c_ = adf.inv_sigma_x2;
+      const double k = adf.params.fov_slope_per_m;
+      const double ch = adf.cos_half_fov;
+      const double sh = adf.sin_half_fov;
+      // u1 = k(r1·cos(φ/2) + r2·sin(φ/2)), u2 = k(−r1·cos(φ/2) + r2·sin(φ/2)) with
+      // r1 = dx·s − dy·c (to the right) and r2 = dx·c + dy·s (ahead).
+      const double alpha1 = k * (s * ch + c * sh);
+      const double alpha2 = k * (-s * ch + c * sh);
+      beta1_ = k * (-c * ch + s * sh);
+      beta2_ = k * (c * ch + s * sh);
+      direct_ = std::fabs(alpha1) * max_dx + std::fabs(beta1_) * max_dy > kMaxSeparableExponent ||
+                std::fabs(alpha2) * max_dx + std::fabs(beta2_) * max_dy > kMaxSeparableExponent;
+      for (std::int32_t i = 0; i < n && !direct_; ++i) {
+        const double d = dx_[static_cast<std::size_t>(i)];
+        x1_[static_cast<std::size_t>(i)] = std::exp(-alpha1 * d);
+        x2_[static_cast<std::size_t>(i)] = std::exp(-alpha2 * d);
+      }
+      break;
+    }
+    case AdfKind::polynomial:
+      return;
+  }
+  if (quad_b_ == 0.0) {
+    for (std::int32_t i = 0; i < n; ++i) {
+      const double d = dx_[static_cast<std::size_t>(i)];
+      gx_[static_cast<std::size_t>(i)] = std::exp(-0.5 * quad_a_ * d * d);
+    }
+  }
+}
+
+double AdfRaster::dy(std::int32_t row) const { return grid_.cell_centre(0, row).y() - adf_.pose.y_m; }
+
+void AdfRaster::values(std::int32_t row, double* out) const { evaluate_row<false>(row, out, RowFactors{}); }
+
+void AdfRaster::values_and_factors(std::int32_t row, double* out, RowFactors factors) const {
+  evaluate_row<true>(row, out, factors);
+}
+
+template <bool kFactors>
+void AdfRaster::evaluate_row(std::int32_t row, double* out, RowFactors factors) const {
+  const double y = dy(row);
+  const std::int32_t n = width();
+  if (direct_ || adf_.params.kind == AdfKind::polynomial) {
+    direct_row<kFactors>(y, out, factors);
+    return;
+  }
+  if (adf_.params.kind == AdfKind::field_of_view) {
+    fov_row<kFactors>(y, out, factors);
+    return;
+  }
+  if (quad_b_ != 0.0) {
+    anisotropic_row(y, out);
+    return;
+  }
+  const double gy = adf_.params.amplitude * std::exp(-0.5 * quad_c_ * y * y);
+  for (std::int32_t i = 0; i < n; ++i) out[i] = gy * gx_[static_cast<std::size_t>(i)];
+}
+
+void AdfRaster::anisotropic_row(double y, double* out) const {
+  // Q(x) = a·x² + 2b·x·y + c·y² along the row. Between neighbouring columns (spacing h) the
+  // ratio of e^(−Q/2) is itself geometric with ratio K = e^(−a·h²), in both directions.
+  const std::int32_t n = width();
+  const double h = grid_.cell_m;
+  const double a = quad_a_;
+  const double b = quad_b_;
+  const auto q = [&](double x) { return a * x * x + 2.0 * b * x * y + quad_c_ * y * y; };
+  const double peak_x = -b * y / a;
+  const double first_dx = dx_[0];
+  std::int32_t peak = static_cast<std::int32_t>(std::lround((peak_x - first_dx) / h));
+  peak = std::min(std::max(peak, std::int32_t{0}), n - 1);
+  const double k = std::exp(-a * h * h);
+  const double x_peak = dx_[static_cast<std::size_t>(peak)];
+  out[peak] = adf_.params.amplitude * std::exp(-0.5 * q(x_peak));
+  double ratio = std::exp(-0.5 * (a * (2.0 * x_peak * h + h * h) + 2.0 * b * h * y));
+  for (std::int32_t i = peak + 1; i < n; ++i) {
+    out[i] = out[i - 1] * ratio;
+    ratio *= k;
+  }
+  ratio = std::exp(-0.5 * (a * (-2.0 * x_peak * h + h * h) - 2.0 * b * h * y));
+  for (std::int32_t i = peak - 1; i >= 0; --i) {
+    out[i] = out[i + 1] * ratio;
+    ratio *= k;
+  }
+}
+
+template <bool kFactors>
+void AdfRaster::fov_row(double y, double* out, RowFactors factors) const {
+  const std::int32_t n = width();
+  const double gy = adf_.params.amplitude * std::exp(-0.5 * quad_c_ * y * y);
+  const double y1 = std::exp(-beta1_ * y);
+  const double y2 = std::exp(-beta2_ * y);
+  for (std::int32_t i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const double e1 = x1_[u] * y1;  // e^(−u1)
+    const double e2 = x2_[u] * y2;
+    const double inverse = 1.0 / ((1.0 + e1) * (1.0 + e2));
+    out[i] = gy * gx_[u] * inverse;
+    if constexpr (kFactors) {
+      factors.f1[i] = e1 * (1.0 + e2) * inverse;  // 1 − s1 = e1/(1 + e1)
+      factors.f2[i] = e2 * (1.0 + e1) * inverse;
+    }
+  }
+}
+
+template <bool kFactors>
+void AdfRaster::direct_row(double y, double* out, RowFactors factors) const {
+  const std::int32_t n = width();
+  const double amplitude = adf_.params.amplitude;
+  if (adf_.params.kind == AdfKind::polynomial) {
+    const double rho2 = adf_.params.radius_m * adf_.params.radius_m;
+    const double scale = amplitude / (rho2 * rho2);
+    for (std::int32_t i = 0; i < n; ++i) {
+      const double x = dx_[static_cast<std::size_t>(i)];
+      const double gap = std::min(0.0, x * x + y * y - rho2);
+      out[i] = scale * gap * gap;
+      if constexpr (kFactors) factors.f1[i] = -4.0 * scale * gap;
+    }
+    return;
+  }
+  // Field of view whose borders are too steep for the separable form.
+  const double k = adf_.params.fov_slope_per_m;
+  const double c = adf_.cos_theta;
+  const double s = adf_.sin_theta;
+  const double ch = adf_.cos_half_fov;
+  const double sh = adf_.sin_half_fov;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double x = dx_[static_cast<std::size_t>(i)];
+    const double r1 = x * s - y * c;
+    const double r2 = x * c + y * s;
+    const double u1 = k * (r1 * ch + r2 * sh);
+    const double u2 = k * (-r1 * ch + r2 * sh);
+    const double g = amplitude * std::exp(-0.5 * quad_a_ * (x * x + y * y));
+    out[i] = g * logistic(u1) * logistic(u2);
+    if constexpr (kFactors) {
+      factors.f1[i] = logistic(-u1);
+      factors.f2[i] = logistic(-u2);
+    }
+  }
+}
+
+bool add_adf(const AdfRaster& raster, double gain, const CellBuffer& buffer) {
+  if (!raster.fits()) return false;
+  if (raster.empty()) return true;
+  std::array<double, kMaxWindowSideCells> row_values{};
+  const CellWindow& w = raster.cells();
+  const std::int32_t n = raster.width();
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    raster.values(row, row_values.data());
+    double* out = buffer.at(w.col_begin, row);
+    for (std::int32_t i = 0; i < n; ++i) out[i] += gain * row_values[static_cast<std::size_t>(i)];
+  }
+  return true;
+}
+
+}  // namespace dfcov::ctrl
