@@ -15,6 +15,7 @@ add_library(dfcov_controller STATIC
   src/decide/step_guard.cpp
   src/decide/switching_policy.cpp
   src/decide/waypoint_term.cpp
+  src/decide/waypoint_search.cpp
   src/decide/motion_model.cpp
   src/decide/descent_check.cpp
   src/decide/work_area.cpp

@@ -54,12 +54,16 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
   }
   j["controller_errors"] = errors;
   if (log.inside_view) {
+    j["ticks"] = {{"total", log.ticks},
+                  {"guarded", log.ticks_guarded},
+                  {"descent_shortened", log.ticks_descent_shortened}};
     j["estimate_max_excess"] = log.estimate_max_excess;
     j["messages"] = {{"sent", log.messages_sent}, {"lost", log.messages_lost}, {"out_of_range", log.messages_out_of_range}};
   } else {
     // Process mode: the estimates and the radio are inside the dfagents (their logs count).
     j["estimate_max_excess"] = nullptr;
     j["messages"] = nullptr;
+    j["ticks"] = nullptr;
   }
   nlohmann::json final_modes = nlohmann::json::object();
   const std::size_t n = log.agent_ids.size();

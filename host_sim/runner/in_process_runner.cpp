@@ -122,6 +122,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
           {t_s, agents[i].pose, Span<const ctrl::NeighbourState>(neighbours.data(), neighbours.size())},
           report);
       if (!is_ok(s)) ++log.controller_errors[i];
+      ++log.ticks;
+      if (report.guard_scale < 1.0) ++log.ticks_guarded;
+      if (report.descent_scale < 1.0) ++log.ticks_descent_shortened;
       agents[i].mode = ctrl::mode_name(report.mode);
       commands[i] = report.command;
     }

@@ -40,6 +40,10 @@ struct RunLog {
   std::vector<MapSnapshot> maps;
   std::vector<std::uint16_t> agent_ids;          // scenario order
   std::vector<std::int64_t> controller_errors;   // ticks that returned an error, per agent
+  // In-process only: ticks, and ticks whose step the step guard or the descent check shortened.
+  std::int64_t ticks = 0;
+  std::int64_t ticks_guarded = 0;
+  std::int64_t ticks_descent_shortened = 0;
   double estimate_max_excess = 0.0;  // largest Î − I over agents, cells and logged steps (must stay ≤ 0)
   // False in process mode: the agents' estimates stay inside the dfagents, so estimate_error,
   // estimate_max_excess and the message counters are not measured (written empty / null).

@@ -10,6 +10,7 @@
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/controller/decide/step_guard.hpp"
 #include "dfcov/controller/decide/coverage_term.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
@@ -291,6 +292,65 @@ void non_covering_neighbour_is_avoided_but_not_counted_as_coverage(void** /*stat
 // The guard sees only neighbours within R, so validate() must refuse any configuration whose
 // fastest step could close share·(R − r_guard) of a gap to a neighbour it cannot see,
 // r_guard = r + 0.02 (R − r).
+// More neighbours than the capacity: the nearest are kept wherever they stand in the list, the
+// overflow is reported, and the agent stops only when a dropped one could be within R.
+void overflow_keeps_the_nearest_and_stops_when_a_dropped_one_is_close(void** /*state*/) {
+  setup(gaussian_agent(1), uniform_mission());
+  const Pose pose{20.0, 20.0, 0.0};
+  constexpr std::size_t kFar = dfcov::ctrl::kMaxNeighbours + 8;
+  NeighbourState list[kFar + 1];
+  for (std::size_t k = 0; k < kFar; ++k) {  // a ring 8–9 m away, then the nearest last
+    const double angle = 2.0 * kPi * static_cast<double>(k) / kFar;
+    const double radius = 8.0 + static_cast<double>(k % 5) * 0.25;
+    list[k] = neighbour(static_cast<std::uint16_t>(10 + k), 20.0 + radius * std::cos(angle), 20.0 + radius * std::sin(angle));
+  }
+  list[kFar] = neighbour(9, 20.8, 20.0);  // within R = 1 m
+  TickReport report;
+  assert_status(tick(pose, Span<const NeighbourState>(list, kFar + 1), report), Status::ok);
+  assert_int_equal(report.neighbours_dropped, kFar + 1 - dfcov::ctrl::kMaxNeighbours);
+  assert_int_equal(report.neighbours_in_range, 1);  // the last, nearest one was kept
+  assert_false(report.overflow_stop);
+  assert_true(report.command.velocity_mps.x() < 0.0);  // and it is avoided
+
+  // The same crowd with poses 4.2 s old at 2 m/s: even the farthest, dropped, bodies may now be within R.
+  for (NeighbourState& n : list) {
+    n.age_s = 4.2;
+    n.limits = dfcov::ctrl::Limits{2.0, 2.0};
+  }
+  assert_status(tick(pose, Span<const NeighbourState>(list, kFar + 1), report), Status::ok);
+  assert_true(report.overflow_stop);
+  assert_true(is_stop(report.command));
+}
+
+// A neighbour's pose age makes the guard keep a larger distance: seen 0.8 m away (inside R),
+// the agent may close in on it when the pose is fresh, but not at all once the pose is old
+// enough that the neighbour may be at r_g already.
+void old_neighbour_poses_are_guarded_wider(void** /*state*/) {
+  AgentConfig config = gaussian_agent(1);
+  config.gains.coverage = 0.0;   // only the command we build matters
+  config.gains.collision = 0.0;
+  setup(config, uniform_mission());
+  NeighbourState other = neighbour(2, 10.8, 10.0);
+  other.limits = dfcov::ctrl::Limits{1.0, 1.0};
+  dfcov::ctrl::StepGuardParams guard{0.51, 0.05, 0.45};
+  dfcov::ctrl::Command towards;
+  towards.velocity_mps = Vec2(1.0, 0.0);
+  const dfcov::ctrl::GuardBody fresh{Vec2(10.8, 10.0), 0.0};
+  const dfcov::ctrl::GuardBody stale{Vec2(10.8, 10.0), 0.3};
+  const double fresh_scale = dfcov::ctrl::step_guard_scale(guard, Pose{10.0, 10.0, 0.0}, towards,
+                                                           Span<const dfcov::ctrl::GuardBody>(&fresh, 1));
+  const double stale_scale = dfcov::ctrl::step_guard_scale(guard, Pose{10.0, 10.0, 0.0}, towards,
+                                                           Span<const dfcov::ctrl::GuardBody>(&stale, 1));
+  assert_true(fresh_scale > 0.0);
+  assert_true(stale_scale == 0.0);  // 0.8 − 0.3 < r_g: it may already be at the guard radius
+  // Sideways motion is allowed for a fresh pose, and limited inside the cone of an old one.
+  dfcov::ctrl::Command sideways;
+  sideways.velocity_mps = Vec2(0.2, 1.0);
+  const dfcov::ctrl::GuardBody older{Vec2(10.8, 10.0), 0.2};
+  assert_true(dfcov::ctrl::approach_bound_m(Pose{10.0, 10.0, 0.0}, sideways, 0.05, 0.0) <
+              dfcov::ctrl::approach_bound_m(Pose{10.0, 10.0, 0.0}, sideways, 0.05, 0.0, std::asin(older.uncertainty_m / 0.8)));
+}
+
 void speed_rule_is_enforced(void** /*state*/) {
   AgentConfig c = gaussian_agent(1);
   c.period_s = 0.0625;
@@ -517,6 +577,8 @@ int main() {
       cmocka_unit_test(bad_neighbours_are_rejected_and_ignored),
       cmocka_unit_test(rejected_entry_does_not_hide_a_valid_one_with_the_same_id),
       cmocka_unit_test(non_covering_neighbour_is_avoided_but_not_counted_as_coverage),
+      cmocka_unit_test(overflow_keeps_the_nearest_and_stops_when_a_dropped_one_is_close),
+      cmocka_unit_test(old_neighbour_poses_are_guarded_wider),
       cmocka_unit_test(speed_rule_is_enforced),
       cmocka_unit_test(new_mission_replaces_the_old_one),
       cmocka_unit_test(raster_mission_waits_for_its_raster),

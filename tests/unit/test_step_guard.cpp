@@ -221,6 +221,65 @@ void repeated_steps_towards_each_other_stay_safe(void** /*state*/) {
   }
 }
 
+// Every agent sees the others as they were `lag` steps ago (a radio or DDS delay), knows their
+// speed bound, and gives the guard the uncertainty v_max·age. Commands are adversarial (at the
+// others' last seen positions, at full speed, or anywhere). No pair may come within r over 150
+// steps. Control: the same runs with the uncertainty withheld must cross r in some trials, so
+// the test fails if the guard ignored the ages.
+int crossings_with_stale_poses(bool with_uncertainty) {
+  Rng rng(5);
+  constexpr int kLagMax = 4;
+  int crossings = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    StepGuardParams params{0.5, 0.05, 0.45};
+    const double v_max = 2.0;
+    const int lag = rng.integer(1, kLagMax);
+    Pose poses[kMaxGroup];
+    const int n = draw_group(rng, 0.6, poses);
+    Vec2 history[kLagMax + 1][kMaxGroup];  // history[k]: positions k steps ago
+    for (int k = 0; k <= kLagMax; ++k) {
+      for (int i = 0; i < n; ++i) history[k][i] = poses[i].position();
+    }
+    bool crossed = false;
+    for (int step = 0; step < 150 && !crossed; ++step) {
+      Command scaled[kMaxGroup];
+      for (int i = 0; i < n; ++i) {
+        dfcov::ctrl::GuardBody bodies[kMaxGroup];
+        int m = 0;
+        for (int j = 0; j < n; ++j) {
+          if (j == i) continue;
+          bodies[m++] = {history[lag][j], with_uncertainty ? v_max * lag * params.period_s : 0.0};
+        }
+        Command c;
+        c.dynamics = DynamicsKind::single_integrator;
+        const Vec2 target = bodies[rng.integer(0, m - 1)].position;
+        const double dir = rng.chance(0.7) ? std::atan2(target.y() - poses[i].y_m, target.x() - poses[i].x_m) : rng.angle();
+        c.velocity_mps = v_max * Vec2(std::cos(dir), std::sin(dir));
+        c.scale(step_guard_scale(params, poses[i], c, Span<const dfcov::ctrl::GuardBody>(bodies, static_cast<std::size_t>(m))));
+        scaled[i] = c;
+      }
+      for (int i = 0; i < n; ++i) poses[i] = Pose{poses[i].x_m + scaled[i].velocity_mps.x() * params.period_s,
+                                                 poses[i].y_m + scaled[i].velocity_mps.y() * params.period_s, 0.0};
+      for (int k = kLagMax; k > 0; --k) {
+        for (int i = 0; i < n; ++i) history[k][i] = history[k - 1][i];
+      }
+      for (int i = 0; i < n; ++i) history[0][i] = poses[i].position();
+      for (int i = 0; i < n; ++i) {
+        for (int j = i + 1; j < n; ++j) crossed |= !((poses[i].position() - poses[j].position()).norm() > params.safety_m);
+      }
+    }
+    crossings += crossed ? 1 : 0;
+  }
+  return crossings;
+}
+
+void stale_poses_never_cross_the_safety_radius(void** /*state*/) {
+  assert_int_equal(crossings_with_stale_poses(true), 0);
+  const int without = crossings_with_stale_poses(false);
+  print_message("without the pose-age uncertainty %d of 150 trials crossed r\n", without);
+  assert_true(without > 0);
+}
+
 // Motion that never reduces the projection onto any neighbour direction is not limited.
 void motion_away_is_not_limited(void** /*state*/) {
   Rng rng(3);
@@ -330,6 +389,7 @@ int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(no_pair_crosses_the_safety_radius),
       cmocka_unit_test(repeated_steps_towards_each_other_stay_safe),
+      cmocka_unit_test(stale_poses_never_cross_the_safety_radius),
       cmocka_unit_test(motion_away_is_not_limited),
       cmocka_unit_test(approaching_inside_the_safety_radius_stops),
       cmocka_unit_test(approach_bound_covers_every_instant),

@@ -67,6 +67,7 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   claims_.clear();
   mode_ = Mode::coverage;
   allowed_fraction_ = 1.0;
+  waypoint_search_.reset();
   task_.attach_estimate(&estimate_);
   for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
   configured_ = true;
@@ -86,6 +87,7 @@ Status AgentController::set_mission(const Mission& mission) {
   if (is_ok(s) && is_time_varying(mission.task.kind) && !same_coverage_task) {
     s = estimate_.configure(grid_, mission.task.decay_rate_per_s, mission.task.required_coverage);
     next_tile_index_ = 0;
+    waypoint_search_.reset();
   }
   if (!is_ok(s)) {
     has_mission_ = false;
@@ -192,7 +194,8 @@ Vec3 AgentController::switch_and_guide(const TickInput& input, const Vec3& cover
       }
     }
     last_search_s_ = input.time_s;
-    const bool found = find_waypoint(task_, own, threshold, claimed_points_.view(), sw.claim_exclusion_m, waypoint_);
+    const bool found =
+        waypoint_search_.find(task_, own, threshold, claimed_points_.view(), sw.claim_exclusion_m, input.time_s, waypoint_);
     mode_ = found ? Mode::waypoint : Mode::idle;
   }
   if (mode_ == Mode::waypoint) {

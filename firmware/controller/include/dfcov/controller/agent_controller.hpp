@@ -16,6 +16,7 @@
 #include "dfcov/controller/decide/input_mapping.hpp"
 #include "dfcov/controller/decide/step_guard.hpp"
 #include "dfcov/controller/decide/switching_policy.hpp"
+#include "dfcov/controller/decide/waypoint_search.hpp"
 #include "dfcov/controller/decide/waypoint_term.hpp"
 #include "dfcov/controller/estimate/coverage_estimate.hpp"
 #include "dfcov/controller/task/cost.hpp"
@@ -173,6 +174,7 @@ class AgentController {
   FixedVector<Vec2, kMaxNeighbours> nearby_positions_{};
   FixedVector<Vec2, kMaxNeighbours> barrier_bodies_{};  // within R + 2·reach: the descent check's barrier
   WorkArea work_{};
+  WaypointSearch waypoint_search_{};
 };
 
 }  // namespace dfcov::ctrl

@@ -23,7 +23,9 @@ struct WaypointClaim {
 Vec3 waypoint_gradient(const Pose& pose, const Vec2& waypoint, double gain);
 
 // The centre of the closest cell with d* > threshold, at least exclusion_m from every claimed
-// point. False when U* is empty. One pass over the map: called on a switch, not every tick.
+// point. False when U* is empty. One pass over the whole map: the straightforward statement of
+// (2.28); the controller uses WaypointSearch (waypoint_search.hpp), which finds a cell as near
+// without visiting blocks it knows are covered.
 bool find_waypoint(const TaskField& task, const Vec2& from, double threshold, Span<const Vec2> claimed,
                    double exclusion_m, Vec2& waypoint);
 
