@@ -1,5 +1,5 @@
 #pragma once
-// The `adf` table: an agent's (or a target's) descriptor function, DF_FRAMEWORK.md §1.
+// The `adf` table: an agent's (or a target's) descriptor function, docs/framework.md §2.
 #include "dfcov/controller/adf/adf_params.hpp"
 #include "scenario/diagnostics.hpp"
 #include "scenario/origin.hpp"

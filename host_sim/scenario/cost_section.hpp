@@ -1,5 +1,5 @@
 #pragma once
-// [cost]: the task error and penalty of the cost ξ, DF_FRAMEWORK.md §3.
+// [cost]: the task error and penalty of the cost ξ, docs/framework.md §4.
 #include <optional>
 
 #include "dfcov/controller/task/cost.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// [task] with its [[task.targets]]: the Task Descriptor Function d*, DF_FRAMEWORK.md §2.
+// [task] with its [[task.targets]]: the Task Descriptor Function d*, docs/framework.md §3.
 #include <filesystem>
 #include <optional>
 #include <vector>

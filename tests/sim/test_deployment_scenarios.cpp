@@ -1,5 +1,6 @@
-// The three thesis deployment experiments (DF_FRAMEWORK.md §11), run in-process once each and
-// checked against what the theory promises and what the thesis reports.
+// The three thesis deployment experiments (docs/framework.md §11), run in-process once each
+// (and once more with the descent check off) and checked against what the theory promises, what
+// the thesis reports, and what the unchecked law reaches.
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,16 +18,31 @@ struct Run {
   RunLog log;
 };
 
-// Each scenario is run once for all the checks on it.
-const Run& run_of(const std::string& file) {
+// Each scenario is run once for all the checks on it (`unchecked`: every agent's descent
+// check off, same period and limits).
+const Run& run_of(const std::string& file, bool unchecked = false) {
   static std::map<std::string, Run> runs;
-  auto it = runs.find(file);
+  const std::string key = file + (unchecked ? "/unchecked" : "");
+  auto it = runs.find(key);
   if (it == runs.end()) {
     Scenario s = dfcov::test::load_shipped(file);
+    if (unchecked) {
+      for (auto& agent : s.agents) agent.config.descent_check = false;
+    }
     RunLog log = dfcov::test::run_or_die(s);
-    it = runs.emplace(file, Run{std::move(s), std::move(log)}).first;
+    it = runs.emplace(key, Run{std::move(s), std::move(log)}).first;
   }
   return it->second;
+}
+
+// Mean path length of the agents over the run, from the logged poses.
+double mean_path_m(const Run& run) {
+  const std::size_t n = run.scenario.agents.size();
+  double total = 0.0;
+  for (std::size_t k = n; k < run.log.agents.size(); ++k) {
+    total += (run.log.agents[k].pose.position() - run.log.agents[k - n].pose.position()).norm();
+  }
+  return total / static_cast<double>(n);
 }
 
 const char* const kScenarios[] = {"deployment_uniform.toml", "deployment_static.toml",
@@ -66,10 +82,10 @@ void no_pair_comes_closer_than_r(void** /*state*/) {
   }
 }
 
-// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.661 uniform, 0.622 static, 0.179 targets
-// (thesis: ≈ 0.3, 0.2, 0.1; docs/design.md explains the difference).
+// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.6625 uniform, 0.5921 static, 0.1785
+// targets (thesis: ≈ 0.3, 0.2, 0.1; docs/design.md explains the difference).
 void final_cost_matches_recorded_results(void** /*state*/) {
-  const double bound[] = {0.70, 0.64, 0.20};
+  const double bound[] = {0.67, 0.60, 0.185};
   for (int i = 0; i < 3; ++i) {
     const Run& run = run_of(kScenarios[i]);
     const double final_norm = run.log.metrics.back().xi_norm;
@@ -116,6 +132,29 @@ void uniform_deployment_spreads(void** /*state*/) {
   assert_true(spread(run.log.agents.size() - n) > 3.0 * spread(0));
 }
 
+// What the descent check costs against the same law without it. Recorded ξ/ξ0 at 20 s with /
+// without: uniform 0.6625 / 0.6501, static 0.5921 / 0.5142, targets 0.1785 / 0.1776 (the
+// static team is still descending at 20 s with the check: docs/benchmarks.md).
+void descent_check_costs_little_against_the_unchecked_law(void** /*state*/) {
+  const double allowed[] = {0.02, 0.09, 0.005};
+  for (int i = 0; i < 3; ++i) {
+    const double with = run_of(kScenarios[i]).log.metrics.back().xi_norm;
+    const double without = run_of(kScenarios[i], true).log.metrics.back().xi_norm;
+    print_message("%s: xi/xi0 %.4f with the check, %.4f without\n", kScenarios[i], with, without);
+    if (with - without > allowed[i]) fail_msg("%s: the check costs %.4f > %.3f", kScenarios[i], with - without, allowed[i]);
+  }
+}
+
+// The team moves: a crawling team (every step cut to a sliver) fails these floors. Recorded mean
+// path over the 20 s: uniform 12.7 m, static 9.6 m, targets 18.1 m.
+void teams_do_not_crawl(void** /*state*/) {
+  const double floor_m[] = {9.5, 7.0, 13.5};
+  for (int i = 0; i < 3; ++i) {
+    const double path = mean_path_m(run_of(kScenarios[i]));
+    if (path < floor_m[i]) fail_msg("%s: mean path %.2f m < %.1f m", kScenarios[i], path, floor_m[i]);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -125,6 +164,8 @@ int main() {
       cmocka_unit_test(final_cost_matches_recorded_results),
       cmocka_unit_test(target_assignment_ends_on_targets),
       cmocka_unit_test(uniform_deployment_spreads),
+      cmocka_unit_test(descent_check_costs_little_against_the_unchecked_law),
+      cmocka_unit_test(teams_do_not_crawl),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -1,4 +1,4 @@
-// The thesis effective-coverage experiment (§2.1, DF_FRAMEWORK.md §11), fully decentralised:
+// The thesis effective-coverage experiment (§2.1, docs/framework.md §11), fully decentralised:
 // each agent covers from its own estimate, switches by itself, and hears its neighbours only
 // through the simulated radio.
 #include <cmath>

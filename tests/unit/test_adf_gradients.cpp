@@ -1,4 +1,4 @@
-// Agent Descriptor Functions (DF_FRAMEWORK.md §1): the analytic gradient of every ADF kind
+// Agent Descriptor Functions (docs/framework.md §2): the analytic gradient of every ADF kind
 // against central finite differences of its value, value consistency, the window that must
 // contain the support, the compact support of the polynomial, the field-of-view conventions
 // and parameter validation.

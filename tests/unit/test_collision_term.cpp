@@ -1,4 +1,4 @@
-// Collision avoidance (DF_FRAMEWORK.md §5, thesis (2.9)–(2.13)): the barrier l(ρ) against its
+// Collision avoidance (docs/framework.md §6, thesis (2.9)–(2.13)): the barrier l(ρ) against its
 // formula, collision_gradient against central finite differences of the team potential
 // v = Σ_i Σ_{j≠i} l(‖q_i − q_j‖) (every pair counted twice, so ∂v/∂q_i = 2 Σ_j ∂l(ρ_ij)/∂q_i),
 // zero beyond R, growth towards r, the floor inside r, and validation.

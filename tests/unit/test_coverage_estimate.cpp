@@ -1,4 +1,4 @@
-// The attained-coverage estimate Î (DF_FRAMEWORK.md §7) of one agent: pose samples under a
+// The attained-coverage estimate Î (docs/framework.md §8) of one agent: pose samples under a
 // zero-order hold, effective coverage (1.10) and persistent coverage (1.12)–(1.13).
 //
 // Tolerances (all relative to the expected value; cells outside every ADF window must be

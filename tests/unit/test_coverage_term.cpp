@@ -1,4 +1,4 @@
-// The coverage term (DF_FRAMEWORK.md §3, thesis (1.28), (2.24)–(2.27)): ∂ξ/∂p_i computed by
+// The coverage term (docs/framework.md §4, thesis (1.28), (2.24)–(2.27)): ∂ξ/∂p_i computed by
 // coverage_term() over agent i's window from a partial cTDF, against
 //   * central finite differences of the global ξ = total_cost(accumulate_adf(team)) over the
 //     whole grid, for every task kind, both error kinds and p = 2, 3, alone and with neighbours;

@@ -1,4 +1,4 @@
-// Coverage tiles (DF_FRAMEWORK.md §7): the 16-bit quantisation of a tile and the max-merge of
+// Coverage tiles (docs/framework.md §8): the 16-bit quantisation of a tile and the max-merge of
 // tiles between agents' estimates.
 //
 //  * quantise_down: the decoded value count·step (computed exactly as merge_tile decodes it)

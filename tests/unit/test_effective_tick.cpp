@@ -1,4 +1,4 @@
-// AgentController with time-varying tasks (DF_FRAMEWORK.md §6–§7): a lone agent whose
+// AgentController with time-varying tasks (docs/framework.md §7–§8): a lone agent whose
 // surroundings are covered switches to a waypoint (the closest uncovered cell), is driven
 // towards it and claims it; a neighbour's claim sends it elsewhere; a fully covered map makes it
 // idle; another agent within R keeps it in its mode (rule 1); samples with its own id, before

@@ -1,4 +1,4 @@
-// From pose gradient to command (DF_FRAMEWORK.md §4, thesis (2.11), (2.14)) and input
+// From pose gradient to command (docs/framework.md §5, thesis (2.11), (2.14)) and input
 // saturation: single integrator u = −G; unicycle direct [v, ω] = −gᵀG, which is a descent
 // direction (ṗ·G = −|gᵀG|² ≤ 0); look-ahead steering makes the look-ahead point move at −G_xy;
 // saturation scales the whole command by one factor, so its direction is kept.

@@ -10,6 +10,7 @@
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/common/span.hpp"
+#include "dfcov/controller/decide/waypoint_search.hpp"
 #include "dfcov/controller/decide/waypoint_term.hpp"
 #include "dfcov/controller/estimate/coverage_estimate.hpp"
 #include "dfcov/controller/task/task_field.hpp"
@@ -216,6 +217,48 @@ void ties_are_broken_the_same_way_every_time(void** /*state*/) {
 
 }  // namespace
 
+// The controller's indexed search (waypoint_search.hpp) against the full scan, while coverage
+// grows (effective) and fades (persistent): the same answer up to ties (the same distance), and
+// once the map is mostly covered, far fewer blocks visited than the map has.
+dfcov::ctrl::WaypointSearch g_search;
+
+void indexed_search_finds_as_near_a_cell_as_the_full_scan(void** /*state*/) {
+  const GridSpec grid{0.0, 0.0, 1.0, 70, 50};  // 5 × 4 blocks of 16 × 16, the last ones partial
+  for (const double decay : {0.0, -0.02}) {
+    assert_status(g_task.configure(grid), Status::ok);
+    TaskSpec spec;
+    spec.kind = decay < 0.0 ? TaskKind::persistent : TaskKind::effective;
+    spec.required_coverage = kRequired;
+    spec.decay_rate_per_s = decay;
+    assert_status(g_task.set_task(spec), Status::ok);
+    assert_status(g_estimate.configure(grid, decay, kRequired), Status::ok);
+    g_task.attach_estimate(&g_estimate);
+    g_search.reset();
+    dfcov::test::Rng rng(decay < 0.0 ? 8 : 7);
+    double t = 0.0;
+    int fewer = 0;
+    for (int round = 0; round < 32; ++round) {  // one source each: the estimate tracks 33
+      // Cover a patch, let time pass (persistent: coverage fades meanwhile).
+      stationary_agent(static_cast<std::uint16_t>(round + 1), Vec2(rng.uniform(0.0, 70.0), rng.uniform(0.0, 50.0)), t,
+                       rng.uniform(50.0, 400.0), rng.uniform(2.0, 6.0));
+      t = g_estimate.time_s() + rng.uniform(0.0, 20.0);
+      assert_status(g_estimate.advance_to(t), Status::ok);
+      const Vec2 from(rng.uniform(-5.0, 75.0), rng.uniform(-5.0, 55.0));
+      const Vec2 claim(rng.uniform(0.0, 70.0), rng.uniform(0.0, 50.0));
+      const Span<const Vec2> claims(&claim, rng.chance(0.5) ? 1 : 0);
+      Vec2 full = Vec2::Zero();
+      Vec2 indexed = Vec2::Zero();
+      const bool found_full = find_waypoint(g_task, from, kThreshold, claims, 6.0, full);
+      const bool found_indexed = g_search.find(g_task, from, kThreshold, claims, 6.0, t, indexed);
+      assert_int_equal(found_full, found_indexed);
+      if (found_full) assert_close((indexed - from).norm(), (full - from).norm(), 0.0, 1e-12);
+      if (g_search.blocks_scanned() < 20) ++fewer;
+    }
+    print_message("decay %.2f: %d of 32 searches visited fewer than all 20 blocks\n", decay, fewer);
+    assert_true(fewer > 16);
+  }
+}
+
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(gradient_is_gain_times_offset),
@@ -223,6 +266,7 @@ int main() {
       cmocka_unit_test(claimed_balls_are_avoided),
       cmocka_unit_test(nothing_is_found_when_everything_is_covered),
       cmocka_unit_test(ties_are_broken_the_same_way_every_time),
+      cmocka_unit_test(indexed_search_finds_as_near_a_cell_as_the_full_scan),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

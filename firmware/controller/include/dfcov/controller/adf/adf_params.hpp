@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of an Agent Descriptor Function (DF_FRAMEWORK.md §1). One plain struct for every
+// Parameters of an Agent Descriptor Function (docs/framework.md §2). One plain struct for every
 // kind, so it can be broadcast to neighbours as a fixed-size message.
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Collision avoidance (DF_FRAMEWORK.md §5, thesis (2.9)–(2.13)): a barrier that is zero beyond
+// Collision avoidance (docs/framework.md §6, thesis (2.9)–(2.13)): a barrier that is zero beyond
 // the detection radius R and grows without bound as the distance falls to the safety radius r.
 #include "dfcov/common/geometry.hpp"
 #include "dfcov/common/span.hpp"

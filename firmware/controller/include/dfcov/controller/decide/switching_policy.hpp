@@ -1,5 +1,5 @@
 #pragma once
-// The local switching policy of §2.3 (DF_FRAMEWORK.md §6): every agent decides by itself, from
+// The local switching policy of §2.3 (docs/framework.md §7): every agent decides by itself, from
 // what it knows now, whether it covers, follows a waypoint or waits. "∂ξ/∂p_i = 0" is read as
 // "below stall_gradient"; leaving a waypoint needs the larger recover_gradient, so the mode does
 // not chatter around one threshold.

@@ -1,5 +1,5 @@
 #pragma once
-// Waypoint guidance (DF_FRAMEWORK.md §6, (2.20)–(2.21), (2.28)): e_w = ½‖q − w‖², so the pose
+// Waypoint guidance (docs/framework.md §7, (2.20)–(2.21), (2.28)): e_w = ½‖q − w‖², so the pose
 // gradient is α(q − w); and the choice of w, the closest uncovered cell that no neighbour has
 // claimed.
 #include <cstdint>

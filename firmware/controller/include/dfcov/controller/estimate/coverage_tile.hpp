@@ -1,5 +1,5 @@
 #pragma once
-// A coverage summary as it travels between agents (DF_FRAMEWORK.md §7): a square block of the
+// A coverage summary as it travels between agents (docs/framework.md §8): a square block of the
 // sender's estimate Î, quantised down to 16 bits so that the receiver never learns more
 // coverage than there was.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// Task error (TEF), penalty and the cost ξ of DF_FRAMEWORK.md §3.
+// Task error (TEF), penalty and the cost ξ of docs/framework.md §4.
 #include <cstdint>
 
 #include "dfcov/common/grid.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// What the team is asked to do: the Task Descriptor Function d* of DF_FRAMEWORK.md §2.
+// What the team is asked to do: the Task Descriptor Function d* of docs/framework.md §3.
 // Time-varying tasks (effective, persistent coverage) read d* from the agent's coverage
 // estimate instead of from the mission, through the same TaskField::desired call.
 #include <cstdint>
