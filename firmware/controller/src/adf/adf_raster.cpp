@@ -20,6 +20,40 @@ CellWindow intersect(const CellWindow& a, const CellWindow& b) {
   return w;
 }
 
+// out[i] = e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): three exps, not n. From the index
+// nearest the peak the ratio of neighbouring values is geometric (ratio e^(−a·h²)) in both
+// directions, so every value is a product of at most n/2 factors (relative error ≈ n·ulp).
+void gaussian_table(double first, double h, double a, std::int32_t n, double* out) {
+  if (n <= 0) return;
+  std::int32_t peak = static_cast<std::int32_t>(std::lround(-first / h));
+  peak = std::min(std::max(peak, std::int32_t{0}), n - 1);
+  const double x_peak = first + peak * h;
+  const double k = std::exp(-a * h * h);
+  out[peak] = std::exp(-0.5 * a * x_peak * x_peak);
+  double ratio = std::exp(-0.5 * a * (2.0 * x_peak * h + h * h));
+  for (std::int32_t i = peak + 1; i < n; ++i) {
+    out[i] = out[i - 1] * ratio;
+    ratio *= k;
+  }
+  ratio = std::exp(-0.5 * a * (-2.0 * x_peak * h + h * h));
+  for (std::int32_t i = peak - 1; i >= 0; --i) {
+    out[i] = out[i + 1] * ratio;
+    ratio *= k;
+  }
+}
+
+// out[i] = e^(−rate·x_i), x_i = first + i·h: geometric, built outwards from the index nearest 0.
+void exponential_table(double first, double h, double rate, std::int32_t n, double* out) {
+  if (n <= 0) return;
+  std::int32_t centre = static_cast<std::int32_t>(std::lround(-first / h));
+  centre = std::min(std::max(centre, std::int32_t{0}), n - 1);
+  out[centre] = std::exp(-rate * (first + centre * h));
+  const double up = std::exp(-rate * h);
+  const double down = std::exp(rate * h);
+  for (std::int32_t i = centre + 1; i < n; ++i) out[i] = out[i - 1] * up;
+  for (std::int32_t i = centre - 1; i >= 0; --i) out[i] = out[i + 1] * down;
+}
+
 // Numerically safe logistic and its complement for any argument.
 double logistic(double u) {
   if (u >= 0.0) return 1.0 / (1.0 + std::exp(-u));
@@ -31,7 +65,7 @@ double logistic(double u) {
 AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region)
     : adf_(adf), grid_(grid) {
   cells_ = intersect(grid.window_of(adf.window), region);
-  if (cells_.col_end - cells_.col_begin > kMaxWindowSideCells) {
+  if (cells_.col_end - cells_.col_begin > kMaxWindowSideCells || cells_.row_end - cells_.row_begin > kMaxWindowSideCells) {
     fits_ = false;
     cells_ = CellWindow{};
     return;
@@ -65,21 +99,22 @@ AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWin
       beta2_ = k * (c * ch + s * sh);
       direct_ = std::fabs(alpha1) * max_dx + std::fabs(beta1_) * max_dy > kMaxSeparableExponent ||
                 std::fabs(alpha2) * max_dx + std::fabs(beta2_) * max_dy > kMaxSeparableExponent;
-      for (std::int32_t i = 0; i < n && !direct_; ++i) {
-        const double d = dx_[static_cast<std::size_t>(i)];
-        x1_[static_cast<std::size_t>(i)] = std::exp(-alpha1 * d);
-        x2_[static_cast<std::size_t>(i)] = std::exp(-alpha2 * d);
+      if (!direct_ && n > 0) {
+        const std::int32_t m = cells_.row_end - cells_.row_begin;
+        exponential_table(dx_[0], grid.cell_m, alpha1, n, x1_.data());
+        exponential_table(dx_[0], grid.cell_m, alpha2, n, x2_.data());
+        exponential_table(dy(cells_.row_begin), grid.cell_m, beta1_, m, y1_.data());
+        exponential_table(dy(cells_.row_begin), grid.cell_m, beta2_, m, y2_.data());
       }
       break;
     }
     case AdfKind::polynomial:
       return;
   }
-  if (quad_b_ == 0.0) {
-    for (std::int32_t i = 0; i < n; ++i) {
-      const double d = dx_[static_cast<std::size_t>(i)];
-      gx_[static_cast<std::size_t>(i)] = std::exp(-0.5 * quad_a_ * d * d);
-    }
+  if (quad_b_ == 0.0 && n > 0) {
+    gaussian_table(dx_[0], grid.cell_m, quad_a_, n, gx_.data());
+    gaussian_table(dy(cells_.row_begin), grid.cell_m, quad_c_, cells_.row_end - cells_.row_begin, gy_.data());
+    for (std::int32_t r = 0; r < cells_.row_end - cells_.row_begin; ++r) gy_[static_cast<std::size_t>(r)] *= adf.params.amplitude;
   }
 }
 
@@ -100,14 +135,14 @@ void AdfRaster::evaluate_row(std::int32_t row, double* out, RowFactors factors) 
     return;
   }
   if (adf_.params.kind == AdfKind::field_of_view) {
-    fov_row<kFactors>(y, out, factors);
+    fov_row<kFactors>(row, out, factors);
     return;
   }
   if (quad_b_ != 0.0) {
     anisotropic_row(y, out);
     return;
   }
-  const double gy = adf_.params.amplitude * std::exp(-0.5 * quad_c_ * y * y);
+  const double gy = gy_[static_cast<std::size_t>(row - cells_.row_begin)];
   for (std::int32_t i = 0; i < n; ++i) out[i] = gy * gx_[static_cast<std::size_t>(i)];
 }
 
@@ -139,11 +174,12 @@ void AdfRaster::anisotropic_row(double y, double* out) const {
 }
 
 template <bool kFactors>
-void AdfRaster::fov_row(double y, double* out, RowFactors factors) const {
+void AdfRaster::fov_row(std::int32_t row, double* out, RowFactors factors) const {
   const std::int32_t n = width();
-  const double gy = adf_.params.amplitude * std::exp(-0.5 * quad_c_ * y * y);
-  const double y1 = std::exp(-beta1_ * y);
-  const double y2 = std::exp(-beta2_ * y);
+  const auto r = static_cast<std::size_t>(row - cells_.row_begin);
+  const double gy = gy_[r];
+  const double y1 = y1_[r];
+  const double y2 = y2_[r];
   for (std::int32_t i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const double e1 = x1_[u] * y1;  // e^(−u1)
@@ -196,7 +232,7 @@ void AdfRaster::direct_row(double y, double* out, RowFactors factors) const {
 bool add_adf(const AdfRaster& raster, double gain, const CellBuffer& buffer) {
   if (!raster.fits()) return false;
   if (raster.empty()) return true;
-  std::array<double, kMaxWindowSideCells> row_values{};
+  std::array<double, kMaxWindowSideCells> row_values;  // written before read
   const CellWindow& w = raster.cells();
   const std::int32_t n = raster.width();
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {

@@ -21,9 +21,9 @@ struct Moments {
 };
 
 struct RowBuffers {
-  std::array<double, kMaxWindowSideCells> value{};
-  std::array<double, kMaxWindowSideCells> f1{};
-  std::array<double, kMaxWindowSideCells> f2{};
+  std::array<double, kMaxWindowSideCells> value;  // written before read
+  std::array<double, kMaxWindowSideCells> f1;  // written before read
+  std::array<double, kMaxWindowSideCells> f2;  // written before read
 };
 
 template <typename Penalty>

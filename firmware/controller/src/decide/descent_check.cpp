@@ -27,11 +27,13 @@ struct CellChange {
   double charge = 0.0;  // ½ Σ σ·L·n·δ_i²
 };
 
-template <typename Penalty>
+// kCharged: some covering neighbour can act in the work area (otherwise there is no cross term
+// and the neighbour bounds are not even built).
+template <bool kCharged, typename Penalty>
 CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRaster& next, const CellWindow& now_cells) {
   const CellWindow span = hull(now_cells, next.cells());
-  const double* bound = work.neighbour_bound();
-  std::array<double, kMaxWindowSideCells> next_row{};
+  const double* bound = kCharged ? work.neighbour_bound() : nullptr;
+  std::array<double, kMaxWindowSideCells> next_row;  // written before read
   const std::int32_t width = span.col_end - span.col_begin;
   const std::int32_t lead = next.cells().col_begin - span.col_begin;
   CellChange out;
@@ -46,15 +48,23 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
     const double* weight = work.weight() + at;
     const double* others = work.others() + at;
     const double* now = work.own_now() + at;
-    const double* b = bound + at;
-    const double* count = work.neighbour_count() + at;
     const double* nx = next_row.data();
+    if constexpr (kCharged) {
+      const double* b = bound + at;
+      const double* count = work.neighbour_count() + at;
 #pragma omp simd reduction(+ : own, charge)
-    for (std::int32_t i = 0; i < width; ++i) {
-      const double base = others[i];
-      const double delta = std::fabs(nx[i] - now[i]);
-      own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
-      charge += weight[i] * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
+      for (std::int32_t i = 0; i < width; ++i) {
+        const double base = others[i];
+        const double delta = std::fabs(nx[i] - now[i]);
+        own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+        charge += weight[i] * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
+      }
+    } else {
+#pragma omp simd reduction(+ : own)
+      for (std::int32_t i = 0; i < width; ++i) {
+        const double base = others[i];
+        own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+      }
     }
   }
   out.own = own;
@@ -72,8 +82,11 @@ PotentialChange potential_change(WorkArea& work, const CostParams& cost, const A
   const GridSpec& grid = work.grid();
   const CellWindow now_cells = AdfRaster(prepare_adf(own, now), grid, work.block()).cells();
   const AdfRaster next_raster(prepare_adf(own, next), grid, work.block());
-  const CellChange xi = dispatch_penalty(
-      cost, [&](const auto& penalty) { return coverage_change(penalty, work, next_raster, now_cells); });
+  const bool charged = work.neighbours_in_reach() > 0;
+  const CellChange xi = dispatch_penalty(cost, [&](const auto& penalty) {
+    return charged ? coverage_change<true>(penalty, work, next_raster, now_cells)
+                   : coverage_change<false>(penalty, work, next_raster, now_cells);
+  });
 
   // The barrier, pair by pair (docs/framework.md §9.2). After the step the pair is at least
   // ρ − x_i − x_j apart, x the signed approaches along the line between them, and the pair's

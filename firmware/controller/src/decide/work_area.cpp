@@ -62,6 +62,11 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
     others_[i] = 0.0;
     own_now_[i] = 0.0;
   }
+  in_reach_ = 0;
+  for (const CoveringNeighbour& n_j : neighbours) {
+    const Box reach = grown(adf_window(n_j.adf.params, n_j.adf.pose), n_j.reach_m + grid_.cell_m);
+    if (!clipped(grid_.window_of(reach), block_).empty()) ++in_reach_;
+  }
   const CellBuffer others{others_.data(), block_};
   for (const CoveringNeighbour& n_j : neighbours) {
     const AdfRaster raster(prepare_adf(n_j.adf.params, n_j.adf.pose), grid_, block_);

@@ -2,12 +2,14 @@
 // An ADF evaluated over a block of map cells, a row at a time, with no exp per cell
 // (docs/framework.md §2.5). Every hot loop of the controller, the estimate and the simulator's
 // ground truth goes through this one evaluator, so they agree cell by cell:
-//  - isotropic Gaussian: separable, A·gy[row]·gx[col] (one exp per row and per column);
+//  - isotropic Gaussian: separable, A·gy[row]·gx[col], and the two tables themselves follow
+//    geometric recurrences from their peaks (a handful of exps per raster, not one per cell,
+//    row or column);
 //  - rotated anisotropic Gaussian: along a row the exponent is quadratic in the column, so
 //    the value follows an exact two-term multiplicative recurrence, started at the column
 //    nearest the row's peak and walked outwards (the relative error grows by ~1 ulp a cell);
 //  - field of view: the logistic arguments are linear in the cell offset, so e^(−u) is a
-//    product of a column table and a row factor; one division per cell remains;
+//    product of a column table and a row table, both geometric; one division per cell remains;
 //  - polynomial: no transcendental at all.
 // The cells visited are those of grid.window_of(adf.window) clipped to a region, exactly as
 // every other pass decides membership.
@@ -46,7 +48,8 @@ class AdfRaster {
   const CellWindow& cells() const { return cells_; }
   std::int32_t width() const { return cells_.col_end - cells_.col_begin; }
   const PreparedAdf& adf() const { return adf_; }
-  // x of column col_begin + i minus the agent's x; y of `row` minus the agent's y.
+  // x of column col_begin + i minus the agent's x; y of `row` minus the agent's y. The window
+  // may be at most kMaxWindowSideCells wide and tall.
   double dx(std::int32_t i) const { return dx_[static_cast<std::size_t>(i)]; }
   const double* dx_table() const { return dx_.data(); }
   double dy(std::int32_t row) const;
@@ -61,7 +64,7 @@ class AdfRaster {
   void evaluate_row(std::int32_t row, double* out, RowFactors factors) const;
   void anisotropic_row(double dy, double* out) const;
   template <bool kFactors>
-  void fov_row(double dy, double* out, RowFactors factors) const;
+  void fov_row(std::int32_t row, double* out, RowFactors factors) const;
   template <bool kFactors>
   void direct_row(double dy, double* out, RowFactors factors) const;
 
@@ -77,10 +80,16 @@ class AdfRaster {
   // Field of view: u1 = α1·dx + β1·dy, u2 = α2·dx + β2·dy.
   double beta1_ = 0.0;
   double beta2_ = 0.0;
-  std::array<double, kMaxWindowSideCells> dx_{};
-  std::array<double, kMaxWindowSideCells> gx_{};  // e^(−½a·dx²) (isotropic, field of view)
-  std::array<double, kMaxWindowSideCells> x1_{};  // e^(−α1·dx) (field of view)
-  std::array<double, kMaxWindowSideCells> x2_{};  // e^(−α2·dx)
+  // Tables of the cells() columns and rows: written for [0, width) and [0, height) before any
+  // read, and deliberately not value-initialised (8 KB of zeroing per raster would cost more
+  // than the raster).
+  std::array<double, kMaxWindowSideCells> dx_;
+  std::array<double, kMaxWindowSideCells> gx_;  // e^(−½a·dx²) (isotropic, field of view)
+  std::array<double, kMaxWindowSideCells> x1_;  // e^(−α1·dx) (field of view)
+  std::array<double, kMaxWindowSideCells> x2_;  // e^(−α2·dx)
+  std::array<double, kMaxWindowSideCells> gy_;  // A·e^(−½c·dy²), per row of cells()
+  std::array<double, kMaxWindowSideCells> y1_;  // e^(−β1·dy)
+  std::array<double, kMaxWindowSideCells> y2_;  // e^(−β2·dy)
 };
 
 // A row-major block of values laid over the cells `block` of the map (a whole map, or an

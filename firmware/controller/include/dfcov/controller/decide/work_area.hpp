@@ -58,6 +58,8 @@ class WorkArea {
            static_cast<std::size_t>(col - block_.col_begin);
   }
   std::size_t neighbours_overlapping() const { return overlapping_; }
+  // Covering neighbours whose window, grown by their reach, reaches the block.
+  std::size_t neighbours_in_reach() const { return in_reach_; }
 
   const double* desired() const { return desired_.data(); }
   const double* weight() const { return weight_.data(); }
@@ -70,6 +72,7 @@ class WorkArea {
   GridSpec grid_{};
   CellWindow block_{};
   std::size_t overlapping_ = 0;
+  std::size_t in_reach_ = 0;
   bool bound_ready_ = false;
   Span<const CoveringNeighbour> neighbours_{};
   std::array<double, kMaxWorkCells> desired_{};

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Builds bench_in_process in Release in a private build directory and runs it, in the same
+# invocation, next to the numpy baseline (benchmarks/baseline/effective_numpy.py) on the same
+# scenario, period and number of steps; prints µs per team step of each, the ratio, and both ξ/ξ0.
+#
+#   scripts/bench-baseline.sh                    the thesis effective-coverage run at 10 ms, 10,000 steps
+#   scripts/bench-baseline.sh --callgrind        adds instructions per team step of the C++ run
+#                                                (valgrind, one more run: minutes)
+#   options: --scenario FILE (default scenarios/effective_coverage.toml), --period-s T (default
+#   0.01), --steps N (default 10000), --repetitions N (default 3: C++ and numpy run alternately
+#   N times each, medians reported), -h/--help.
+#
+# Environment: DFCOV_BENCH_BUILD_DIR (default /tmp/build-bench), DFCOV_BENCH_OUT_DIR (default
+# <build>/results), DFCOV_BENCH_JOBS (parallel build jobs, default ninja's), DFCOV_PYTHON (the
+# interpreter of the baseline; default the first of python3, /usr/bin/python3 that has numpy).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${DFCOV_BENCH_BUILD_DIR:-/tmp/build-bench}
+out=${DFCOV_BENCH_OUT_DIR:-$build/results}
+scenario=$root/scenarios/effective_coverage.toml
+period=0.01
+steps=10000
+repetitions=3
+callgrind=no
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --callgrind) callgrind=yes ;;
+    --scenario) scenario=$(realpath "${2:?--scenario needs a file}"); shift ;;
+    --period-s) period=${2:?--period-s needs a value}; shift ;;
+    --steps) steps=${2:?--steps needs a value}; shift ;;
+    --repetitions) repetitions=${2:?--repetitions needs a value}; shift ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "unknown option: $1 (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+case "$repetitions" in ''|*[!0-9]*|0) echo "--repetitions must be a positive integer" >&2; exit 2 ;; esac
+
+python=${DFCOV_PYTHON:-}
+if [ -z "$python" ]; then
+  for candidate in python3 /usr/bin/python3; do
+    if command -v "$candidate" >/dev/null && "$candidate" -c 'import numpy, tomllib' 2>/dev/null; then
+      python=$candidate
+      break
+    fi
+  done
+fi
+[ -n "$python" ] || { echo "no python3 with numpy and tomllib (apt-get install python3-numpy)" >&2; exit 1; }
+
+jobs=()
+[ -n "${DFCOV_BENCH_JOBS:-}" ] && jobs=(-j "$DFCOV_BENCH_JOBS")
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DDFCOV_BUILD_HOST_SIM=ON -DBUILD_TESTING=OFF -DDFCOV_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build "$build" --target bench_in_process "${jobs[@]}"
+bench=$build/bin/bench_in_process
+baseline=$root/benchmarks/baseline/effective_numpy.py
+mkdir -p "$out"
+
+compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+{
+  echo "date:      $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo "cpu:       $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
+  echo "compiler:  $("$compiler" --version | head -n1)"
+  echo "build:     Release ($(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:[A-Z]*=//p' "$build/CMakeCache.txt"))"
+  echo "python:    $("$python" -c 'import sys, numpy; print("%s %s, numpy %s" % (sys.executable, sys.version.split()[0], numpy.__version__))')"
+  # The commit measured, and a fingerprint of any uncommitted change to the sources it runs
+  # (the controller, the simulator, the benchmarks and the baseline).
+  changes=$( (git -C "$root" diff HEAD -- common firmware host_sim benchmarks
+              git -C "$root" ls-files --others --exclude-standard common firmware host_sim benchmarks |
+                sort | (cd "$root" && xargs -r cat)) 2>/dev/null | sha256sum | cut -c1-12 || true)
+  [ "$changes" = e3b0c44298fc ] && changes="none" # the hash of nothing
+  git -C "$root" rev-parse --git-dir >/dev/null 2>&1 || changes="unknown: not a git checkout"
+  echo "source:    $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
+    "(uncommitted changes to common, firmware, host_sim, benchmarks: $changes)"
+  echo "run:       $scenario, period $period s, $steps steps, $repetitions repetitions each"
+  echo "load:      $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) before the run"
+} | tee "$out/machine.txt"
+
+# Alternate the two programs, so a change of the machine's load hits both alike.
+rm -f "$out/in_process.jsonl" "$out/numpy.jsonl"
+for ((r = 1; r <= repetitions; ++r)); do
+  "$bench" "$scenario" --period-s "$period" --steps "$steps" --json >>"$out/in_process.jsonl"
+  "$python" "$baseline" --scenario "$scenario" --period-s "$period" --steps "$steps" --json >>"$out/numpy.jsonl"
+done
+echo "load:      $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) after the run" | tee -a "$out/machine.txt"
+
+ir_per_step=""
+if [ "$callgrind" = yes ]; then
+  command -v valgrind >/dev/null || { echo "valgrind is not installed" >&2; exit 1; }
+  rm -f "$out"/callgrind.out*
+  # Nothing is instrumented before the run starts (loading the scenario runs natively) and
+  # nothing is collected outside it: bench_in_process brackets run_in_process and dumps once.
+  valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
+    --callgrind-out-file="$out/callgrind.out" \
+    "$bench" "$scenario" --period-s "$period" --steps "$steps" --callgrind >"$out/callgrind.log" 2>&1 ||
+    { tail -n 20 "$out/callgrind.log" >&2; exit 1; }
+  for dump in "$out"/callgrind.out*; do
+    name=$(sed -n 's/^desc: Trigger: Client Request: //p' "$dump")
+    case "$name" in bench_in_process/steps:*) ;; *) continue ;; esac
+    total=$(sed -n 's/^\(summary\|totals\): *//p' "$dump" | head -n1)
+    ir_per_step=$(echo "$total / ${name##*steps:}" | bc -l)
+  done
+  [ -n "$ir_per_step" ] || { echo "no callgrind dump of the run in $out" >&2; exit 1; }
+fi
+
+"$python" - "$out" "$ir_per_step" <<'EOF' | tee "$out/baseline.txt"
+import json, statistics, sys
+out, ir = sys.argv[1], sys.argv[2]
+def load(name):
+    with open("%s/%s.jsonl" % (out, name)) as f:
+        return [json.loads(line) for line in f if line.strip()]
+cpp, py = load("in_process"), load("numpy")
+def med(runs, key):
+    return statistics.median(r[key] for r in runs)
+def fmt(v, f="%.4f"):
+    return "-" if v is None else f % v
+c_us, p_us = med(cpp, "us_per_step"), med(py, "us_per_step")
+rows = [
+    ("us / team step (median)", "%.1f" % c_us, "%.1f" % p_us),
+    ("us / team step (all runs)", " ".join("%.0f" % r["us_per_step"] for r in cpp),
+     " ".join("%.0f" % r["us_per_step"] for r in py)),
+    ("xi/xi0 at 25 s", fmt(cpp[0]["xi_norm_25s"]), fmt(py[0]["xi_norm_25s"])),
+    ("xi/xi0 at the end", fmt(cpp[0]["xi_norm_final"]), fmt(py[0]["xi_norm_final"])),
+]
+if ir:
+    rows.append(("Ir / team step (callgrind)", "%.3f M" % (float(ir) / 1e6), "-"))
+print("%d steps of %g s (%g s simulated), %d agents" %
+      (cpp[0]["steps"], cpp[0]["period_s"], cpp[0]["simulated_s"], cpp[0]["agents"]))
+wa = max([len("C++ in-process")] + [len(a) for _, a, _ in rows])
+wb = max([len("numpy baseline")] + [len(b) for _, _, b in rows])
+print("%-28s  %*s  %*s" % ("", wa, "C++ in-process", wb, "numpy baseline"))
+for name, a, b in rows:
+    print("%-28s  %*s  %*s" % (name, wa, a, wb, b))
+print("ratio C++ / numpy (time per step): %.2f" % (c_us / p_us))
+EOF
