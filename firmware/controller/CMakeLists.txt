@@ -26,6 +26,9 @@ add_library(dfcov_controller STATIC
 target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dfcov_controller PUBLIC dfcov_common)
 dfcov_restricted(dfcov_controller)
-# The window loops' reductions are marked `omp simd`: this enables those pragmas only (no
-# OpenMP runtime, no threads), so the compiler may reorder the sums and vectorise them.
-target_compile_options(dfcov_controller PRIVATE -fopenmp-simd)
+# The window loops are sums over cells: the compiler may vectorise them only if it may reorder
+# the additions. Allowed in the files that hold those loops and nowhere else (their results are
+# checked against straightforward evaluation within stated tolerances); no flag here changes
+# NaN or infinity handling, which the input checks rely on.
+set_source_files_properties(src/decide/coverage_term.cpp src/decide/descent_check.cpp
+  PROPERTIES COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")

@@ -46,7 +46,6 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
     double* own = work.own_now() + at;
     double r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
     if (kind == AdfKind::field_of_view) {
-#pragma omp simd reduction(+ : xi, r0, rx, r1, r1x, r2, r2x)
       for (std::int32_t i = 0; i < n; ++i) {
         own[i] = v[i];
         const double d = others[i] + v[i];
@@ -60,7 +59,6 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
         r2x += h * f2[i] * dx[i];
       }
     } else if (kind == AdfKind::polynomial) {
-#pragma omp simd reduction(+ : xi, r0, rx)
       for (std::int32_t i = 0; i < n; ++i) {
         own[i] = v[i];
         const double d = others[i] + v[i];
@@ -70,7 +68,6 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
         rx += h * dx[i];
       }
     } else {
-#pragma omp simd reduction(+ : xi, r0, rx, rxx)
       for (std::int32_t i = 0; i < n; ++i) {
         own[i] = v[i];
         const double d = others[i] + v[i];

@@ -52,7 +52,6 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
     if constexpr (kCharged) {
       const double* b = bound + at;
       const double* count = work.neighbour_count() + at;
-#pragma omp simd reduction(+ : own, charge)
       for (std::int32_t i = 0; i < width; ++i) {
         const double base = others[i];
         const double delta = std::fabs(nx[i] - now[i]);
@@ -60,7 +59,6 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
         charge += weight[i] * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
       }
     } else {
-#pragma omp simd reduction(+ : own)
       for (std::int32_t i = 0; i < width; ++i) {
         const double base = others[i];
         own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
