@@ -94,6 +94,7 @@ PotentialChange potential_change(WorkArea& work, const CostParams& cost, const A
   const CollisionRadii& radii = params.radii;
   const Vec2 step = next.position() - now.position();
   double v_change = 0.0;
+  bool escaping = false;
   for (const Vec2& body : bodies) {
     const Vec2 offset = body - now.position();
     const double rho_now = offset.norm();
@@ -101,13 +102,16 @@ PotentialChange potential_change(WorkArea& work, const CostParams& cost, const A
     const double approach = step.dot(offset) / rho_now;
     const double rho_bound = rho_now - 2.0 * approach;
     if (rho_now <= radii.safety_m) {
-      // Inside r already (a sensing error): only moving out is allowed.
+      // Inside r already (a sensing error): only moving out is allowed, and any step out is
+      // accepted whatever it does to ξ — leaving a collision comes first.
       if (approach > 0.0) return PotentialChange{kInfinity, 0.0};
+      escaping = true;
       continue;
     }
     if (rho_bound <= radii.safety_m) return PotentialChange{kInfinity, 0.0};
     v_change += collision_barrier(radii, rho_bound) - collision_barrier(radii, rho_now);
   }
+  if (escaping) return PotentialChange{0.0, 0.0, -kInfinity};
   const double area = grid.cell_area_m2();
   PotentialChange change;
   change.own = params.coverage_gain * xi.own * area;
