@@ -9,8 +9,9 @@ Status validate(const AxisConfig& config) {
   if (config.input_mode != can::kInputModePassthrough && config.input_mode != can::kInputModeVelocityRamp) {
     return Status::invalid_argument;
   }
-  const double values[] = {config.heartbeat_timeout_s, config.bringup_timeout_s, config.encoder_timeout_s,
-                           config.max_speed_revps};
+  const double values[] = {config.heartbeat_timeout_s,     config.bringup_timeout_s,
+                           config.encoder_timeout_s,       config.encoder_stale_timeout_s,
+                           config.stop_resend_period_s,    config.max_speed_revps};
   for (const double value : values) {
     if (!std::isfinite(value)) return Status::not_finite;
     if (value <= 0.0) return Status::invalid_argument;

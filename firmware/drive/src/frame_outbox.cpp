@@ -2,6 +2,20 @@
 
 namespace dfcov::drive {
 
+namespace {
+
+constexpr std::uint32_t kCommandMask = 0x1F;
+
+bool is_setpoint(const can::Frame& frame) {
+  const std::uint32_t command = frame.id & kCommandMask;
+  return command == static_cast<std::uint32_t>(can::CommandId::set_input_vel) ||
+         command == static_cast<std::uint32_t>(can::CommandId::set_input_torque);
+}
+
+std::uint32_t node_of(const can::Frame& frame) { return frame.id >> 5; }
+
+}  // namespace
+
 Status FrameOutbox::push(const can::Frame& frame) {
   if (size_ == kOutboxCapacity) {
     ++dropped_;
@@ -16,6 +30,45 @@ Status FrameOutbox::push(const can::Message& message) {
   const Status encoded = can::encode(message, frame);
   if (!is_ok(encoded)) return encoded;
   return push(frame);
+}
+
+Status FrameOutbox::push_urgent(const can::Frame& frame) {
+  // The ordinary set-points of this node are obsolete: remove them, keeping the rest in order.
+  std::size_t kept = urgent_;
+  for (std::size_t i = urgent_; i < size_; ++i) {
+    if (is_setpoint(frames_[i]) && node_of(frames_[i]) == node_of(frame)) {
+      ++superseded_;
+      continue;
+    }
+    frames_[kept++] = frames_[i];
+  }
+  size_ = kept;
+  if (size_ == kOutboxCapacity) {
+    // Make room by displacing the newest ordinary set-point.
+    std::size_t victim = size_;
+    for (std::size_t i = size_; i > urgent_; --i) {
+      if (is_setpoint(frames_[i - 1])) {
+        victim = i - 1;
+        break;
+      }
+    }
+    ++dropped_;
+    if (victim == size_) return Status::capacity_exceeded;
+    for (std::size_t i = victim; i + 1 < size_; ++i) frames_[i] = frames_[i + 1];
+    --size_;
+  }
+  for (std::size_t i = size_; i > urgent_; --i) frames_[i] = frames_[i - 1];
+  frames_[urgent_] = frame;
+  ++urgent_;
+  ++size_;
+  return Status::ok;
+}
+
+Status FrameOutbox::push_urgent(const can::Message& message) {
+  can::Frame frame;
+  const Status encoded = can::encode(message, frame);
+  if (!is_ok(encoded)) return encoded;
+  return push_urgent(frame);
 }
 
 }  // namespace dfcov::drive

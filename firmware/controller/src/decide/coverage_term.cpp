@@ -26,6 +26,36 @@ struct RowBuffers {
   std::array<double, kMaxWindowSideCells> f2;  // written before read
 };
 
+// One row of the window: writes the own values into the work area, returns Σσf and adds the
+// row's moments. kKind fixes which moments the ADF's gradient needs (gradient_from), so each
+// specialisation is one straight loop the compiler vectorises.
+struct RowSums {
+  double xi = 0.0, r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
+};
+
+template <AdfKind kKind, typename Penalty>
+RowSums row_sums(const Penalty& penalty, std::int32_t n, const double* v, const double* f1, const double* f2,
+                 const double* dx, const double* desired, const double* weight, const double* others, double* own) {
+  RowSums r;
+  for (std::int32_t i = 0; i < n; ++i) {
+    own[i] = v[i];
+    const double d = others[i] + v[i];
+    r.xi += weight[i] * penalty.cost(desired[i], d);
+    // The polynomial's gradient factor is its own row (f1); the Gaussians' is the value.
+    const double h = weight[i] * penalty.slope(desired[i], d) * (kKind == AdfKind::polynomial ? f1[i] : v[i]);
+    r.r0 += h;
+    r.rx += h * dx[i];
+    if constexpr (kKind == AdfKind::gaussian) r.rxx += h * dx[i] * dx[i];
+    if constexpr (kKind == AdfKind::field_of_view) {
+      r.r1 += h * f1[i];
+      r.r1x += h * f1[i] * dx[i];
+      r.r2 += h * f2[i];
+      r.r2x += h * f2[i] * dx[i];
+    }
+  }
+  return r;
+}
+
 template <typename Penalty>
 double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& raster, Moments& m) {
   RowBuffers rows;
@@ -44,52 +74,31 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
     const double* weight = work.weight() + at;
     const double* others = work.others() + at;
     double* own = work.own_now() + at;
-    double r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
-    if (kind == AdfKind::field_of_view) {
-      for (std::int32_t i = 0; i < n; ++i) {
-        own[i] = v[i];
-        const double d = others[i] + v[i];
-        xi += weight[i] * penalty.cost(desired[i], d);
-        const double h = weight[i] * penalty.slope(desired[i], d) * v[i];
-        r0 += h;
-        rx += h * dx[i];
-        r1 += h * f1[i];
-        r1x += h * f1[i] * dx[i];
-        r2 += h * f2[i];
-        r2x += h * f2[i] * dx[i];
-      }
-    } else if (kind == AdfKind::polynomial) {
-      for (std::int32_t i = 0; i < n; ++i) {
-        own[i] = v[i];
-        const double d = others[i] + v[i];
-        xi += weight[i] * penalty.cost(desired[i], d);
-        const double h = weight[i] * penalty.slope(desired[i], d) * f1[i];
-        r0 += h;
-        rx += h * dx[i];
-      }
-    } else {
-      for (std::int32_t i = 0; i < n; ++i) {
-        own[i] = v[i];
-        const double d = others[i] + v[i];
-        xi += weight[i] * penalty.cost(desired[i], d);
-        const double h = weight[i] * penalty.slope(desired[i], d) * v[i];
-        r0 += h;
-        rx += h * dx[i];
-        rxx += h * dx[i] * dx[i];
-      }
+    RowSums r;
+    switch (kind) {
+      case AdfKind::field_of_view:
+        r = row_sums<AdfKind::field_of_view>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        break;
+      case AdfKind::polynomial:
+        r = row_sums<AdfKind::polynomial>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        break;
+      case AdfKind::gaussian:
+        r = row_sums<AdfKind::gaussian>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        break;
     }
     const double dy = raster.dy(row);
-    m.x += rx;
-    m.y += dy * r0;
-    m.xx += rxx;
-    m.xy += dy * rx;
-    m.yy += dy * dy * r0;
-    m.n1 += r1;
-    m.n1x += r1x;
-    m.n1y += dy * r1;
-    m.n2 += r2;
-    m.n2x += r2x;
-    m.n2y += dy * r2;
+    xi += r.xi;
+    m.x += r.rx;
+    m.y += dy * r.r0;
+    m.xx += r.rxx;
+    m.xy += dy * r.rx;
+    m.yy += dy * dy * r.r0;
+    m.n1 += r.r1;
+    m.n1x += r.r1x;
+    m.n1y += dy * r.r1;
+    m.n2 += r.r2;
+    m.n2x += r.r2x;
+    m.n2y += dy * r.r2;
   }
   return xi;
 }

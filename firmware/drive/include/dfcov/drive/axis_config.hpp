@@ -15,6 +15,17 @@ struct AxisConfig {
   double bringup_timeout_s = 2.0;
   // Encoder estimates arrive at 100 Hz; older than this the feedback is not used.
   double encoder_timeout_s = 0.1;
+  // A running axis whose drive still sends heartbeats but whose encoder estimates stopped:
+  // when a heartbeat arrives more than this after the last estimate (or after the axis
+  // entered running, if none came since), the axis faults as encoder_stale. 3 periods of
+  // 100 Hz plus 2 of margin. Gated by a heartbeat, so a drive that falls silent altogether is
+  // still reported as drive_silent after heartbeat_timeout_s.
+  double encoder_stale_timeout_s = 0.05;
+  // A faulted, estopped or stopped axis is sent the stop sequence (Set_Input_Vel 0 with zero
+  // torque feed-forward, then Set_Axis_State idle) at its first poll in that state and then
+  // again at the first poll at least this long after the last one (the heartbeat period:
+  // 2 frames per axis at 10 Hz however fast the loop polls).
+  double stop_resend_period_s = 0.1;
   // No default on purpose: a motor's safe speed is a property of the robot, not of this code.
   double max_speed_revps = 0.0;
   std::uint32_t input_mode = can::kInputModePassthrough;
