@@ -36,6 +36,7 @@ struct FakeDrive {
   double next_encoder_s = 0.0;
   bool silent = false;              // a dead transceiver: hears nothing, says nothing
   bool refuse_closed_loop = false;  // e.g. a missing encoder: stays idle
+  bool encoder_silent = false;      // heartbeats go on, encoder estimates stop
 
   // What it received, in order.
   std::vector<can::Message> received;
@@ -96,7 +97,7 @@ struct FakeDrive {
     }
     if (now_s + 1e-9 >= next_encoder_s) {
       next_encoder_s += 0.01;
-      out.push_back(dfcov::test::encoder_estimates(node_id, static_cast<float>(position_rev),
+      if (!encoder_silent) out.push_back(dfcov::test::encoder_estimates(node_id, static_cast<float>(position_rev),
                                                    static_cast<float>(velocity_revps())));
     }
   }
@@ -111,6 +112,28 @@ struct FakeDrive {
   }
   std::size_t count(can::CommandId command) const { return of(command).size(); }
 };
+
+// The fail-safe stop sequence to one node, exactly: Set_Input_Vel 0 with zero torque
+// feed-forward (id node<<5 | 0x00D, 8 zero bytes), then Set_Axis_State idle (0x007, 1 as u32).
+inline bool is_stop_sequence(const can::Frame& zero, const can::Frame& idle, std::uint8_t node) {
+  const can::Frame want_zero = set_input_vel(node, 0.0f);
+  const can::Frame want_idle = set_axis_state(node, can::kAxisStateIdle);
+  const auto same = [](const can::Frame& a, const can::Frame& b) {
+    if (a.id != b.id || a.length != b.length) return false;
+    for (std::size_t i = 0; i < a.length; ++i) {
+      if (a.data[i] != b.data[i]) return false;
+    }
+    return true;
+  };
+  return same(zero, want_zero) && same(idle, want_idle) &&
+         zero.id == ((static_cast<std::uint32_t>(node) << 5) | 0x00Du) &&
+         idle.id == ((static_cast<std::uint32_t>(node) << 5) | 0x007u) && zero.length == 8 && idle.length == 4 &&
+         zero.data[0] == 0 && zero.data[3] == 0 && zero.data[7] == 0 && idle.data[0] == 1 && idle.data[1] == 0;
+}
+
+inline bool is_stop_sequence(const can::Message& zero, const can::Message& idle, std::uint8_t node) {
+  return is_stop_sequence(frame_of(zero), frame_of(idle), node);
+}
 
 // One robot: its base, its fake drives and an ideal bus. Drives talk every millisecond; the
 // base polls every control_period_ms and its outbox reaches the drives at once.

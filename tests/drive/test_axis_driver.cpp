@@ -1,6 +1,7 @@
-// AxisDriver against a fake ODrive in simulated time: bring-up, streaming set-points, the three
-// faults (error heartbeat, silence, bring-up timeout), estop, stop, clear errors and restart,
-// and the rejection of foreign or non-finite input.
+// AxisDriver against a fake ODrive in simulated time: bring-up, streaming set-points, the four
+// faults (error heartbeat, silence, stale encoder estimates, bring-up timeout), estop, stop,
+// clear errors and restart, the fail-safe stop sequence (zero, then idle, every
+// stop_resend_period_s to every unhealthy axis), and the rejection of foreign or non-finite input.
 #include <vector>
 
 #include "dfcov/drive/axis_driver.hpp"
@@ -19,6 +20,7 @@ using dfcov::drive::AxisState;
 using dfcov::drive::FaultReason;
 using dfcov::drive::FrameOutbox;
 using dfcov::test::FakeDrive;
+using dfcov::test::is_stop_sequence;
 namespace can = dfcov::can;
 
 AxisConfig config_for(std::uint8_t node) {
@@ -26,6 +28,11 @@ AxisConfig config_for(std::uint8_t node) {
   c.node_id = node;
   c.max_speed_revps = 5.0;
   return c;
+}
+
+// A poll that sent exactly the stop sequence (and nothing else) to node 3.
+bool only_stop_sequence(const std::vector<Message>& sent) {
+  return sent.size() == 2 && is_stop_sequence(sent[0], sent[1], 3);
 }
 
 // One axis, one fake drive, an ideal bus; 1 ms steps, poll every period_ms.
@@ -76,6 +83,11 @@ struct AxisBench {
       if (p()) return true;
     }
     return false;
+  }
+  // The first poll at or after now (the step that just ran may have polled already).
+  const std::vector<Message>& next_poll() {
+    if (now_ms % period_ms != 0) run_until([&] { return now_ms % period_ms == 0; }, 1.0);
+    return polls.back();
   }
   void bring_up() {
     assert_status(axis.start(now_s()), Status::ok);
@@ -193,11 +205,22 @@ void bring_up_times_out(void** /*state*/) {
   assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::faulted));
   assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::bringup_timeout));
   assert_int_equal(b.axis.counters().faults, 1);
-  // A faulted axis is sent nothing, and start() does not revive it.
+  // The poll that found the timeout told the drive to stop: zero, then idle.
+  assert_true(only_stop_sequence(b.polls.back()));
+  // A faulted axis gets that stop sequence every 0.1 s (every fifth 20 ms poll) and nothing
+  // else, and start() does not revive it.
   b.polls.clear();
-  const std::size_t received = b.drive.received.size();
   b.run_for(1.0);
-  assert_int_equal(b.drive.received.size(), received);
+  assert_int_equal(b.polls.size(), 50);
+  for (std::size_t i = 0; i < b.polls.size(); ++i) {
+    if (i % 5 == 4) {
+      assert_true(only_stop_sequence(b.polls[i]));
+    } else {
+      assert_true(b.polls[i].empty());
+    }
+  }
+  assert_int_equal(b.axis.counters().stop_sequences, 11);
+  assert_int_equal(b.drive.axis_state, can::kAxisStateIdle);
   assert_status(b.axis.start(b.now_s()), Status::invalid_argument);
 }
 
@@ -212,9 +235,17 @@ void error_heartbeat_faults_and_keeps_the_bits(void** /*state*/) {
   assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::drive_error));
   assert_int_equal(b.axis.fault_axis_error(), dfcov::test::kFakeDrvFault);
   assert_true(b.axis.velocity_setpoint_revps() == 0.0);
-  const std::size_t received = b.drive.received.size();
+  // The first poll after the fault sends zero and idle; then every 0.1 s, nothing else.
+  assert_true(only_stop_sequence(b.next_poll()));
+  const std::size_t before = b.drive.received.size();
   b.run_for(1.0);
-  assert_int_equal(b.drive.received.size(), received);  // nothing while faulted
+  assert_int_equal(b.drive.received.size(), before + 2 * 10);
+  for (std::size_t i = before; i < b.drive.received.size(); i += 2) {
+    assert_true(is_stop_sequence(b.drive.received[i], b.drive.received[i + 1], 3));
+  }
+  assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::drive_error));
+  assert_int_equal(b.axis.fault_axis_error(), dfcov::test::kFakeDrvFault);
+  const std::size_t received = b.drive.received.size();
   // Clear errors and restart: Clear_Errors first, then the bring-up sequence.
   assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
   assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
@@ -252,6 +283,9 @@ void silence_is_detected_after_the_heartbeat_timeout(void** /*state*/) {
   assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::drive_silent));
   const long silent_ms = b.now_ms - last_heartbeat_ms;
   assert_true(silent_ms == 350 || silent_ms == 360);
+  // The poll that found the silence sent zero and idle instead of the set-point (a drive that
+  // only lost its transmitter still hears them).
+  assert_true(only_stop_sequence(b.polls.back()));
   assert_int_equal(b.axis.counters().faults, 1);
   // Encoder feedback went stale long before (0.1 s).
   assert_false(b.axis.feedback_fresh(b.now_s()));
@@ -274,9 +308,15 @@ void estop_is_sent_once_and_sticks(void** /*state*/) {
   assert_status(b.axis.estop(b.now_s()), Status::ok);
   assert_status(b.axis.estop(b.now_s()), Status::ok);  // a second request sends nothing more
   assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::estopped));
+  const std::size_t before = b.drive.received.size();
   b.run_for(1.0);
   assert_int_equal(b.drive.count(CommandId::estop), 1);
-  assert_int_equal(static_cast<int>(b.drive.received.back().command), static_cast<int>(CommandId::estop));
+  // Estop first, then the stop sequence, repeated every 0.1 s (Estop itself is sent once).
+  assert_int_equal(b.drive.received.size(), before + 1 + 2 * 10);
+  assert_int_equal(static_cast<int>(b.drive.received[before].command), static_cast<int>(CommandId::estop));
+  for (std::size_t i = before + 1; i < b.drive.received.size(); i += 2) {
+    assert_true(is_stop_sequence(b.drive.received[i], b.drive.received[i + 1], 3));
+  }
   assert_true(b.drive.axis_error & dfcov::test::kFakeEstopRequested);
   assert_status(b.axis.estop(b.now_s()), Status::ok);
   assert_status(b.axis.start(b.now_s()), Status::invalid_argument);  // sticky
@@ -299,11 +339,45 @@ void estop_waits_for_room_in_the_outbox(void** /*state*/) {
   assert_status(axis.poll(0.01, outbox), Status::capacity_exceeded);
   outbox.clear();
   assert_status(axis.poll(0.02, outbox), Status::ok);
-  assert_int_equal(outbox.size(), 1);
+  assert_int_equal(outbox.size(), 3);
   assert_int_equal(outbox.frames()[0].id, can::frame_id(5, CommandId::estop));
+  assert_int_equal(outbox.frames()[0].length, 0);
+  assert_true(is_stop_sequence(outbox.frames()[1], outbox.frames()[2], 5));
   outbox.clear();
   assert_status(axis.poll(0.03, outbox), Status::ok);
+  assert_true(outbox.empty());  // the stop sequence is due again at 0.12 s
+  assert_status(axis.poll(0.119, outbox), Status::ok);
   assert_true(outbox.empty());
+  assert_status(axis.poll(0.12, outbox), Status::ok);
+  assert_int_equal(outbox.size(), 2);
+  assert_true(is_stop_sequence(outbox.frames()[0], outbox.frames()[1], 5));
+}
+
+void estop_goes_ahead_of_queued_setpoints(void** /*state*/) {
+  // Set-points still in the outbox (this axis's and others') when the estop is polled: the
+  // Estop and the stop sequence go first, this node's set-point is gone, and in a full
+  // outbox they displace other set-points instead of waiting.
+  AxisDriver axis;
+  assert_status(axis.configure(config_for(5)), Status::ok);
+  FrameOutbox outbox;
+  assert_status(outbox.push(dfcov::test::set_input_vel(4, 2.0f)), Status::ok);
+  assert_status(outbox.push(dfcov::test::set_input_vel(5, 3.0f)), Status::ok);
+  assert_status(outbox.push(dfcov::test::set_axis_state(6, can::kAxisStateClosedLoop)), Status::ok);
+  while (!outbox.full()) assert_status(outbox.push(dfcov::test::set_input_vel(7, 1.0f)), Status::ok);
+  assert_status(axis.estop(0.0), Status::ok);
+  assert_status(axis.poll(0.01, outbox), Status::ok);
+  assert_int_equal(outbox.size(), FrameOutbox::capacity());
+  assert_int_equal(outbox.urgent_count(), 3);
+  assert_int_equal(outbox.frames()[0].id, can::frame_id(5, CommandId::estop));
+  assert_true(is_stop_sequence(outbox.frames()[1], outbox.frames()[2], 5));
+  // Node 5's set-point of 3 rev/s was removed; the others kept their order.
+  assert_int_equal(outbox.superseded(), 1);
+  assert_int_equal(outbox.frames()[3].id, can::frame_id(4, CommandId::set_input_vel));
+  assert_int_equal(outbox.frames()[4].id, can::frame_id(6, CommandId::set_axis_state));
+  for (std::size_t i = 5; i < outbox.size(); ++i) assert_int_equal(outbox.frames()[i].id, can::frame_id(7, CommandId::set_input_vel));
+  // Room for the three urgent frames: one superseded, two of node 7's set-points displaced.
+  assert_int_equal(outbox.dropped(), 2);
+  for (const Frame& f : outbox) assert_false(f.id == can::frame_id(5, CommandId::set_input_vel) && f.data[0] != 0);
 }
 
 void stop_sends_zero_then_idle(void** /*state*/) {
@@ -315,16 +389,117 @@ void stop_sends_zero_then_idle(void** /*state*/) {
   assert_status(b.axis.stop(b.now_s()), Status::ok);
   assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::off));
   b.run_for(0.5);
-  assert_int_equal(b.drive.received.size(), before + 2);
-  assert_int_equal(static_cast<int>(b.drive.received[before].command), static_cast<int>(CommandId::set_input_vel));
-  assert_true(b.drive.received[before].input_velocity_revps == 0.0f);
-  assert_int_equal(static_cast<int>(b.drive.received[before + 1].command),
-                   static_cast<int>(CommandId::set_axis_state));
-  assert_int_equal(b.drive.received[before + 1].requested_state, can::kAxisStateIdle);
+  // Zero then idle at the first poll, repeated every 0.1 s while the axis stays stopped.
+  assert_int_equal(b.drive.received.size(), before + 2 * 5);
+  for (std::size_t i = before; i < b.drive.received.size(); i += 2) {
+    assert_true(is_stop_sequence(b.drive.received[i], b.drive.received[i + 1], 3));
+  }
   assert_int_equal(b.drive.axis_state, can::kAxisStateIdle);
-  // Off is not a fault, and start() works again from off.
+  // Off is not a fault, and start() works again from off; then the stop sequence ends.
   assert_int_equal(b.axis.counters().faults, 0);
   b.bring_up();
+  b.polls.clear();
+  b.run_for(0.5);
+  for (const auto& sent : b.polls) {
+    assert_int_equal(sent.size(), 1);
+    assert_int_equal(static_cast<int>(sent[0].command), static_cast<int>(CommandId::set_input_vel));
+  }
+}
+
+void stop_reaches_faulted_and_never_started_axes(void** /*state*/) {
+  // A faulted axis: stop() keeps the fault (state, reason, bits) and sends the stop sequence at
+  // the next poll, even though the last one went out less than a resend period ago.
+  AxisBench b;
+  b.bring_up();
+  b.drive.raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+  assert_true(only_stop_sequence(b.next_poll()));
+  assert_status(b.axis.stop(b.now_s()), Status::ok);
+  b.run_for(0.02);
+  assert_true(only_stop_sequence(b.polls.back()));
+  assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::drive_error));
+  assert_int_equal(b.axis.fault_axis_error(), dfcov::test::kFakeDrvFault);
+  // An axis never started is sent nothing until stop(), which makes it a stopped one.
+  AxisBench idle;
+  idle.run_for(0.2);
+  for (const auto& sent : idle.polls) assert_true(sent.empty());
+  assert_status(idle.axis.stop(idle.now_s()), Status::ok);
+  idle.run_for(0.02);
+  assert_true(only_stop_sequence(idle.polls.back()));
+  assert_true(idle.axis.holding_stopped());
+}
+
+void stop_sequence_rate_is_bounded_by_the_resend_period(void** /*state*/) {
+  // Polled every 5 ms, an estopped axis still gets the stop sequence only every 0.1 s; with a
+  // chosen period of 0.05 s, every 50 ms.
+  for (const double period_s : {0.1, 0.05}) {
+    AxisBench b;
+    b.period_ms = 5;
+    AxisConfig c = config_for(3);
+    c.stop_resend_period_s = period_s;
+    assert_status(b.axis.configure(c), Status::ok);
+    b.bring_up();
+    assert_status(b.axis.estop(b.now_s()), Status::ok);
+    b.polls.clear();
+    b.run_for(1.0);
+    assert_int_equal(b.polls.size(), 200);
+    std::size_t sequences = 0;
+    for (const auto& sent : b.polls) {
+      if (sent.empty()) continue;
+      const std::size_t first = static_cast<int>(sent[0].command) == static_cast<int>(CommandId::estop) ? 1 : 0;
+      assert_int_equal(sent.size(), first + 2);
+      assert_true(is_stop_sequence(sent[first], sent[first + 1], 3));
+      ++sequences;
+    }
+    assert_int_equal(sequences, static_cast<std::size_t>(std::lround(1.0 / period_s)));
+  }
+  AxisConfig bad = config_for(3);
+  bad.stop_resend_period_s = 0.0;
+  assert_status(dfcov::drive::validate(bad), Status::invalid_argument);
+  bad = config_for(3);
+  bad.encoder_stale_timeout_s = std::nan("");
+  assert_status(dfcov::drive::validate(bad), Status::not_finite);
+}
+
+void stale_encoder_with_live_heartbeats_is_a_fault(void** /*state*/) {
+  AxisBench b;
+  b.bring_up();
+  assert_status(b.axis.set_velocity(2.0), Status::ok);
+  b.run_for(0.5);
+  // Right after a heartbeat, the encoder stream stops; heartbeats go on.
+  assert_true(b.run_until([&] { return b.now_ms % 100 == 0; }, 0.2));
+  const long stopped_ms = b.now_ms;
+  const std::uint32_t heartbeats = b.axis.counters().heartbeats;
+  b.drive.encoder_silent = true;
+  // Stale after encoder_stale_timeout_s (0.05 s); the next heartbeat (0.1 s later) proves the
+  // drive is alive, and the first poll after it faults the axis.
+  assert_false(b.run_until([&] { return !b.axis.running(); }, 0.099));
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.021));
+  assert_true(b.now_ms - stopped_ms <= 120);
+  assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::encoder_stale));
+  assert_string_equal(dfcov::drive::fault_reason_name(b.axis.fault_reason()), "encoder stale");
+  assert_int_equal(b.axis.fault_axis_error(), 0);
+  assert_true(b.axis.counters().heartbeats > heartbeats);
+  // Treated like a silent drive: zero and idle, at once and then every 0.1 s.
+  assert_true(only_stop_sequence(b.polls.back()));
+  assert_int_equal(b.drive.axis_state, can::kAxisStateIdle);
+  assert_true(b.drive.velocity_revps() == 0.0);
+  // Encoders back and the errors cleared: the axis runs again.
+  b.drive.encoder_silent = false;
+  assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
+  assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
+  b.run_for(1.0);
+  assert_true(b.axis.running());
+  // A shorter timeout still tolerates the 10 ms stream: no false alarm in 2 s.
+  AxisBench tight;
+  AxisConfig c = config_for(3);
+  c.encoder_stale_timeout_s = 0.025;
+  assert_status(tight.axis.configure(c), Status::ok);
+  tight.bring_up();
+  tight.run_for(2.0);
+  assert_true(tight.axis.running());
 }
 
 void foreign_and_non_finite_input_is_rejected(void** /*state*/) {
@@ -386,7 +561,11 @@ int main() {
       cmocka_unit_test(starved_watchdog_is_reported_by_the_drive),
       cmocka_unit_test(estop_is_sent_once_and_sticks),
       cmocka_unit_test(estop_waits_for_room_in_the_outbox),
+      cmocka_unit_test(estop_goes_ahead_of_queued_setpoints),
       cmocka_unit_test(stop_sends_zero_then_idle),
+      cmocka_unit_test(stop_reaches_faulted_and_never_started_axes),
+      cmocka_unit_test(stop_sequence_rate_is_bounded_by_the_resend_period),
+      cmocka_unit_test(stale_encoder_with_live_heartbeats_is_a_fault),
       cmocka_unit_test(foreign_and_non_finite_input_is_rejected),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -60,12 +60,64 @@ void messages_are_encoded(void** /*state*/) {
   assert_int_equal(outbox.dropped(), 0);
 }
 
+Frame frame_with_id(std::uint32_t id) {
+  Frame f;
+  f.id = id;
+  return f;
+}
+
+void urgent_frames_go_first_and_replace_setpoints(void** /*state*/) {
+  using dfcov::can::frame_id;
+  FrameOutbox outbox;
+  assert_status(outbox.push(frame_with_id(frame_id(1, CommandId::set_input_vel))), Status::ok);
+  assert_status(outbox.push(frame_with_id(frame_id(2, CommandId::set_input_vel))), Status::ok);
+  assert_status(outbox.push(frame_with_id(frame_id(2, CommandId::set_controller_mode))), Status::ok);
+  assert_status(outbox.push(frame_with_id(frame_id(2, CommandId::set_input_torque))), Status::ok);
+  assert_status(outbox.push_urgent(frame_with_id(frame_id(2, CommandId::estop))), Status::ok);
+  assert_status(outbox.push_urgent(frame_with_id(frame_id(3, CommandId::set_axis_state))), Status::ok);
+  // Urgent first in their order; node 2's two set-points gone; the rest in order.
+  const std::uint32_t expected[] = {frame_id(2, CommandId::estop), frame_id(3, CommandId::set_axis_state),
+                                    frame_id(1, CommandId::set_input_vel), frame_id(2, CommandId::set_controller_mode)};
+  assert_int_equal(outbox.size(), 4);
+  for (std::size_t i = 0; i < 4; ++i) assert_int_equal(outbox.frames()[i].id, expected[i]);
+  assert_int_equal(outbox.urgent_count(), 2);
+  assert_int_equal(outbox.superseded(), 2);
+  assert_int_equal(outbox.dropped(), 0);
+  // An ordinary frame pushed later stays behind the urgent ones.
+  assert_status(outbox.push(frame_with_id(frame_id(4, CommandId::set_input_vel))), Status::ok);
+  assert_int_equal(outbox.frames()[4].id, frame_id(4, CommandId::set_input_vel));
+  // Full: an urgent frame displaces the newest ordinary set-point; with none left it is refused.
+  while (!outbox.full()) assert_status(outbox.push(frame_with_id(frame_id(5, CommandId::clear_errors))), Status::ok);
+  assert_status(outbox.push_urgent(frame_with_id(frame_id(6, CommandId::estop))), Status::ok);
+  assert_int_equal(outbox.dropped(), 1);
+  assert_int_equal(outbox.frames()[2].id, frame_id(6, CommandId::estop));
+  assert_status(outbox.push_urgent(frame_with_id(frame_id(7, CommandId::estop))), Status::ok);  // node 1's goes
+  assert_status(outbox.push_urgent(frame_with_id(frame_id(8, CommandId::estop))), Status::capacity_exceeded);
+  assert_int_equal(outbox.dropped(), 3);
+  assert_int_equal(outbox.size(), FrameOutbox::capacity());
+  for (const Frame& f : outbox) {
+    assert_false((f.id & 0x1F) == static_cast<std::uint32_t>(CommandId::set_input_vel));
+  }
+  // clear() resets the urgent part too.
+  outbox.clear();
+  assert_int_equal(outbox.urgent_count(), 0);
+  Message m;
+  m.node_id = 1;
+  m.command = CommandId::estop;
+  assert_status(outbox.push_urgent(m), Status::ok);
+  m.command = CommandId::set_input_vel;
+  m.input_velocity_revps = std::nanf("");
+  assert_status(outbox.push_urgent(m), Status::not_finite);
+  assert_int_equal(outbox.size(), 1);
+}
+
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(overflow_is_refused_and_counted),
       cmocka_unit_test(messages_are_encoded),
+      cmocka_unit_test(urgent_frames_go_first_and_replace_setpoints),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

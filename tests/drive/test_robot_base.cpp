@@ -1,7 +1,9 @@
 // RobotBase with fake drives on an ideal bus in simulated time: bring-up of every axis, driving
 // with odometry, the stop-the-other-wheels rule on an error heartbeat, on silence and on a
 // bring-up timeout, estop, clear errors and restart, frame rejection, world-frame commands,
-// saturation, and when odometry integrates.
+// saturation, when odometry integrates, and the fail-safe rules: unhealthy axes get the stop
+// sequence, stop() reaches every axis, a stale encoder stops the base, Estop goes ahead of queued
+// set-points, and a command times out.
 #include <cstring>
 #include <vector>
 
@@ -29,6 +31,7 @@ using dfcov::drive::RobotBase;
 using dfcov::drive::WheelValues;
 using dfcov::test::Bench;
 using dfcov::test::FakeDrive;
+using dfcov::test::is_stop_sequence;
 namespace can = dfcov::can;
 namespace drive = dfcov::drive;
 
@@ -72,6 +75,16 @@ void make_bench(Bench& b, const BaseGeometry& g, std::initializer_list<std::uint
 void bring_up(Bench& b) {
   assert_status(b.base.start(b.now_s()), Status::ok);
   assert_true(b.run_until([&] { return b.base.health().ok; }, 1.0));
+}
+
+// Every message the drive heard from index `from` on is a stop sequence to it; their number.
+std::size_t stop_sequences_since(const FakeDrive& d, std::size_t from) {
+  const std::size_t n = d.received.size() - from;
+  assert_int_equal(n % 2, 0);
+  for (std::size_t i = from; i < d.received.size(); i += 2) {
+    assert_true(is_stop_sequence(d.received[i], d.received[i + 1], d.node_id));
+  }
+  return n / 2;
 }
 
 float last_setpoint(const FakeDrive& d) {
@@ -170,7 +183,10 @@ void error_on_one_wheel_stops_the_others(void** /*state*/) {
     assert_true(b.drive(n).velocity_revps() == 0.0);
     assert_int_equal(b.drive(n).axis_error, 0);  // their watchdogs stay fed
   }
-  assert_int_equal(b.drive(12).received.size(), heard_by_12);  // the faulted drive hears nothing
+  // The faulted drive hears only zero and idle, every 0.1 s (the first at the fault's poll).
+  const std::size_t sequences = stop_sequences_since(b.drive(12), heard_by_12);
+  assert_true(sequences == 5 || sequences == 6);
+  assert_true(b.drive(12).received.size() > heard_by_12);
   // Clear errors and restart: only the faulted axis is brought up again; then the command
   // the controller keeps giving moves the robot again.
   assert_status(b.base.clear_errors_and_restart(b.now_s()), Status::ok);
@@ -233,7 +249,12 @@ void estop_and_restart(void** /*state*/) {
   b.run_for(0.5);
   for (FakeDrive& d : b.drives) {
     assert_int_equal(d.count(CommandId::estop), 1);
-    assert_int_equal(static_cast<int>(d.received.back().command), static_cast<int>(CommandId::estop));
+    // Estop once, then zero and idle every 0.1 s.
+    const std::vector<Message> all = d.received;
+    std::size_t at = 0;
+    while (all[at].command != CommandId::estop) ++at;
+    assert_int_equal(stop_sequences_since(d, at + 1), 5);
+    assert_int_equal(d.received.back().requested_state, can::kAxisStateIdle);
     assert_true(d.velocity_revps() == 0.0);
   }
   BaseHealth h = b.base.health();
@@ -243,6 +264,121 @@ void estop_and_restart(void** /*state*/) {
   assert_status(b.base.clear_errors_and_restart(b.now_s()), Status::ok);
   assert_true(b.run_until([&] { return b.base.health().ok; }, 0.5));
   for (FakeDrive& d : b.drives) assert_int_equal(d.axis_error, 0);
+}
+
+void stop_reaches_every_axis_faulted_or_not(void** /*state*/) {
+  Bench b;
+  make_bench(b, differential(), {1, 2});
+  bring_up(b);
+  b.before_poll = [](RobotBase& base) { base.command_unicycle(0.3, 0.0); };
+  b.run_for(0.3);
+  b.drive(1).raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(b.run_until([&] { return !b.base.health().ok; }, 0.11));
+  b.run_for(0.3);
+  b.before_poll = nullptr;
+  const std::size_t heard_1 = b.drive(1).received.size();
+  const std::size_t heard_2 = b.drive(2).received.size();
+  // The shutdown's stop: both axes at the next poll, the faulted one too (not waiting for its
+  // resend period), and the fault stays reported.
+  assert_status(b.base.stop(b.now_s()), Status::ok);
+  b.run_until([&] { return b.now_ms % b.control_period_ms == 0; }, 0.1);
+  assert_int_equal(stop_sequences_since(b.drive(1), heard_1), 1);
+  assert_int_equal(stop_sequences_since(b.drive(2), heard_2), 1);
+  assert_int_equal(static_cast<int>(b.base.axis(0).state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(static_cast<int>(b.base.health().reason), static_cast<int>(FaultReason::drive_error));
+  assert_int_equal(b.drive(2).axis_state, can::kAxisStateIdle);
+  b.run_for(0.5);
+  assert_int_equal(stop_sequences_since(b.drive(2), heard_2), 6);
+}
+
+void stale_encoder_stops_the_base(void** /*state*/) {
+  Bench b;
+  make_bench(b, differential(), {1, 2});
+  b.control_period_ms = 10;
+  bring_up(b);
+  b.before_poll = [](RobotBase& base) { base.command_unicycle(0.3, 0.2); };
+  b.run_for(0.5);
+  const std::size_t heard_2 = b.drive(2).received.size();
+  b.drive(2).encoder_silent = true;  // heartbeats go on
+  assert_true(b.run_until([&] { return !b.base.health().ok; }, 0.16));
+  const BaseHealth h = b.base.health();
+  assert_int_equal(h.node_id, 2);
+  assert_int_equal(static_cast<int>(h.state), static_cast<int>(AxisState::faulted));
+  assert_int_equal(static_cast<int>(h.reason), static_cast<int>(FaultReason::encoder_stale));
+  assert_int_equal(h.faulted_axes, 1);
+  b.run_for(0.3);
+  // The stale wheel got zero and idle; the other one is fed 0.
+  assert_int_equal(b.drive(2).axis_state, can::kAxisStateIdle);
+  std::size_t from = heard_2;
+  while (b.drive(2).received[from].command != CommandId::set_axis_state) ++from;
+  assert_true(stop_sequences_since(b.drive(2), from - 1) >= 3);
+  assert_true(last_setpoint(b.drive(1)) == 0.0f);
+  assert_true(b.drive(1).velocity_revps() == 0.0);
+  assert_true(b.base.axis(0).running());
+}
+
+void estop_goes_ahead_of_queued_setpoints(void** /*state*/) {
+  // Frames still in the outbox when the base is estopped (a sender that has not drained it):
+  // the Estops and stop sequences go first, and the stale set-points are gone.
+  RobotBase base;
+  const AxisConfig two[] = {axis(1), axis(2)};
+  assert_status(base.configure(differential(), Span<const AxisConfig>(two)), Status::ok);
+  drive::FrameOutbox outbox;
+  assert_status(outbox.push(dfcov::test::set_input_vel(1, -3.0f)), Status::ok);
+  assert_status(outbox.push(dfcov::test::set_input_vel(2, 3.0f)), Status::ok);
+  assert_status(outbox.push(dfcov::test::set_axis_state(9, can::kAxisStateClosedLoop)), Status::ok);
+  assert_status(base.estop(0.0), Status::ok);
+  assert_status(base.poll(0.01, outbox), Status::ok);
+  assert_int_equal(outbox.size(), 7);
+  assert_int_equal(outbox.frames()[0].id, can::frame_id(1, CommandId::estop));
+  assert_true(is_stop_sequence(outbox.frames()[1], outbox.frames()[2], 1));
+  assert_int_equal(outbox.frames()[3].id, can::frame_id(2, CommandId::estop));
+  assert_true(is_stop_sequence(outbox.frames()[4], outbox.frames()[5], 2));
+  assert_int_equal(outbox.frames()[6].id, can::frame_id(9, CommandId::set_axis_state));
+  assert_int_equal(outbox.superseded(), 2);
+}
+
+void command_times_out(void** /*state*/) {
+  Bench b;
+  make_bench(b, differential(), {1, 2});
+  bring_up(b);
+  b.before_poll = [](RobotBase& base) { base.command_unicycle(0.3, 0.0); };
+  b.run_for(0.5);
+  assert_true(b.drive(2).velocity_revps() > 0.0);
+  // The controller stops commanding: the last command holds for command_timeout_s (0.25 s)...
+  b.before_poll = nullptr;
+  const std::size_t heard = b.drive(2).received.size();
+  b.run_for(0.24);
+  for (std::size_t i = heard; i < b.drive(2).received.size(); ++i) {
+    assert_true(b.drive(2).received[i].input_velocity_revps > 0.0f);
+  }
+  assert_false(b.base.health().command_timed_out);
+  // ... then every axis is commanded 0 (they stay running: no fault).
+  b.run_for(0.04);
+  assert_true(b.base.health().command_timed_out);
+  assert_true(last_setpoint(b.drive(1)) == 0.0f);
+  assert_true(last_setpoint(b.drive(2)) == 0.0f);
+  assert_true(b.base.health().ok);
+  b.run_for(0.5);
+  assert_int_equal(b.base.counters().command_timeouts, 1);
+  assert_true(b.drive(2).velocity_revps() == 0.0);
+  // A new command moves it again.
+  assert_status(b.base.command_unicycle(0.3, 0.0), Status::ok);
+  b.run_for(0.02);
+  assert_false(b.base.health().command_timed_out);
+  assert_true(b.drive(2).velocity_revps() > 0.0);
+  // The timeout is a parameter, validated.
+  RobotBase base;
+  const AxisConfig two[] = {axis(1), axis(2)};
+  drive::BaseSafety safety;
+  assert_close(safety.command_timeout_s, 0.25, 0.0, 0.0);
+  safety.command_timeout_s = 0.0;
+  assert_status(base.configure(differential(), Span<const AxisConfig>(two), safety), Status::invalid_argument);
+  safety.command_timeout_s = std::nan("");
+  assert_status(base.configure(differential(), Span<const AxisConfig>(two), safety), Status::not_finite);
+  safety.command_timeout_s = 1.0;
+  assert_status(base.configure(differential(), Span<const AxisConfig>(two), safety), Status::ok);
+  assert_close(base.safety().command_timeout_s, 1.0, 0.0, 0.0);
 }
 
 void bad_frames_are_counted(void** /*state*/) {
@@ -380,6 +516,10 @@ int main() {
       cmocka_unit_test(silent_wheel_is_detected_and_stops_the_others),
       cmocka_unit_test(bringup_timeout_is_reported),
       cmocka_unit_test(estop_and_restart),
+      cmocka_unit_test(stop_reaches_every_axis_faulted_or_not),
+      cmocka_unit_test(stale_encoder_stops_the_base),
+      cmocka_unit_test(estop_goes_ahead_of_queued_setpoints),
+      cmocka_unit_test(command_times_out),
       cmocka_unit_test(bad_frames_are_counted),
       cmocka_unit_test(odometry_waits_for_every_wheel),
       cmocka_unit_test(commands_map_saturate_and_rotate),

@@ -31,6 +31,7 @@ const char* fault_reason_name(FaultReason reason) {
     case FaultReason::bringup_timeout: return "bring-up timeout";
     case FaultReason::drive_error: return "drive error";
     case FaultReason::drive_silent: return "drive silent";
+    case FaultReason::encoder_stale: return "encoder stale";
   }
   return "unknown fault reason";
 }
@@ -54,6 +55,8 @@ void AxisDriver::enter(AxisState state, double now_s) {
     request_sent_ = false;
     next_request_s_ = now_s;
   }
+  // A new unhealthy state is told to stop at once, not one resend period later.
+  stop_due_ = true;
 }
 
 void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error) {
@@ -62,6 +65,12 @@ void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error) {
   fault_reason_ = reason;
   fault_axis_error_ = axis_error;
   ++counters_.faults;
+  stop_due_ = true;
+}
+
+bool AxisDriver::holding_stopped() const {
+  return state_ == AxisState::faulted || state_ == AxisState::estopped ||
+         (state_ == AxisState::off && stop_requested_);
 }
 
 Status AxisDriver::start(double now_s) {
@@ -69,7 +78,7 @@ Status AxisDriver::start(double now_s) {
   if (!std::isfinite(now_s)) return Status::not_finite;
   switch (state_) {
     case AxisState::off:
-      pending_stop_ = false;
+      stop_requested_ = false;
       enter(AxisState::bringing_up, now_s);
       return Status::ok;
     case AxisState::bringing_up:
@@ -85,10 +94,10 @@ Status AxisDriver::start(double now_s) {
 Status AxisDriver::stop(double now_s) {
   if (!configured_) return Status::not_configured;
   if (!std::isfinite(now_s)) return Status::not_finite;
-  if (state_ == AxisState::bringing_up || state_ == AxisState::running) {
-    pending_stop_ = true;
-    enter(AxisState::off, now_s);
-  }
+  if (state_ == AxisState::bringing_up || state_ == AxisState::running) enter(AxisState::off, now_s);
+  // Faulted and estopped keep their state and reason; every axis gets the stop sequence now.
+  stop_requested_ = true;
+  stop_due_ = true;
   return Status::ok;
 }
 
@@ -97,7 +106,6 @@ Status AxisDriver::estop(double now_s) {
   // Even with a bad time stamp an estop must happen; the time only dates the state.
   if (state_ != AxisState::estopped) {
     pending_estop_ = true;
-    pending_stop_ = false;
     enter(AxisState::estopped, std::isfinite(now_s) ? now_s : state_entered_s_);
   }
   return Status::ok;
@@ -107,7 +115,7 @@ Status AxisDriver::clear_errors_and_restart(double now_s) {
   if (!configured_) return Status::not_configured;
   if (!std::isfinite(now_s)) return Status::not_finite;
   pending_clear_errors_ = true;
-  pending_stop_ = false;
+  stop_requested_ = false;
   enter(AxisState::bringing_up, now_s);
   return Status::ok;
 }
@@ -164,6 +172,7 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
 void AxisDriver::on_heartbeat(const can::Message& message, double rx_time_s) {
   ++counters_.heartbeats;
   last_reported_state_ = message.axis_state;
+  last_heartbeat_error_ = message.axis_error;
   const bool closed_loop_ok =
       message.axis_error == 0 && message.axis_state == can::kAxisStateClosedLoop;
   if (state_ == AxisState::bringing_up) {
@@ -188,9 +197,21 @@ void AxisDriver::update(double now_s) {
   if (!configured_ || !std::isfinite(now_s)) return;
   if (state_ == AxisState::bringing_up && now_s - state_entered_s_ > config_.bringup_timeout_s) {
     fault(FaultReason::bringup_timeout, fault_axis_error_);
-  } else if (state_ == AxisState::running && now_s - last_heartbeat_s_ > config_.heartbeat_timeout_s) {
-    fault(FaultReason::drive_silent, 0);
+  } else if (state_ == AxisState::running) {
+    if (now_s - last_heartbeat_s_ > config_.heartbeat_timeout_s) {
+      fault(FaultReason::drive_silent, 0);
+    } else if (last_heartbeat_s_ - encoder_reference_s() > config_.encoder_stale_timeout_s) {
+      // The drive talks (a heartbeat arrived) but its encoder estimates stopped. Judged after
+      // all of the period's frames were read, so a burst of late frames is no false alarm.
+      fault(FaultReason::encoder_stale, last_heartbeat_error_);
+    }
   }
+}
+
+double AxisDriver::encoder_reference_s() const {
+  // Since entering running (the confirming heartbeat's time) at the earliest: estimates from
+  // before the bring-up do not count against a fresh axis.
+  return has_feedback() ? std::max(feedback_.rx_time_s, state_entered_s_) : state_entered_s_;
 }
 
 Status AxisDriver::send(FrameOutbox& outbox, const can::Message& message) {
@@ -212,6 +233,21 @@ Status AxisDriver::send_state(FrameOutbox& outbox, std::uint32_t axis_state) {
   m.command = can::CommandId::set_axis_state;
   m.requested_state = axis_state;
   return send(outbox, m);
+}
+
+Status AxisDriver::send_stop_sequence(FrameOutbox& outbox) {
+  can::Message zero;
+  zero.node_id = config_.node_id;
+  zero.command = can::CommandId::set_input_vel;
+  zero.input_velocity_revps = 0.0f;
+  zero.torque_feedforward_nm = 0.0f;
+  Status result = outbox.push_urgent(zero);
+  can::Message idle;
+  idle.node_id = config_.node_id;
+  idle.command = can::CommandId::set_axis_state;
+  idle.requested_state = can::kAxisStateIdle;
+  keep_first(result, outbox.push_urgent(idle));
+  return result;
 }
 
 Status AxisDriver::poll_bringup(double now_s, FrameOutbox& outbox) {
@@ -255,18 +291,25 @@ Status AxisDriver::poll(double now_s, FrameOutbox& outbox) {
     can::Message estop_message;
     estop_message.node_id = config_.node_id;
     estop_message.command = can::CommandId::estop;
-    const Status sent = send(outbox, estop_message);
+    const Status sent = outbox.push_urgent(estop_message);
     if (is_ok(sent)) pending_estop_ = false;
     keep_first(result, sent);
   }
+  if (holding_stopped()) {
+    // The tolerance keeps sums of periods (0.02 + 0.1 ≠ 0.12 in binary) from skipping a poll.
+    constexpr double kTimeTolerance_s = 1e-9;
+    if (stop_due_ || now_s - last_stop_s_ + kTimeTolerance_s >= config_.stop_resend_period_s) {
+      const Status stopped = send_stop_sequence(outbox);
+      if (is_ok(stopped)) {
+        stop_due_ = false;
+        last_stop_s_ = now_s;
+        ++counters_.stop_sequences;
+      }
+      keep_first(result, stopped);
+    }
+  }
   switch (state_) {
     case AxisState::off:
-      if (pending_stop_) {
-        Status stopped = send_velocity(outbox, 0.0);
-        keep_first(stopped, send_state(outbox, can::kAxisStateIdle));
-        if (is_ok(stopped)) pending_stop_ = false;
-        keep_first(result, stopped);
-      }
       break;
     case AxisState::bringing_up:
       keep_first(result, poll_bringup(now_s, outbox));

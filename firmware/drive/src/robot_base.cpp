@@ -12,9 +12,17 @@ void keep_first(Status& result, Status status) {
 
 }  // namespace
 
-Status RobotBase::configure(const BaseGeometry& geometry, Span<const AxisConfig> axes) {
+Status validate(const BaseSafety& safety) {
+  if (!std::isfinite(safety.command_timeout_s)) return Status::not_finite;
+  if (safety.command_timeout_s <= 0.0) return Status::invalid_argument;
+  return Status::ok;
+}
+
+Status RobotBase::configure(const BaseGeometry& geometry, Span<const AxisConfig> axes, const BaseSafety& safety) {
   const Status valid = validate(geometry);
   if (!is_ok(valid)) return valid;
+  const Status safe = validate(safety);
+  if (!is_ok(safe)) return safe;
   if (axes.size() != wheel_count(geometry.kind)) return Status::invalid_argument;
   RobotBase fresh;
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -28,6 +36,7 @@ Status RobotBase::configure(const BaseGeometry& geometry, Span<const AxisConfig>
   const Status odometry_ok = fresh.odometry_.configure(geometry);
   if (!is_ok(odometry_ok)) return odometry_ok;
   fresh.geometry_ = geometry;
+  fresh.safety_ = safety;
   fresh.axis_count_ = axes.size();
   fresh.configured_ = true;
   *this = fresh;
@@ -108,6 +117,7 @@ Status RobotBase::command_wheels(const WheelValues& wheels_revps) {
   command_scale_ = saturate_wheel_speeds(axis_revps, limits_revps, axis_count_);
   if (command_scale_ < 1.0) ++counters_.saturated_commands;
   command_axis_revps_ = axis_revps;
+  command_unstamped_ = true;
   return Status::ok;
 }
 
@@ -151,6 +161,17 @@ Status RobotBase::poll(double now_s, FrameOutbox& outbox) {
   if (!configured_) return Status::not_configured;
   if (!std::isfinite(now_s)) return Status::not_finite;
   for (std::size_t i = 0; i < axis_count_; ++i) axes_[i].update(now_s);
+  if (command_unstamped_) {
+    command_unstamped_ = false;
+    command_stamped_ = true;
+    command_timed_out_ = false;
+    command_stamp_s_ = now_s;
+  } else if (command_stamped_ && !command_timed_out_ && now_s - command_stamp_s_ > safety_.command_timeout_s) {
+    // The controller stopped commanding: the robot stops rather than keep the last command on.
+    command_timed_out_ = true;
+    ++counters_.command_timeouts;
+  }
+  if (command_timed_out_) command_axis_revps_ = WheelValues{};
   // Once any wheel stops the command is dropped, so a recovered base waits for a new one
   // instead of resuming the old.
   if (!all_running()) command_axis_revps_ = WheelValues{};
@@ -165,6 +186,7 @@ Status RobotBase::poll(double now_s, FrameOutbox& outbox) {
 BaseHealth RobotBase::health() const {
   BaseHealth h;
   h.ok = all_running();
+  h.command_timed_out = command_timed_out_;
   bool named = false;
   for (std::size_t i = 0; i < axis_count_; ++i) {
     const AxisDriver& a = axes_[i];

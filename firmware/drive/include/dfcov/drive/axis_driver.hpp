@@ -3,11 +3,11 @@
 // encoder estimates (on_message) and by the control loop (poll), which queues the frames to send.
 //
 //   off ──start──▶ bringing_up ──heartbeat(state 8, error 0)──▶ running
-//                      │ not confirmed in bringup_timeout_s          │ error heartbeat / silence
-//                      ▼                                             ▼
+//                      │ not confirmed in bringup_timeout_s          │ error heartbeat / silence /
+//                      ▼                                             ▼ stale encoder estimates
 //                   faulted ◀────────────────────────────────────────┘
 //   any ──estop──▶ estopped          faulted | estopped ──clear_errors_and_restart──▶ bringing_up
-//   bringing_up | running ──stop──▶ off
+//   bringing_up | running | off ──stop──▶ off (stopped)       faulted | estopped ──stop──▶ same
 //
 // Requests (start, stop, estop, restart) change the state at once; their frames go out on the
 // next poll, and a one-shot frame stays pending until the outbox accepts it.
@@ -16,6 +16,14 @@
 // every poll; a bringing-up axis gets a zero set-point on every poll too, so the drive enters
 // closed loop at rest (ODrive keeps the last input velocity it was sent) and its watchdog is
 // fed from the moment it does.
+//
+// Fail-safe: an axis that is not healthy (faulted for any reason, estopped, or off after
+// stop()) is sent the stop sequence — Set_Input_Vel 0 (torque feed-forward 0), then
+// Set_Axis_State idle — at the first poll in that state and then every stop_resend_period_s,
+// for as long as it stays there: whatever made it unhealthy, the drive is told to stand still
+// and let go. These frames and Estop are urgent (FrameOutbox::push_urgent): they go out ahead of
+// every set-point in the outbox and replace this node's pending set-points. An axis that was
+// never started is ours to command only after start() or stop(): it is sent nothing.
 #include <cstdint>
 
 #include "dfcov/common/can/odrive_can_simple.hpp"
@@ -32,6 +40,7 @@ enum class FaultReason : std::uint8_t {
   bringup_timeout,  // no closed-loop confirmation within bringup_timeout_s
   drive_error,      // a heartbeat with axis_error ≠ 0 or a state other than closed loop
   drive_silent,     // no heartbeat for heartbeat_timeout_s while running
+  encoder_stale,    // heartbeats go on, but no encoder estimate for encoder_stale_timeout_s
 };
 
 const char* axis_state_name(AxisState state);
@@ -43,6 +52,7 @@ struct AxisCounters {
   std::uint32_t rejected = 0;        // other node, non-finite value or receive time
   std::uint32_t ignored = 0;         // robot → drive commands seen on the bus (not ours to act on)
   std::uint32_t faults = 0;          // transitions into faulted
+  std::uint32_t stop_sequences = 0;  // stop sequences (zero set-point + idle request) queued
 };
 
 struct AxisFeedback {
@@ -63,8 +73,9 @@ class AxisDriver {
   // off → bringing_up (no-op while bringing up or running). From faulted or estopped:
   // invalid_argument, use clear_errors_and_restart.
   Status start(double now_s);
-  // bringing_up | running → off: Set_Input_Vel 0, then Set_Axis_State idle. Faulted and
-  // estopped stay as they are (nothing is sent to them).
+  // Every state: the stop sequence (Set_Input_Vel 0, then Set_Axis_State idle) at the next poll
+  // and every stop_resend_period_s after it. bringing_up | running | off → off (stopped);
+  // faulted and estopped keep their state and reason (they get the stop sequence anyway).
   Status stop(double now_s);
   // Any state → estopped; Estop is sent once.
   Status estop(double now_s);
@@ -79,8 +90,8 @@ class AxisDriver {
   Status set_velocity(double velocity_revps);
   double velocity_setpoint_revps() const { return setpoint_revps_; }
 
-  // Applies the timeouts (bring-up, heartbeat silence) at now_s. poll calls it first; the
-  // robot base calls it for every axis before deciding the set-points.
+  // Applies the timeouts (bring-up, heartbeat silence, stale encoder estimates) at now_s. poll
+  // calls it first; the robot base calls it for every axis before deciding the set-points.
   void update(double now_s);
   // update(now_s), then queues this axis's frames. capacity_exceeded if any frame was dropped.
   Status poll(double now_s, FrameOutbox& outbox);
@@ -91,6 +102,8 @@ class AxisDriver {
   // The error bits of the heartbeat that faulted the axis (or the last one seen in bring-up).
   std::uint32_t fault_axis_error() const { return fault_axis_error_; }
   std::uint8_t last_reported_state() const { return last_reported_state_; }
+  // Faulted, estopped, or off after stop(): the axis is being sent the stop sequence.
+  bool holding_stopped() const;
 
   bool has_feedback() const { return feedback_.sequence > 0; }
   const AxisFeedback& feedback() const { return feedback_; }
@@ -106,7 +119,9 @@ class AxisDriver {
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
   Status send_state(FrameOutbox& outbox, std::uint32_t axis_state);
+  Status send_stop_sequence(FrameOutbox& outbox);
   Status poll_bringup(double now_s, FrameOutbox& outbox);
+  double encoder_reference_s() const;
 
   AxisConfig config_{};
   bool configured_ = false;
@@ -120,11 +135,17 @@ class AxisDriver {
   bool request_sent_ = false;     // this bring-up's request has gone out at least once
   double request_sent_s_ = 0.0;   // ... first at this time: only later heartbeats confirm it
   double last_heartbeat_s_ = 0.0;
+  std::uint32_t last_heartbeat_error_ = 0;
 
   // One-shot frames waiting for room in an outbox.
   bool pending_estop_ = false;
-  bool pending_stop_ = false;
   bool pending_clear_errors_ = false;
+
+  // The stop sequence: stop() asked for it (off stays stopped until start); due at the next
+  // poll (a new unhealthy state or a stop() request), else after stop_resend_period_s.
+  bool stop_requested_ = false;
+  bool stop_due_ = false;
+  double last_stop_s_ = 0.0;
 
   double setpoint_revps_ = 0.0;
   AxisFeedback feedback_{};

@@ -5,7 +5,12 @@
 //
 // Safety rule: wheel set-points go out only while EVERY axis is running. If any axis is
 // bringing up, faulted, estopped or off, every running axis is sent 0 (one live wheel alone
-// would spin the robot), and health() names the first such axis and why.
+// would spin the robot), and health() names the first such axis and why. The axes that are not
+// healthy are themselves sent the stop sequence (zero, then idle; see axis_driver.hpp).
+//
+// Command timeout: a command holds for command_timeout_s. A command counts as given at the
+// first poll after it (the command calls take no time); a poll that finds the standing command
+// older than the timeout commands zero to every axis until the next command.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,6 +28,15 @@ namespace dfcov::drive {
 
 inline constexpr std::size_t kMaxAxes = kMaxWheels;
 
+struct BaseSafety {
+  // No new body command for longer than this: every axis is commanded 0. Five periods of the
+  // agent's default 0.05 s tick; must exceed the period at which the caller commands.
+  double command_timeout_s = 0.25;
+};
+
+// ok, or not_finite / invalid_argument (a timeout ≤ 0).
+Status validate(const BaseSafety& safety);
+
 struct BaseHealth {
   bool ok = false;              // every axis running
   std::uint8_t node_id = 0;     // the first axis (in wheel order) that is not running ...
@@ -30,6 +44,7 @@ struct BaseHealth {
   FaultReason reason = FaultReason::none;  // ... why, if it is faulted
   std::uint32_t axis_error = 0;            // ... and the drive's error bits
   std::size_t faulted_axes = 0;            // faulted or estopped
+  bool command_timed_out = false;          // the last command is older than command_timeout_s
 };
 
 struct BaseCounters {
@@ -38,16 +53,19 @@ struct BaseCounters {
   std::uint32_t unknown_node = 0;    // well-formed frames of nodes this base does not own
   std::uint32_t odometry_updates = 0;
   std::uint32_t saturated_commands = 0;  // commands scaled down to the wheel limits
+  std::uint32_t command_timeouts = 0;    // commands that timed out (each counted once)
 };
 
 class RobotBase {
  public:
   // Axis i drives wheel i (see base_kinematics.hpp for the order); the number of axes must
   // equal the base's wheel count and node ids must be distinct.
-  Status configure(const BaseGeometry& geometry, Span<const AxisConfig> axes);
+  Status configure(const BaseGeometry& geometry, Span<const AxisConfig> axes,
+                   const BaseSafety& safety = BaseSafety{});
   bool configured() const { return configured_; }
 
   Status start(double now_s);
+  // Every axis, faulted or not, gets the stop sequence (zero, then idle).
   Status stop(double now_s);
   Status estop(double now_s);
   // Faulted, estopped and off axes are cleared and brought up again; running ones stay.
@@ -57,7 +75,7 @@ class RobotBase {
   // counted and answered with unknown_id.
   Status on_frame(const can::Frame& frame, double rx_time_s);
 
-  // Commands hold until the next command. A differential base takes (v, ω) and a body
+  // Commands hold until the next command or command_timeout_s. A differential base takes (v, ω) and a body
   // velocity without sideways part; command_world_velocity needs a holonomic (mecanum) base.
   Status command_unicycle(double v_mps, double omega_radps);
   Status command_body_velocity(double vx_mps, double vy_mps, double omega_radps);
@@ -80,6 +98,7 @@ class RobotBase {
   std::size_t axis_count() const { return axis_count_; }
   const AxisDriver& axis(std::size_t i) const { return axes_[i]; }
   const BaseGeometry& geometry() const { return geometry_; }
+  const BaseSafety& safety() const { return safety_; }
   // Axis set-points [rev/s, mounting signs applied] that the last command asked for.
   const WheelValues& commanded_axis_revps() const { return command_axis_revps_; }
   const BaseCounters& counters() const { return counters_; }
@@ -90,6 +109,7 @@ class RobotBase {
   bool all_running() const;
 
   BaseGeometry geometry_{};
+  BaseSafety safety_{};
   bool configured_ = false;
   std::size_t axis_count_ = 0;
   std::array<AxisDriver, kMaxAxes> axes_{};
@@ -97,6 +117,11 @@ class RobotBase {
   std::array<std::uint32_t, kMaxAxes> odometry_sequence_{};  // encoder reading last integrated
   WheelValues command_axis_revps_{};
   double command_scale_ = 1.0;
+  // The command timeout: a command given since the last poll is stamped by the next one.
+  bool command_unstamped_ = false;
+  bool command_stamped_ = false;
+  bool command_timed_out_ = false;
+  double command_stamp_s_ = 0.0;
   WheelOdometry odometry_{};
   BaseCounters counters_{};
 };
