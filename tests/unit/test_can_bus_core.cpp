@@ -39,16 +39,40 @@ void newest_frame_per_id_replaces_in_place(void**) {
 
 void a_full_queue_drops_its_oldest_frame(void**) {
   TxQueue queue;
-  for (std::uint32_t id = 0; id < kTxQueueCapacity + 3; ++id) queue.push(frame(id, 0));
+  // Ids whose command bits are odd: none of them is an Estop (command 0x02), which never drops.
+  const auto id_of = [](std::uint32_t k) { return 0x400 + 4 * k + 1; };
+  for (std::uint32_t k = 0; k < kTxQueueCapacity + 3; ++k) queue.push(frame(id_of(k), 0));
   assert_int_equal(queue.size(), kTxQueueCapacity);
   assert_int_equal(queue.dropped(), 3);
-  assert_int_equal(queue.front().id, 3);
+  assert_int_equal(queue.front().id, id_of(3));
   // Wrap-around keeps the order.
-  for (std::uint32_t expected = 3; expected < kTxQueueCapacity + 3; ++expected) {
-    assert_int_equal(queue.front().id, expected);
+  for (std::uint32_t k = 3; k < kTxQueueCapacity + 3; ++k) {
+    assert_int_equal(queue.front().id, id_of(k));
     queue.pop();
   }
   assert_true(queue.empty());
+}
+
+// An Estop (node 1: id 0x022) never waits behind set-points: it goes first, and node 1's queued
+// Set_Input_Vel (0x02D) and Set_Input_Torque (0x02E) leave with it; node 2's frames stay in order.
+void an_estop_goes_first_and_takes_its_nodes_set_points(void**) {
+  TxQueue queue;
+  queue.push(frame(0x4D, 1));  // node 2 Set_Input_Vel
+  queue.push(frame(0x2D, 2));  // node 1 Set_Input_Vel
+  queue.push(frame(0x27, 3));  // node 1 Set_Axis_State: kept
+  queue.push(frame(0x2E, 4));  // node 1 Set_Input_Torque
+  queue.push(frame(0x22, 0));  // node 1 Estop
+  assert_int_equal(queue.size(), 3);
+  const std::uint32_t expected[] = {0x22, 0x4D, 0x27};
+  for (std::uint32_t id : expected) {
+    assert_int_equal(queue.front().id, id);
+    queue.pop();
+  }
+  // In a full queue the Estop still gets in, at the front.
+  for (std::uint32_t k = 0; k < kTxQueueCapacity; ++k) queue.push(frame(0x400 + 4 * k + 1, 0));
+  queue.push(frame(0x42, 0));  // node 2 Estop
+  assert_int_equal(queue.size(), kTxQueueCapacity);
+  assert_int_equal(queue.front().id, 0x42);
 }
 
 std::array<std::uint8_t, 8> crtl(std::uint8_t bits) {
@@ -106,6 +130,7 @@ int main() {
   const CMUnitTest tests[] = {
       cmocka_unit_test(newest_frame_per_id_replaces_in_place),
       cmocka_unit_test(a_full_queue_drops_its_oldest_frame),
+      cmocka_unit_test(an_estop_goes_first_and_takes_its_nodes_set_points),
       cmocka_unit_test(error_frames_set_the_worst_reported_state),
       cmocka_unit_test(bus_off_is_left_only_through_a_restart),
       cmocka_unit_test(error_classes_are_counted),

@@ -2,7 +2,47 @@
 
 namespace dfcov::can_bus {
 
+namespace {
+// CAN Simple ids are node_id << 5 | command.
+constexpr std::uint32_t kCommandMask = 0x1F;
+std::uint32_t command_of(const can::Frame& frame) { return frame.id & kCommandMask; }
+std::uint32_t node_of(const can::Frame& frame) { return frame.id >> 5; }
+bool is_set_point(const can::Frame& frame) {
+  const std::uint32_t c = command_of(frame);
+  return c == static_cast<std::uint32_t>(can::CommandId::set_input_vel) ||
+         c == static_cast<std::uint32_t>(can::CommandId::set_input_torque);
+}
+}  // namespace
+
+void TxQueue::push_estop(const can::Frame& frame) {
+  // Keep everything but this node's set-points (a set-point after the Estop would be obeyed by
+  // a drive that has since been cleared), then put the Estop first.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    const can::Frame queued = slots_[(head_ + i) % kTxQueueCapacity];
+    const bool same_node = node_of(queued) == node_of(frame);
+    if ((same_node && is_set_point(queued)) || queued.id == frame.id) {
+      ++replaced_;
+      continue;
+    }
+    slots_[(head_ + kept) % kTxQueueCapacity] = queued;
+    ++kept;
+  }
+  size_ = kept;
+  if (size_ == kTxQueueCapacity) {
+    --size_;  // the newest frame makes room: an Estop is never the one dropped
+    ++dropped_;
+  }
+  head_ = (head_ + kTxQueueCapacity - 1) % kTxQueueCapacity;
+  slots_[head_] = frame;
+  ++size_;
+}
+
 void TxQueue::push(const can::Frame& frame) {
+  if (command_of(frame) == static_cast<std::uint32_t>(can::CommandId::estop)) {
+    push_estop(frame);
+    return;
+  }
   for (std::size_t i = 0; i < size_; ++i) {
     can::Frame& queued = slots_[(head_ + i) % kTxQueueCapacity];
     if (queued.id == frame.id) {
