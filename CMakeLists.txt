@@ -25,6 +25,17 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(cmake/dfcov_flags.cmake)
 
+# dfcov/version.hpp: every program's --version and the outputs name the version and commit.
+set(DFCOV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(dfcov_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT_DIR=${DFCOV_GENERATED_DIR}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/dfcov_version_header.cmake
+  BYPRODUCTS ${DFCOV_GENERATED_DIR}/dfcov/version.hpp
+  COMMENT "dfcov/version.hpp")
+add_library(dfcov_version INTERFACE)
+target_include_directories(dfcov_version INTERFACE ${DFCOV_GENERATED_DIR})
+add_dependencies(dfcov_version dfcov_version_header)
+
 add_subdirectory(common)
 add_subdirectory(firmware)
 if(DFCOV_BUILD_DDS)

@@ -20,7 +20,7 @@ add_library(dfcov_sim STATIC
   report/run_outputs.cpp
 )
 target_include_directories(dfcov_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov_sim_plot
+target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov_sim_plot dfcov_version
                                PRIVATE nlohmann_json::nlohmann_json)
 dfcov_warnings(dfcov_sim)
 
@@ -32,7 +32,7 @@ if(DFCOV_BUILD_DDS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
 endif()
 
 add_executable(dfsim app/dfsim_main.cpp)
-target_link_libraries(dfsim PRIVATE dfcov_sim CLI11::CLI11)
+target_link_libraries(dfsim PRIVATE dfcov_sim CLI11::CLI11 dfcov_version)
 if(DFCOV_SIM_HAS_PROCESSES)
   target_link_libraries(dfsim PRIVATE dfcov_sim_processes)
   target_compile_definitions(dfsim PRIVATE DFCOV_SIM_HAS_PROCESSES=1
@@ -43,5 +43,5 @@ dfcov_warnings(dfsim)
 # Emulated motor drives on a real SocketCAN interface.
 add_executable(dfdrives app/dfdrives_main.cpp)
 target_include_directories(dfdrives PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dfdrives PRIVATE dfcov_sim_drives dfcov_socketcan dfcov_runtime CLI11::CLI11)
+target_link_libraries(dfdrives PRIVATE dfcov_sim_drives dfcov_socketcan dfcov_runtime CLI11::CLI11 dfcov_version)
 dfcov_warnings(dfdrives)

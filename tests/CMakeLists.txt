@@ -42,3 +42,13 @@ if(DFCOV_BUILD_HOST_SIM)
   add_subdirectory(sim)
   add_subdirectory(processes)
 endif()
+
+# Every program answers --version with its name, the version and the commit it was built from.
+foreach(program dfsim dfagent dfdrives dfbase)
+  if(TARGET ${program})
+    add_test(NAME ${program}_version COMMAND ${program} --version)
+    set_tests_properties(${program}_version PROPERTIES
+      PASS_REGULAR_EXPRESSION "^${program} ${PROJECT_VERSION} \\(commit ([0-9a-f]+(-dirty)?|unknown)\\)"
+      LABELS unit)
+  endif()
+endforeach()

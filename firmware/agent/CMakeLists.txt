@@ -26,5 +26,5 @@ dfcov_warnings(dfcov_agent_file)
 
 find_package(CLI11 REQUIRED)
 add_executable(dfagent src/dfagent_main.cpp)
-target_link_libraries(dfagent PRIVATE dfcov_agent_loop dfcov_agent_file dfcov_runtime CLI11::CLI11)
+target_link_libraries(dfagent PRIVATE dfcov_agent_loop dfcov_agent_file dfcov_runtime CLI11::CLI11 dfcov_version)
 dfcov_warnings(dfagent)

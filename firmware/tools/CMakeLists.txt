@@ -2,6 +2,6 @@
 find_package(CLI11 QUIET)
 if(CLI11_FOUND)
   add_executable(dfbase dfbase_main.cpp)
-  target_link_libraries(dfbase PRIVATE dfcov_socketcan dfcov_runtime CLI11::CLI11)
+  target_link_libraries(dfbase PRIVATE dfcov_socketcan dfcov_runtime CLI11::CLI11 dfcov_version)
   dfcov_warnings(dfbase)
 endif()

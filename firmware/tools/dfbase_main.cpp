@@ -13,6 +13,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "dfcov/version.hpp"
 
 #include "dfcov/can_bus/drive_bus_link.hpp"
 #include "dfcov/drive/robot_base.hpp"
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
   using namespace dfcov;
   Options o;
   CLI::App app{"Bring up a robot base over SocketCAN and drive it with a constant command"};
+  app.set_version_flag("--version", std::string("dfbase ") + dfcov::kVersionLine);
   app.add_option("--interface", o.interface_name, "CAN interface (e.g. can0, vcan0)");
   app.add_option("--nodes", o.nodes, "drive node ids in wheel order (differential: left,right; "
                                      "mecanum: FL,FR,RL,RR)")->delimiter(',');

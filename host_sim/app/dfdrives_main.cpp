@@ -12,6 +12,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "dfcov/version.hpp"
 
 #include "can/bus_frame_sink.hpp"
 #include "dfcov/can_bus/socketcan_bus.hpp"
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
   double step_s = 0.001;
   sim::EmulatedAxisConfig axis_template;
   CLI::App app{"Emulated ODrive motor drives (CAN Simple) on a SocketCAN interface"};
+  app.set_version_flag("--version", std::string("dfdrives ") + dfcov::kVersionLine);
   app.add_option("--interface", interface_name);
   app.add_option("--nodes", nodes, "node ids of the emulated axes")->delimiter(',');
   app.add_option("--fault", faults, "NODE:KIND:AT_S with KIND silent|error|corrupt|none, "

@@ -4,6 +4,9 @@
 // Process mode (docs/processes.md) needs one vcan interface per robot: without them dfsim
 // runs itself again under scripts/run-with-vcan.sh (natively or in user-mode Linux).
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "dfcov/version.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -164,6 +167,7 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
 
 int main(int argc, char** argv) {
   CLI::App app{"dfsim: host simulator for the dfcov coverage-control firmware"};
+  app.set_version_flag("--version", std::string("dfsim ") + dfcov::kVersionLine);
   app.require_subcommand(1);
 
   std::string scenario_path;

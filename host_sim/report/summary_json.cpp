@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "dfcov/version.hpp"
 #include "report/run_outputs.hpp"
 
 namespace dfcov::sim {
@@ -18,6 +19,8 @@ nlohmann::json finite_or_null(double v) {
 std::string write_summary_json(const Scenario& scenario, const RunLog& log, const std::string& path) {
   nlohmann::json j;
   j["scenario"] = scenario.name;
+  j["version"] = kVersion;
+  j["commit"] = kCommit;
   j["scenario_file"] = scenario.source_path;
   j["mode"] = log.mode;
   j["steps"] = log.steps;

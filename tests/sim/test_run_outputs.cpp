@@ -46,6 +46,8 @@ void writes_every_output_with_the_contract_headers(void** /*state*/) {
   const std::string summary = read_file(dir + "/summary.json");
   assert_non_null(std::strstr(summary.c_str(), "\"scenario\": \"deployment-uniform\""));
   assert_non_null(std::strstr(summary.c_str(), "\"mode\": \"in-process\""));
+  assert_non_null(std::strstr(summary.c_str(), "\"version\": \"0."));
+  assert_non_null(std::strstr(summary.c_str(), "\"commit\": \""));
   assert_non_null(std::strstr(summary.c_str(), "\"real_time_factor\""));
   for (const char* png : {"xi.png", "pair_distances.png", "trajectories.png", "task_map_0001.00s.png",
                           "ctdf_0002.00s.png"}) {

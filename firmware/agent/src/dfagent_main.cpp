@@ -10,6 +10,9 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "dfcov/version.hpp"
 
 #include "dfcov/agent/agent_file.hpp"
 #include "dfcov/agent/agent_loop.hpp"
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
   std::string can_interface;
   std::int64_t domain_id = -1;
   CLI::App app{"One robot of the team: DDS to the team and the simulator, CAN to its drives"};
+  app.set_version_flag("--version", std::string("dfagent ") + dfcov::kVersionLine);
   app.add_option("--config", config_path, "agent file (TOML, docs/processes.md)")->required();
   auto* id_option = app.add_option("--agent-id", agent_id, "overrides agent_id");
   auto* can_option = app.add_option("--can-interface", can_interface, "overrides can.interface (\"\" = ideal)");
