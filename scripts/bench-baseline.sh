@@ -57,22 +57,11 @@ bench=$build/bin/bench_in_process
 baseline=$root/benchmarks/baseline/effective_numpy.py
 mkdir -p "$out"
 
-compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+# shellcheck source=lib/bench-machine.sh
+source "$root/scripts/lib/bench-machine.sh"
 {
-  echo "date:      $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "cpu:       $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
-  echo "compiler:  $("$compiler" --version | head -n1)"
-  echo "build:     Release ($(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:[A-Z]*=//p' "$build/CMakeCache.txt"))"
+  bench_machine_lines "$root" "$build" common firmware host_sim benchmarks
   echo "python:    $("$python" -c 'import sys, numpy; print("%s %s, numpy %s" % (sys.executable, sys.version.split()[0], numpy.__version__))')"
-  # The commit measured, and a fingerprint of any uncommitted change to the sources it runs
-  # (the controller, the simulator, the benchmarks and the baseline).
-  changes=$( (git -C "$root" diff HEAD -- common firmware host_sim benchmarks
-              git -C "$root" ls-files --others --exclude-standard common firmware host_sim benchmarks |
-                sort | (cd "$root" && xargs -r cat)) 2>/dev/null | sha256sum | cut -c1-12 || true)
-  [ "$changes" = e3b0c44298fc ] && changes="none" # the hash of nothing
-  git -C "$root" rev-parse --git-dir >/dev/null 2>&1 || changes="unknown: not a git checkout"
-  echo "source:    $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
-    "(uncommitted changes to common, firmware, host_sim, benchmarks: $changes)"
   echo "run:       $scenario, period $period s, $steps steps, $repetitions repetitions each"
   echo "load:      $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) before the run"
 } | tee "$out/machine.txt"
