@@ -52,3 +52,14 @@ foreach(program dfsim dfagent dfdrives dfbase)
       LABELS unit)
   endif()
 endforeach()
+# --help shows the defaults (two programs stand for all four: the same one line in each main).
+if(TARGET dfsim)
+  add_test(NAME dfsim_help_shows_defaults COMMAND dfsim run --help)
+  set_tests_properties(dfsim_help_shows_defaults PROPERTIES
+    PASS_REGULAR_EXPRESSION "--mode TEXT:{in-process,processes}=in-process" LABELS unit)
+endif()
+if(TARGET dfdrives)
+  add_test(NAME dfdrives_help_shows_defaults COMMAND dfdrives --help)
+  set_tests_properties(dfdrives_help_shows_defaults PROPERTIES
+    PASS_REGULAR_EXPRESSION "--step-s FLOAT=0.001" LABELS unit)
+endif()

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Bring up a robot base over SocketCAN and drive it with a constant command"};
   app.set_version_flag("--version", std::string("dfbase ") + dfcov::kVersionLine);
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.add_option("--interface", o.interface_name, "CAN interface (e.g. can0, vcan0)");
   app.add_option("--nodes", o.nodes, "drive node ids in wheel order (differential: left,right; "
                                      "mecanum: FL,FR,RL,RR)")->delimiter(',');

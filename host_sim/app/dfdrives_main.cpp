@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   sim::EmulatedAxisConfig axis_template;
   CLI::App app{"Emulated ODrive motor drives (CAN Simple) on a SocketCAN interface"};
   app.set_version_flag("--version", std::string("dfdrives ") + dfcov::kVersionLine);
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.add_option("--interface", interface_name);
   app.add_option("--nodes", nodes, "node ids of the emulated axes")->delimiter(',');
   app.add_option("--fault", faults, "NODE:KIND:AT_S with KIND silent|error|corrupt|none, "

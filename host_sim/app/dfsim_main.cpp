@@ -168,6 +168,7 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
 int main(int argc, char** argv) {
   CLI::App app{"dfsim: host simulator for the dfcov coverage-control firmware"};
   app.set_version_flag("--version", std::string("dfsim ") + dfcov::kVersionLine);
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.require_subcommand(1);
 
   std::string scenario_path;

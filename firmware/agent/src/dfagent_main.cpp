@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   std::int64_t domain_id = -1;
   CLI::App app{"One robot of the team: DDS to the team and the simulator, CAN to its drives"};
   app.set_version_flag("--version", std::string("dfagent ") + dfcov::kVersionLine);
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.add_option("--config", config_path, "agent file (TOML, docs/processes.md)")->required();
   auto* id_option = app.add_option("--agent-id", agent_id, "overrides agent_id");
   auto* can_option = app.add_option("--can-interface", can_interface, "overrides can.interface (\"\" = ideal)");
