@@ -5,19 +5,27 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+add_subdirectory(world)
 add_subdirectory(scenario)
 add_subdirectory(output)
 add_subdirectory(drives)
 
 add_library(dfcov_sim STATIC
   world/ground_truth.cpp
+  world/true_connectivity.cpp
+  runner/connectivity_rounds.cpp
   runner/in_process_runner.cpp
   runner/message_bus.cpp
   runner/step_recorder.cpp
   report/csv_outputs.cpp
   report/summary_json.cpp
   report/run_pictures.cpp
+  report/connectivity_pictures.cpp
+  report/connectivity_summary.cpp
+  report/obstacle_summary.cpp
+  report/obstacle_overlay.cpp
   report/run_outputs.cpp
+  report/run_comparison.cpp
 )
 target_include_directories(dfcov_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov_sim_plot dfcov_version

@@ -5,22 +5,24 @@ add_library(dfcov_agent_core STATIC
   src/input_verdict.cpp
   src/neighbour_table.cpp
   src/raster_assembler.cpp
+  src/round_holdback.cpp
 )
 target_include_directories(dfcov_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dfcov_agent_core PUBLIC dfcov_controller dfcov_common)
 dfcov_restricted(dfcov_agent_core)
 
 # Needs dfcov.h (the generated DDS types); ordinary C++.
-add_library(dfcov_agent_io STATIC src/conversions.cpp src/mission_decoder.cpp)
+add_library(dfcov_agent_io STATIC src/conversions.cpp src/connectivity_conversions.cpp src/scan_conversions.cpp
+                           src/mission_decoder.cpp)
 target_link_libraries(dfcov_agent_io PUBLIC dfcov_agent_core dfcov_idl)
 dfcov_warnings(dfcov_agent_io)
 
-add_library(dfcov_agent_loop STATIC src/agent_loop.cpp src/agent_loop_inputs.cpp)
+add_library(dfcov_agent_loop STATIC src/agent_loop.cpp src/agent_loop_inputs.cpp src/agent_loop_connectivity.cpp)
 target_link_libraries(dfcov_agent_loop PUBLIC dfcov_agent_io dfcov_dds_link dfcov_socketcan dfcov_drive)
 dfcov_warnings(dfcov_agent_loop)
 
 find_package(tomlplusplus REQUIRED)
-add_library(dfcov_agent_file STATIC src/agent_file.cpp)
+add_library(dfcov_agent_file STATIC src/agent_file.cpp src/agent_file_connectivity.cpp src/agent_file_obstacles.cpp)
 target_link_libraries(dfcov_agent_file PUBLIC dfcov_agent_core PRIVATE tomlplusplus::tomlplusplus)
 dfcov_warnings(dfcov_agent_file)
 

@@ -19,8 +19,15 @@ add_library(dfcov_controller STATIC
   src/decide/motion_model.cpp
   src/decide/descent_check.cpp
   src/decide/work_area.cpp
+  src/decide/obstacle_term.cpp
+  src/sense/proximity_scan.cpp
+  src/sense/obstacle_memory.cpp
   src/estimate/coverage_estimate.cpp
   src/estimate/coverage_tile.cpp
+  src/connect/connectivity_params.cpp
+  src/connect/connectivity_term.cpp
+  src/connect/lambda2_estimator.cpp
+  src/connect/link_weight.cpp
   src/agent_controller.cpp
 )
 target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

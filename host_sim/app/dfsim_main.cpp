@@ -1,6 +1,7 @@
 // dfsim: the host simulator's command line.
 //   dfsim run SCENARIO --out DIR [--mode in-process|processes] [--realtime] [--quiet]
 //   dfsim check SCENARIO
+//   dfsim compare RUN_DIR... --out DIR
 // Process mode (docs/processes.md) needs one vcan interface per robot: without them dfsim
 // runs itself again under scripts/run-with-vcan.sh (natively or in user-mode Linux).
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <vector>
 
+#include "report/run_comparison.hpp"
 #include "report/run_outputs.hpp"
 #include "runner/in_process_runner.hpp"
 #include "scenario/scenario.hpp"
@@ -76,7 +78,7 @@ class ProgressLine {
 #endif
 
 int run(const std::string& path, const std::string& out_dir, const RunOptions& options,
-        const std::vector<std::string>& argv_tail) {
+        [[maybe_unused]] const std::vector<std::string>& argv_tail) {
   dfcov::sim::Scenario scenario;
   if (!load_or_report(path, scenario)) return kExitBadInput;
   ModeResult result;
@@ -191,6 +193,15 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario file and exit");
   check_cmd->add_option("scenario", check_path, "scenario file (TOML)")->required();
 
+  std::vector<std::string> compare_folders;
+  std::vector<std::string> compare_labels;
+  std::string compare_out;
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "draw finished runs side by side (xi/xi0 and the true lambda2)");
+  compare_cmd->add_option("runs", compare_folders, "run output folders (dfsim run --out)")->required();
+  compare_cmd->add_option("--label", compare_labels, "legend text per run, in order (default: folder names)");
+  compare_cmd->add_option("--out", compare_out, "folder for the pictures")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -199,6 +210,25 @@ int main(int argc, char** argv) {
   options.step_timeout_given = run_cmd->count("--step-timeout-s") > 0;
   options.join_timeout_given = run_cmd->count("--join-timeout-s") > 0;
   if (*run_cmd) return run(scenario_path, out_dir, options, std::vector<std::string>(argv + 1, argv + argc));
+  if (*compare_cmd) {
+    if (!compare_labels.empty() && compare_labels.size() != compare_folders.size()) {
+      std::cerr << "dfsim compare: " << compare_labels.size() << " labels for " << compare_folders.size() << " runs\n";
+      return kExitBadInput;
+    }
+    std::vector<dfcov::sim::ComparedRun> runs;
+    for (std::size_t i = 0; i < compare_folders.size(); ++i) {
+      runs.push_back({compare_folders[i], compare_labels.empty() ? std::string() : compare_labels[i]});
+    }
+    std::string error;
+    for (const std::string& file : dfcov::sim::write_run_comparison(runs, compare_out, error)) {
+      std::printf("%s\n", file.c_str());
+    }
+    if (!error.empty()) {
+      std::cerr << "dfsim compare: " << error << '\n';
+      return kExitBadInput;
+    }
+    return 0;
+  }
   dfcov::sim::Scenario scenario;
   if (!load_or_report(check_path, scenario)) return kExitBadInput;
   std::printf("%s: ok (%zu agents, %d x %d cells)\n", scenario.name.c_str(), scenario.agents.size(),

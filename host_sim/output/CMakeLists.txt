@@ -11,6 +11,7 @@ add_library(dfcov_sim_plot STATIC
   map_layout.cpp
   heatmap.cpp
   colour_bar.cpp
+  map_areas.cpp
   map_overlays.cpp
   map_picture.cpp
 )

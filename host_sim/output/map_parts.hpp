@@ -16,6 +16,9 @@ void draw_heatmap(cairo_t* cr, const MapPicture& picture, const MapLayout& layou
 // colour_bar.cpp: the colour bar with its ticks and label.
 void draw_colour_bar(cairo_t* cr, const std::string& label, const MapLayout& layout);
 
+// map_areas.cpp: obstacles over the field.
+void draw_areas(cairo_t* cr, const MapPicture& picture, const MapLayout& layout);
+
 // map_overlays.cpp: paths, then markers with their heading ticks and labels.
 void draw_paths(cairo_t* cr, const MapPicture& picture, const MapLayout& layout);
 void draw_markers(cairo_t* cr, const MapPicture& picture, const MapLayout& layout);

@@ -54,6 +54,7 @@ std::string write_map_png(const std::string& path, const MapPicture& picture) {
   plot_detail::Canvas canvas(layout.width_px, layout.height_px);
   cairo_t* cr = canvas.cr();
   plot_detail::draw_heatmap(cr, picture, layout);
+  plot_detail::draw_areas(cr, picture, layout);
   plot_detail::draw_paths(cr, picture, layout);
   plot_detail::draw_markers(cr, picture, layout);
   plot_detail::draw_frame(cr, layout.area);

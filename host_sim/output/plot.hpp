@@ -38,6 +38,13 @@ struct MapPath {
   std::vector<Vec2> points;
 };
 
+// An obstacle's outline (a closed polygon in world coordinates), drawn over the field: solid
+// grey for a static one, a lighter, dashed one for a moving obstacle at the picture's time.
+struct MapArea {
+  std::vector<Vec2> outline;
+  bool moving = false;
+};
+
 // A scalar field over a grid with optional overlays (agents, trajectories).
 struct MapPicture {
   std::string title;
@@ -50,6 +57,7 @@ struct MapPicture {
   double colour_max = 1.0;           // values at or above map to the last colour
   std::vector<MapMarker> markers;
   std::vector<MapPath> paths;
+  std::vector<MapArea> areas;  // drawn over the field, under paths and markers
 };
 
 // Each returns an empty string on success, otherwise a message that names the file.

@@ -4,6 +4,7 @@ add_library(dfcov_sim_processes STATIC
   agent_file.cpp
   agent_process.cpp
   can_runner.cpp
+  connectivity_watch.cpp
   mission_message.cpp
   process_runner.cpp
   process_summary.cpp

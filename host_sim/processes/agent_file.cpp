@@ -2,7 +2,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <ostream>
 #include <sstream>
+
+#include "dfcov/agent/obstacle_fields.hpp"
+#include "dfcov/controller/connect/connectivity_params.hpp"
 
 namespace dfcov::sim {
 
@@ -34,6 +38,19 @@ const char* steering_name(ctrl::Steering steering) {
 }
 
 bool is_unicycle(const AgentSpec& agent) { return agent.config.dynamics == ctrl::DynamicsKind::unicycle; }
+
+// Every real-valued key from ctrl::kConnectivityRealFields, the table the agent reads them by.
+void write_connectivity(std::ostream& o, const ctrl::ConnectivityParams& p) {
+  o << "[connectivity]\nenabled = " << (p.enabled ? "true" : "false") << "\nleader = " << (p.leader ? "true" : "false")
+    << "\nteam_size = " << p.team_size << "\nrounds_per_period = " << p.rounds_per_period << "\n";
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) o << f.key << " = " << p.*f.member << "\n";
+}
+
+// Every key from agent::kObstacleFields, the table the agent reads them by.
+void write_obstacles(std::ostream& o, const ctrl::ObstacleParams& p) {
+  o << "[obstacles]\n";
+  for (const agent::ObstacleField& f : agent::kObstacleFields) o << f.key << " = " << agent::value_of(f, p) << "\n";
+}
 
 }  // namespace
 
@@ -90,7 +107,10 @@ std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, co
     << s.claim_exclusion_m << "\nclaim_timeout_s = " << s.claim_timeout_s << "\nidle_recheck_s = " << s.idle_recheck_s
     << "\n\n";
   o << "[comms]\nrange_m = " << scenario.comms.range_m << "\nneighbour_timeout_s = " << options.neighbour_timeout_s
-    << "\ntiles_per_tick = " << scenario.comms.tiles_per_tick << "\n";
+    << "\ntiles_per_tick = " << scenario.comms.tiles_per_tick << "\n\n";
+  write_connectivity(o, c.connectivity);
+  o << "\n";
+  write_obstacles(o, c.obstacles);
   return o.str();
 }
 

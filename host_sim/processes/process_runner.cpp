@@ -5,18 +5,24 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <thread>
 #include <unistd.h>
 
 #include "dfcov/agent/agent_settings.hpp"
+#include "dfcov/agent/consensus_rounds.hpp"
+#include "dfcov/agent/scan_conversions.hpp"
 #include "processes/agent_file.hpp"
 #include "processes/agent_process.hpp"
+#include "processes/connectivity_watch.hpp"
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
 #include "processes/world_link.hpp"
 #include "runner/step_recorder.hpp"
+#include "world/obstacle_world.hpp"
+#include "world/proximity_sensor.hpp"
 
 namespace dfcov::sim {
 
@@ -49,6 +55,10 @@ class InterruptGuard {
 // (each look a system call, dear under user-mode Linux).
 constexpr std::int64_t kLookEvery_ns = 20'000'000;
 
+// A consensus round is waited for at most this share of the step's limit. States are best
+// effort: a lost one must cost a bounded wait, not the agent's life (StepDone decides that).
+constexpr double kRoundWaitShareOfStep = 0.25;
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct WorldAgent {
@@ -77,7 +87,11 @@ const char* pose_mode_name(std::uint8_t mode) {
 class World {
  public:
   World(const Scenario& scenario, const ProcessRunOptions& options, ProcessResult& result)
-      : scenario_(scenario), options_(options), result_(result), log_(result.log) {}
+      : scenario_(scenario),
+        options_(options),
+        result_(result),
+        log_(result.log),
+        obstacle_world_(scenario.obstacles, scenario.grid.bounds()) {}
   ~World() { stop_all(); }
 
   std::string run(const ProgressFn& progress);
@@ -89,6 +103,9 @@ class World {
   void mark_dead(WorldAgent& agent, double t_s);
   void take_agent_messages();
   void wait_steps(std::int64_t step, double t_s);
+  void publish_scans(double t_s);
+  void run_rounds(std::int64_t step, double t_s);
+  void wait_round(double round_time_s);
   void apply_events(double t_s);
   void record(std::int64_t step, double t_s);
   void finish_agent(WorldAgent& agent);
@@ -105,9 +122,16 @@ class World {
   std::vector<bool> fault_done_;
   std::unique_ptr<StepRecorder> recorder_;
   std::vector<TrueAgentState> states_;
+  ConnectivityWatch connectivity_;
+  std::int32_t rounds_ = 1;  // consensus rounds per period, the team's (process_mode_refusal)
   ctrl::Mission mission_{};
   std::vector<float> raster_;
   std::uint32_t mission_id_ = 1;
+  // The obstacles exist only here; each agent learns of them through its own sensor, which
+  // the world plays from the true pose (scenario order, as agents_).
+  ObstacleWorld obstacle_world_;
+  std::vector<ProximitySensor> sensors_;
+  dfcov_msg_ProximityScan scan_msg_{};
 };
 
 std::string World::prepare() {
@@ -152,9 +176,12 @@ std::string World::prepare() {
     if (const std::string e = agent.process->start(executable, {"--config", path}, log_path); !e.empty()) {
       return "agent " + std::to_string(agent.id) + ": " + e;
     }
+    sensors_.emplace_back(spec.sensor, spec.config.id, obstacle_world_);
     index_of_[agent.id] = agents_.size();
+    connectivity_.add_agent(agent.id, spec.config.connectivity);
     agents_.push_back(std::move(agent));
   }
+  if (!scenario_.agents.empty()) rounds_ = agent::consensus_rounds(scenario_.agents.front().config.connectivity);
   for (const RetaskSpec& r : scenario_.retasks) retasks_.push_back({r.at_s, {r.task, scenario_.mission.cost}, r.raster, false});
   fault_done_.assign(scenario_.faults.size(), false);
   return {};
@@ -208,8 +235,12 @@ void World::take_agent_messages() {
   dfcov_msg_AgentStatus status{};
   while (link.take(status)) {
     const auto it = index_of_.find(status.agent_id);
-    if (it != index_of_.end()) log_.controller_errors[it->second] = status.controller_errors;
+    if (it == index_of_.end()) continue;
+    log_.controller_errors[it->second] = status.controller_errors;
+    agents_[it->second].outcome.scans_used = status.scans_used;
   }
+  dfcov_msg_ConnectivityState state{};
+  while (link.take(state)) connectivity_.take(state);
 }
 
 std::string World::join() {
@@ -270,6 +301,50 @@ void World::wait_steps(std::int64_t step, double t_s) {
   }
 }
 
+// Each live robot's sweep when its sensor is due, from its true pose at t_s: in the same round
+// as the step's MocapPose, so it reaches the agent before the clock that ticks it.
+void World::publish_scans(double t_s) {
+  if (obstacle_world_.size() == 0) return;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    WorldAgent& a = agents_[i];
+    if (a.outcome.dead || !sensors_[i].scan_due(t_s)) continue;
+    agent::to_msg(sensors_[i].scan(a.plant->pose(), t_s), scan_msg_);
+    if (link_.publish_scan(scan_msg_)) ++a.outcome.scans_sent;
+  }
+}
+
+// Rounds 1 .. R − 1 of the step (round 0 ran in the agents' ticks). The world is the rounds'
+// barrier: it announces round r only when every live agent's state of round r − 1 is in, and
+// the link delivers a clock after what was sent before it, so every agent's round r combines
+// its neighbours' states of round r − 1 — the same synchronous rounds in every run.
+void World::run_rounds(std::int64_t step, double t_s) {
+  const double period_s = scenario_.period_s;
+  for (std::int32_t r = 1; r < rounds_ && g_interrupted == 0; ++r) {
+    (void)link_.publish_clock(
+        {static_cast<unsigned long long>(step), t_s, period_s, static_cast<std::uint8_t>(r)});
+    wait_round(agent::consensus_round_time_s(t_s, period_s, rounds_, r));
+  }
+}
+
+void World::wait_round(double round_time_s) {
+  dds::DdsLink& link = link_.link();
+  const auto start = Clock::now();
+  for (;;) {
+    const std::uint64_t seen = link.arrivals();
+    take_agent_messages();
+    bool all_in = true;
+    for (const WorldAgent& a : agents_) all_in = all_in && (a.outcome.dead || connectivity_.has_round(a.id, round_time_s));
+    if (all_in || g_interrupted != 0) return;
+    if (seconds_since(start) > kRoundWaitShareOfStep * options_.step_timeout_s) {
+      for (const WorldAgent& a : agents_) {
+        if (!a.outcome.dead && !connectivity_.has_round(a.id, round_time_s)) connectivity_.count_missed_round(a.id);
+      }
+      return;
+    }
+    (void)link.wait_arrival(seen, kLookEvery_ns);
+  }
+}
+
 void World::apply_events(double t_s) {
   for (std::size_t f = 0; f < scenario_.faults.size(); ++f) {
     const FaultSpec& fault = scenario_.faults[f];
@@ -297,7 +372,10 @@ void World::apply_events(double t_s) {
 void World::record(std::int64_t step, double t_s) {
   states_.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    states_[i] = {agents_[i].plant->pose(), !agents_[i].outcome.dead, agents_[i].mode};
+    const WorldAgent& a = agents_[i];
+    // A dead agent's last estimate is not its estimate now.
+    const double lambda2 = a.outcome.dead ? std::numeric_limits<double>::quiet_NaN() : connectivity_.lambda2_estimate(a.id);
+    states_[i] = {a.plant->pose(), !a.outcome.dead, a.mode, lambda2};
   }
   recorder_->record(step, t_s, states_);
 }
@@ -307,6 +385,9 @@ void World::finish_agent(WorldAgent& a) {
   a.process->stop();
   a.outcome.exit_status = a.process->exit_status();
   a.outcome.steps_done = std::max<std::int64_t>(0, a.last_step_done);
+  a.outcome.connectivity_states = connectivity_.states(a.id);
+  a.outcome.consensus_rounds_missed = connectivity_.missed_rounds(a.id);
+  a.outcome.lambda2_estimate = connectivity_.lambda2_estimate(a.id);
   const DriveBank& bank = a.plant->drives();
   for (std::size_t k = 0; k < bank.axis_count(); ++k) {
     a.outcome.axis_errors.push_back(bank.axis(k).axis_error());
@@ -341,14 +422,16 @@ std::string World::run(const ProgressFn& progress) {
     const double t_s = static_cast<double>(step) * period_s;
     if (step > 0) {
       apply_events(t_s);
-      // 1. The world speaks: every live robot's true pose, then the clock, in one round.
+      // 1. The world speaks: every live robot's true pose and due sweep, then the clock, in one
+      // round.
       link_.link().hold_wakes();
       for (WorldAgent& a : agents_) {
         if (a.outcome.dead) continue;
         const Pose& p = a.plant->pose();
         (void)link_.publish_mocap({a.id, t_s, p.x_m, p.y_m, p.theta_rad});
       }
-      (void)link_.publish_clock({static_cast<unsigned long long>(step), t_s, period_s});
+      publish_scans(t_s);
+      (void)link_.publish_clock({static_cast<unsigned long long>(step), t_s, period_s, 0});
       link_.link().release_wakes();
       // 2. The agents tick (lockstep), or the world just keeps the wall-clock pace.
       if (options_.realtime) {
@@ -360,6 +443,7 @@ std::string World::run(const ProgressFn& progress) {
         }
       } else {
         wait_steps(step, t_s);
+        run_rounds(step, t_s);
       }
       // 3. Their set-points reach the drives at t_k.
       for (WorldAgent& a : agents_) a.plant->receive_commands(t_s);
@@ -396,6 +480,14 @@ std::string process_mode_refusal(const Scenario& scenario) {
       return "agent " + std::to_string(spec.config.id) + " has gains other than agent " +
              std::to_string(scenario.agents.front().config.id) +
              "'s: process mode sends one set of gains with the Mission (docs/processes.md)";
+    }
+    // The world drives the team's consensus rounds in lockstep, so the team has one count.
+    const ctrl::ConnectivityParams& c = spec.config.connectivity;
+    const ctrl::ConnectivityParams& first_c = scenario.agents.front().config.connectivity;
+    if (agent::consensus_rounds(c) != agent::consensus_rounds(first_c) || c.enabled != first_c.enabled) {
+      return "agent " + std::to_string(spec.config.id) + " has connectivity control other than agent " +
+             std::to_string(scenario.agents.front().config.id) +
+             "'s: in process mode the simulator paces one set of consensus rounds for the team (docs/processes.md)";
     }
   }
   return {};

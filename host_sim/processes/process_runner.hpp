@@ -4,6 +4,7 @@
 // velocities, motion capture, the lockstep clock, ground truth and the same RunLog as the
 // in-process mode.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,15 @@ struct AgentOutcome {
   std::vector<std::uint32_t> axis_states;
   std::uint64_t watchdog_trips = 0;
   int exit_status = -1;          // waitpid status
+  // Connectivity (docs/processes.md): its ConnectivityStates the world heard, the consensus
+  // rounds whose state did not arrive within the round's wait, and its last λ̂2 (NaN: none).
+  std::uint64_t connectivity_states = 0;
+  std::uint64_t consensus_rounds_missed = 0;
+  double lambda2_estimate = std::numeric_limits<double>::quiet_NaN();
+  // Obstacles: the ProximityScans the world sent it, and those its controller took in (its
+  // last AgentStatus).
+  std::uint64_t scans_sent = 0;
+  std::uint64_t scans_used = 0;
 };
 
 struct ProcessResult {

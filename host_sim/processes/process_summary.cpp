@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,17 @@ std::vector<std::string> axis_error_names(std::uint32_t bits) {
   return names;
 }
 
+namespace {
+
+nlohmann::json connectivity_of(const AgentOutcome& a) {
+  const nlohmann::json lambda2 = std::isfinite(a.lambda2_estimate) ? nlohmann::json(a.lambda2_estimate) : nlohmann::json(nullptr);
+  return {{"states_heard", a.connectivity_states},
+          {"rounds_missed", a.consensus_rounds_missed},
+          {"lambda2_estimate", lambda2}};
+}
+
+}  // namespace
+
 std::string add_process_summary(const std::string& summary_path, const ProcessResult& result) {
   nlohmann::json j;
   {
@@ -49,7 +61,9 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                                     {"steps_done", a.steps_done},
                                     {"peak_rss_kb", a.peak_rss_kb},
                                     {"watchdog_trips", a.watchdog_trips},
-                                    {"drives", drives}};
+                                    {"drives", drives},
+                                    {"connectivity", connectivity_of(a)},
+                                    {"scans", {{"sent", a.scans_sent}, {"used", a.scans_used}}}};
     peak_rss_kb = std::max(peak_rss_kb, a.peak_rss_kb);
   }
   j["processes"] = {{"domain_id", result.domain_id}, {"agent_peak_rss_kb_max", peak_rss_kb}, {"agents", agents}};

@@ -15,12 +15,14 @@ std::string WorldLink::start(std::uint32_t domain_id) {
   dds::LinkConfig config;
   config.agent_id = 0;  // the world writes no agent-keyed topic of its own
   config.domain_id = domain_id;
-  config.publishes = dds::topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::mission, Topic::density_tile);
-  config.subscribes =
-      dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done, Topic::agent_descriptor);
+  config.publishes = dds::topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::proximity_scan, Topic::mission,
+                                      Topic::density_tile);
+  config.subscribes = dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done,
+                                      Topic::agent_descriptor, Topic::connectivity_state);
   config.own_sensor_data_only = false;
-  // The world waits for the agents' StepDone, and at the join for their descriptors.
-  config.wake_on = dds::topic_mask(Topic::step_done, Topic::agent_descriptor);
+  // The world waits for the agents' StepDone, at the join for their descriptors, and between
+  // a step's consensus rounds for their states.
+  config.wake_on = dds::topic_mask(Topic::step_done, Topic::agent_descriptor, Topic::connectivity_state);
   if (const Status s = link_->start(config); !is_ok(s)) {
     return std::string("DDS link: ") + status_name(s) + " (Cyclone " + std::to_string(link_->last_dds_error()) + ")";
   }
@@ -59,8 +61,12 @@ bool WorldLink::publish_density_tile(const dfcov_msg_DensityTile& tile) {
 bool WorldLink::publish_mocap(const dfcov_msg_MocapPose& pose) {
   return publish_chunked(pose, Topic::mocap_pose, dds::MessageTraits<dfcov_msg_MocapPose>::kOutboxDepth);
 }
+bool WorldLink::publish_scan(const dfcov_msg_ProximityScan& scan) {
+  return publish_chunked(scan, Topic::proximity_scan, dds::MessageTraits<dfcov_msg_ProximityScan>::kOutboxDepth);
+}
 bool WorldLink::publish_clock(const dfcov_msg_SimClock& clock) {
-  // The link writes (and the agents deliver) a round's MocapPose before its SimClock.
+  // The link writes (and the agents deliver) a round's MocapPose and ProximityScan before its
+  // SimClock.
   return is_ok(link_->publish(clock));
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// The simulator's side of DDS: a DdsLink that writes SimClock, MocapPose, Mission and
-// DensityTile and reads what the agents say about themselves. The link's outboxes are small
-// rings (MocapPose 8, DensityTile 32), so the world writes in chunks and waits for each to be
-// on the wire. Every MocapPose of a step goes out before its SimClock (the link's round order).
+// The simulator's side of DDS: a DdsLink that writes SimClock, MocapPose, ProximityScan, Mission
+// and DensityTile and reads what the agents say about themselves (their consensus states too).
+// The link's outboxes are small rings (MocapPose and ProximityScan 8, DensityTile 32), so the
+// world writes in chunks and waits for each to be on the wire. Every MocapPose and
+// ProximityScan of a step goes out before its SimClock (the link's round order).
 #include <memory>
 #include <string>
 
@@ -23,6 +24,7 @@ class WorldLink {
   bool publish_mission(const dfcov_msg_Mission& mission);
   bool publish_density_tile(const dfcov_msg_DensityTile& tile);
   bool publish_mocap(const dfcov_msg_MocapPose& pose);
+  bool publish_scan(const dfcov_msg_ProximityScan& scan);
   bool publish_clock(const dfcov_msg_SimClock& clock);
   // Waits (wall clock, bounded) until everything published on the topic has been written.
   bool flush(dds::Topic topic, double timeout_s = 1.0);

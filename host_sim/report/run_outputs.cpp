@@ -26,8 +26,20 @@ WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
     }
     out.files.push_back(path);
   }
+  // A run without a graph (one agent, unlimited radio, no [connectivity]) has no connectivity outputs.
+  if (!log.connectivity.empty()) {
+    const std::string connectivity = out_dir + "/connectivity.csv";
+    const std::string failure = write_connectivity_csv(log, connectivity);
+    if (!failure.empty()) {
+      out.error = failure;
+      return out;
+    }
+    out.files.push_back(connectivity);
+  }
   std::vector<std::string> pictures = write_run_pictures(scenario, log, out_dir, out.error);
   out.files.insert(out.files.end(), pictures.begin(), pictures.end());
+  std::vector<std::string> connectivity_pictures = write_connectivity_pictures(scenario, log, out_dir, out.error);
+  out.files.insert(out.files.end(), connectivity_pictures.begin(), connectivity_pictures.end());
   return out;
 }
 

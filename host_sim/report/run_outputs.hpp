@@ -20,7 +20,12 @@ WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
 // The parts, for tests and other modes.
 std::string write_metrics_csv(const RunLog& log, const std::string& path);
 std::string write_agents_csv(const RunLog& log, const std::string& path);
+// connectivity.csv: the true graph and each agent's λ̂2 per logged step (log.connectivity).
+std::string write_connectivity_csv(const RunLog& log, const std::string& path);
 std::string write_summary_json(const Scenario& scenario, const RunLog& log, const std::string& path);
+// lambda2.png and distances.png, when the log has a graph; `error` as write_run_pictures.
+std::vector<std::string> write_connectivity_pictures(const Scenario& scenario, const RunLog& log,
+                                                     const std::string& out_dir, std::string& error);
 std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunLog& log,
                                             const std::string& out_dir, std::string& error);
 

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "output/plot.hpp"
+#include "report/obstacle_overlay.hpp"
 #include "report/run_outputs.hpp"
 
 namespace dfcov::sim {
@@ -116,16 +117,30 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
       traj.paths.push_back(std::move(path));
       if (!rows.empty()) traj.markers.push_back({rows.back()->pose, std::to_string(id)});
     }
+    // Moving obstacles where they are at the end, beside the agents' final markers.
+    add_obstacle_areas(scenario, log.agents.empty() ? 0.0 : log.agents.back().t_s, traj);
     keep(out_dir + "/trajectories.png", write_map_png(out_dir + "/trajectories.png", traj));
+  }
+
+  if (!log.believed_occupied.empty()) {
+    // What the agents believe, against what is there: the cells each has seen occupied (and
+    // heard of in tiles), drawn under the true obstacles at the end of the run.
+    MapPicture beliefs = map_of(scenario, log.believed_occupied,
+                                scenario.name + ": cells believed occupied (sigma = 0), at the end", "agents");
+    beliefs.colour_max = std::max(1.0, static_cast<double>(scenario.agents.size()));
+    add_obstacle_areas(scenario, log.agents.empty() ? 0.0 : log.agents.back().t_s, beliefs);
+    keep(out_dir + "/believed_occupied.png", write_map_png(out_dir + "/believed_occupied.png", beliefs));
   }
 
   for (const MapSnapshot& snap : log.maps) {
     const std::string tag = time_tag(snap.t_s);
     MapPicture task = map_of(scenario, snap.desired, scenario.name + ": task map d* at " + time_title(snap.t_s), "d*");
+    add_obstacle_areas(scenario, snap.t_s, task);
     add_markers(task, scenario, snap.poses);
     const std::string task_path = out_dir + "/task_map_" + tag + ".png";
     keep(task_path, write_map_png(task_path, task));
     MapPicture ctdf = map_of(scenario, snap.coverage, scenario.name + ": cTDF d at " + time_title(snap.t_s), "d");
+    add_obstacle_areas(scenario, snap.t_s, ctdf);
     add_markers(ctdf, scenario, snap.poses);
     const std::string ctdf_path = out_dir + "/ctdf_" + tag + ".png";
     keep(ctdf_path, write_map_png(ctdf_path, ctdf));

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "dfcov/version.hpp"
+#include "report/connectivity_summary.hpp"
+#include "report/obstacle_summary.hpp"
 #include "report/run_outputs.hpp"
 
 namespace dfcov::sim {
@@ -74,6 +76,41 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
     final_modes[std::to_string(log.agents[k].id)] = log.agents[k].mode;
   }
   j["final_modes"] = final_modes;
+  // null: the scenario has no graph (one agent, or an unlimited radio and no [connectivity]).
+  if (log.connectivity.empty()) {
+    j["connectivity"] = nullptr;
+  } else {
+    const ConnectivitySummary c = summarise_connectivity(log);
+    j["connectivity"] = {{"min_lambda2_true", finite_or_null(c.min_lambda2_true)},
+                         {"time_of_min_s", finite_or_null(c.time_of_min_s)},
+                         {"disconnected", c.disconnected},
+                         {"final_lambda2_true", finite_or_null(c.final_lambda2_true)}};
+  }
+  // null: the scenario has no obstacles (then every cell is reachable and nothing was near).
+  if (scenario.obstacles.empty()) {
+    j["obstacles"] = nullptr;
+  } else {
+    const ObstacleSummary o = summarise_obstacles(scenario, log);
+    nlohmann::json at_end = nullptr;
+    if (!log.metrics.empty()) {
+      const TruthMetrics& last = log.metrics.back().truth;
+      at_end = {{"min_distance", finite_or_null(last.min_obstacle_distance_m)},
+                {"collisions", last.obstacle_collisions},
+                {"xi_reachable", last.xi_reachable},
+                {"covered_fraction_reachable", last.covered_fraction_reachable}};
+    }
+    j["obstacles"] = {{"count", o.count},
+                      {"moving", o.moving},
+                      {"speed_bound_mps", scenario.obstacle_speed_bound_mps},
+                      {"safety_m", scenario.obstacle_radii.safety_m},
+                      {"detection_m", scenario.obstacle_radii.detection_m},
+                      {"cells", o.cells},
+                      {"reachable_cells", o.reachable_cells},
+                      {"min_distance", finite_or_null(o.min_distance_m)},
+                      {"collision_agent_steps", o.collision_agent_steps},
+                      {"max_collisions_at_a_logged_step", o.max_collisions_at_once},
+                      {"final", at_end}};
+  }
 
   std::ofstream out(path);
   if (!out) return "cannot write " + path;

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <memory>
 
+#include "runner/connectivity_rounds.hpp"
 #include "runner/message_bus.hpp"
 #include "runner/step_recorder.hpp"
+#include "world/obstacle_world.hpp"
 #include "world/plant.hpp"
+#include "world/proximity_sensor.hpp"
 
 namespace dfcov::sim {
 
@@ -64,6 +67,13 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   MessageBus bus(scenario.comms);
   std::vector<Vec2> positions(agents.size());
   std::vector<bool> alive(agents.size());
+  // The obstacles exist only here; each agent learns of them through its own sensor.
+  const ObstacleWorld obstacle_world(scenario.obstacles, scenario.grid.bounds());
+  std::vector<ProximitySensor> sensors;
+  for (const AgentSpec& spec : scenario.agents) sensors.emplace_back(spec.sensor, spec.config.id, obstacle_world);
+  ConnectivityRounds rounds(scenario);
+  std::vector<RoundAgent> round_agents;
+  round_agents.reserve(agents.size());
 
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
@@ -92,8 +102,22 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       recorder.retask(mission, retask.raster);
     }
 
+    // The step's consensus rounds come before the ticks (and the log), so that the tick and
+    // the logged λ̂2 at t are the freshest estimate.
+    if (rounds.enabled()) {
+      round_agents.clear();
+      for (const SimAgent& a : agents) round_agents.push_back({a.controller.get(), a.pose, !a.dead});
+      rounds.run(step, round_agents, bus, log.controller_errors);
+    }
+
     // Tell: the truth and the logs describe the state at t, before this step's commands.
-    for (std::size_t i = 0; i < agents.size(); ++i) states[i] = {agents[i].pose, !agents[i].dead, agents[i].mode};
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      states[i] = {agents[i].pose, !agents[i].dead, agents[i].mode};
+      // A dead robot's estimate is frozen, not an estimate of anything.
+      if (rounds.enabled() && !agents[i].dead) {
+        states[i].lambda2_estimate = agents[i].controller->lambda2_estimate();
+      }
+    }
     recorder.record(step, t_s, states);
     if (step == total_steps) {
       // No tick follows the last logged state: its estimates are those of the step before.
@@ -110,6 +134,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     for (std::size_t i = 0; i < agents.size(); ++i) {
       commands[i] = ctrl::Command::stop(scenario.agents[i].config.dynamics);
       if (agents[i].dead) continue;
+      if (obstacle_world.size() > 0 && sensors[i].scan_due(t_s)) {
+        if (!is_ok(agents[i].controller->receive_scan(sensors[i].scan(agents[i].pose, t_s)))) ++log.controller_errors[i];
+      }
       neighbours.clear();
       for (std::size_t j = 0; j < agents.size(); ++j) {
         if (j == i) continue;
@@ -185,6 +212,13 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
     if (progress && step % 200 == 0) progress(t_s, scenario.duration_s);
   }
 
+  if (obstacle_world.size() > 0) {
+    log.believed_occupied.assign(scenario.grid.cell_count(), 0.0);
+    for (const SimAgent& a : agents) {
+      const Span<const float> weights = a.controller->weights();
+      for (std::size_t cell = 0; cell < weights.size(); ++cell) log.believed_occupied[cell] += weights[cell] == 0.0f ? 1.0 : 0.0;
+    }
+  }
   log.messages_sent = bus.sent();
   log.messages_lost = bus.lost();
   log.messages_out_of_range = bus.out_of_range();

@@ -1,11 +1,13 @@
 #pragma once
 // Everything a run records, in memory, for the output writers. Shared by every run mode.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "dfcov/common/geometry.hpp"
 #include "world/ground_truth.hpp"
+#include "world/true_connectivity.hpp"
 
 namespace dfcov::sim {
 
@@ -23,6 +25,13 @@ struct AgentRow {
   double estimate_error = 0.0;  // max_q |min(Î, C*) − min(I, C*)|/C*: the agent's task-map error
 };
 
+// The true graph at a logged step and every agent's own estimate of its λ2.
+struct ConnectivityRow {
+  double t_s = 0.0;
+  ConnectivityTruth truth{};
+  std::vector<double> lambda2_estimates;  // one per agent, scenario order; NaN: none (off, dead, process mode)
+};
+
 struct MapSnapshot {
   double t_s = 0.0;
   std::vector<double> desired;   // d* per cell
@@ -38,6 +47,7 @@ struct RunLog {
   std::vector<MetricsRow> metrics;
   std::vector<AgentRow> agents;
   std::vector<MapSnapshot> maps;
+  std::vector<ConnectivityRow> connectivity;  // empty when the scenario has no graph (truth_connectivity_params)
   std::vector<std::uint16_t> agent_ids;          // scenario order
   std::vector<std::int64_t> controller_errors;   // ticks that returned an error, per agent
   // In-process only: ticks, and ticks whose step the step guard or the descent check shortened.
@@ -51,6 +61,14 @@ struct RunLog {
   std::int64_t messages_sent = 0;
   std::int64_t messages_lost = 0;
   std::int64_t messages_out_of_range = 0;
+  // Every step, not only the logged ones (the safety invariant holds at every instant): the
+  // closest any agent came to an obstacle surface (signed, < 0 inside; +inf without
+  // obstacles), and how many agent-steps were closer than r_o.
+  double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  std::int64_t obstacle_collision_agent_steps = 0;
+  // In-process, with obstacles: per cell, how many agents believe it occupied (σ = 0 in their
+  // own map) at the end of the run; empty otherwise.
+  std::vector<double> believed_occupied;
 };
 
 }  // namespace dfcov::sim

@@ -20,12 +20,17 @@ StepRecorder::StepRecorder(const Scenario& scenario, RunLog& log)
       log_(log),
       truth_(scenario.grid, scenario.mission, scenario.density_raster, safety_radius_m(scenario)),
       total_steps_(step_of(scenario.duration_s, scenario.period_s)),
-      coverage_task_(ctrl::is_time_varying(scenario.mission.task.kind)) {
+      coverage_task_(ctrl::is_time_varying(scenario.mission.task.kind)),
+      connectivity_(truth_connectivity_params(scenario)),
+      obstacles_(scenario.obstacles, scenario.grid.bounds()),
+      reachable_(obstacles_.reachable_cells(scenario.grid)) {
   for (double t : scenario.task_map_times_s) map_steps_.push_back(step_of(t, scenario.period_s));
+  truth_.set_reachable(reachable_);
 }
 
 void StepRecorder::retask(const ctrl::Mission& mission, const std::vector<float>& raster) {
   truth_ = GroundTruth(scenario_.grid, mission, raster, safety_radius_m(scenario_));
+  truth_.set_reachable(reachable_);
   coverage_task_ = ctrl::is_time_varying(mission.task.kind);
   reset_xi0_ = true;
 }
@@ -41,6 +46,13 @@ void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueA
     }
     truth_.integrate(t_s, samples_);
   }
+  // Every step, logged or not: no agent may come within r_o of an obstacle at any instant.
+  all_bodies_.clear();
+  for (const TrueAgentState& a : agents) all_bodies_.push_back(a.pose.position());
+  const ObstacleClearance clearance = obstacles_.clearance(all_bodies_, t_s, scenario_.obstacle_radii.safety_m);
+  log_.min_obstacle_distance_m = std::min(log_.min_obstacle_distance_m, clearance.min_distance_m);
+  log_.obstacle_collision_agent_steps += clearance.collisions;
+
   const bool logged = step % scenario_.log_every_steps == 0 || step == total_steps_;
   const bool mapped = std::find(map_steps_.begin(), map_steps_.end(), step) != map_steps_.end();
   logged_ = logged;
@@ -52,9 +64,22 @@ void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueA
     bodies_.push_back(agents[i].pose.position());
     if (agents[i].covering) covering_.push_back({scenario_.agents[i].config.adf, agents[i].pose});
   }
-  const TruthMetrics m = truth_.update(covering_, bodies_);
+  TruthMetrics m = truth_.update(covering_, bodies_);
+  m.min_obstacle_distance_m = clearance.min_distance_m;
+  m.obstacle_collisions = clearance.collisions;
   if (reset_xi0_) xi0_ = m.xi;
   reset_xi0_ = false;
+  if (logged && connectivity_) {
+    // A dead robot is no node of the graph: it neither relays nor tells.
+    live_positions_.clear();
+    ConnectivityRow row{t_s, {}, {}};
+    for (const TrueAgentState& a : agents) {
+      if (a.covering) live_positions_.push_back(a.pose.position());
+      row.lambda2_estimates.push_back(a.lambda2_estimate);
+    }
+    row.truth = true_connectivity(*connectivity_, live_positions_);
+    log_.connectivity.push_back(std::move(row));
+  }
   if (logged) {
     log_.metrics.push_back({t_s, m, xi0_ > 0.0 ? m.xi / xi0_ : 0.0});
     for (std::size_t i = 0; i < agents.size(); ++i) {

@@ -3,6 +3,8 @@
 // (time-varying tasks), and when due the metrics and agent rows of the log and the task-map
 // snapshots. A retask makes the truth follow the new task, and ξ/ξ0 is measured from its start.
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "runner/run_log.hpp"
 #include "scenario/scenario.hpp"
 #include "world/ground_truth.hpp"
+#include "world/obstacle_world.hpp"
 
 namespace dfcov::sim {
 
@@ -19,6 +22,8 @@ struct TrueAgentState {
   Pose pose{};
   bool covering = true;  // alive: its ADF counts in the coverage, its samples in I
   std::string_view mode;  // read during record() only
+  // The agent's own λ̂2 (connectivity enabled), NaN when it has none.
+  double lambda2_estimate = std::numeric_limits<double>::quiet_NaN();
 };
 
 class StepRecorder {
@@ -48,6 +53,13 @@ class StepRecorder {
   std::vector<ctrl::CoverageSample> samples_;
   std::vector<ctrl::PlacedAdf> covering_;
   std::vector<Vec2> bodies_;
+  // The parameters of the true graph; unset when the scenario has none.
+  std::optional<ctrl::ConnectivityParams> connectivity_;
+  std::vector<Vec2> live_positions_;
+  // The obstacles at any instant, and the cells outside every static one.
+  ObstacleWorld obstacles_;
+  std::vector<bool> reachable_;
+  std::vector<Vec2> all_bodies_;
 };
 
 std::int64_t step_of(double t_s, double period_s);

@@ -6,6 +6,7 @@ add_library(dfcov_sim_scenario STATIC
   agents_section.cpp
   collision_section.cpp
   comms_section.cpp
+  connectivity_section.cpp
   cost_section.cpp
   diagnostics.cpp
   faults_section.cpp
@@ -14,11 +15,18 @@ add_library(dfcov_sim_scenario STATIC
   key_suggestion.cpp
   load_scenario.cpp
   number_text.cpp
+  obstacle_checks.cpp
+  obstacle_motion_table.cpp
+  obstacle_radii.cpp
+  obstacle_shape_table.cpp
+  obstacles_section.cpp
   output_section.cpp
+  point_list.cpp
   raster_csv.cpp
   raster_value_check.cpp
   retask_section.cpp
   scenario_error.cpp
+  sensor_table.cpp
   table_view.cpp
   task_section.cpp
   time_section.cpp
@@ -30,6 +38,6 @@ target_include_directories(dfcov_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 # toml++ stays an implementation detail: no public header includes it. Its headers are
 # imported (hence SYSTEM) includes, so the strict warnings do not apply to them.
 target_link_libraries(dfcov_sim_scenario
-  PUBLIC dfcov_controller
+  PUBLIC dfcov_controller dfcov_sim_obstacles
   PRIVATE tomlplusplus::tomlplusplus)
 dfcov_warnings(dfcov_sim_scenario)

@@ -7,7 +7,7 @@ namespace dfcov::sim::scenario_read {
 const std::vector<std::string_view>& shared_agent_keys() {
   static const std::vector<std::string_view> keys = {
       "dynamics", "adf", "steering", "look_ahead_m", "limits", "gains", "guard_share",
-      "descent_check", "switching"};
+      "descent_check", "switching", "sensor"};
   return keys;
 }
 

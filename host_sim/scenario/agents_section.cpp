@@ -4,6 +4,7 @@
 
 #include "scenario/agent_check.hpp"
 #include "scenario/agent_fields.hpp"
+#include "scenario/sensor_table.hpp"
 #include "scenario/toml_fields.hpp"
 
 namespace dfcov::sim::scenario_read {
@@ -11,7 +12,7 @@ namespace dfcov::sim::scenario_read {
 namespace {
 
 std::vector<std::string_view> agent_keys() {
-  std::vector<std::string_view> keys = {"id", "start"};
+  std::vector<std::string_view> keys = {"id", "start", "leader"};
   const auto& shared = shared_agent_keys();
   keys.insert(keys.end(), shared.begin(), shared.end());
   return keys;
@@ -58,6 +59,31 @@ std::optional<Pose> read_start(const TableView& agent, const std::optional<GridS
   return pose;
 }
 
+// leader = true is the one connectivity choice an agent makes for itself: the parameters are
+// the team's, in [connectivity]. Read from the agent's own table only, so that [defaults]
+// cannot make the whole team leaders.
+bool read_leader(const TableView& agent, const ConnectivityRead& team, Diagnostics& diag) {
+  const TableView own = agent.filtered([](std::size_t layer) { return layer == 0; });
+  const Field<bool> leader = get_bool(own, "leader", Need::optional, diag);
+  if (leader.present && !team.written) {
+    diag.error(leader.origin.place, leader.origin.path +
+                                        ": needs a [connectivity] table (the leader is that of the team's "
+                                        "connectivity control)");
+    return false;
+  }
+  return leader.value.value_or(false);
+}
+
+// The estimator's messages name their sender, and id 0 names no one: the controller refuses
+// to configure it (ctrl::Lambda2Estimator::configure), so the file is told here.
+void check_id_for_connectivity(const TableView& agent, std::optional<std::uint16_t> id,
+                               const ctrl::ConnectivityParams& connectivity, Diagnostics& diag) {
+  if (!connectivity.enabled || id != std::uint16_t{0}) return;
+  const TableView::Found found = agent.find("id");
+  diag.error(place_of(*found.node), found.path + ": must be ≥ 1 with connectivity control (its messages "
+                                                 "use 0 for no agent), got 0");
+}
+
 }  // namespace
 
 AgentsRead read_agents(const TableView& root, const AgentsContext& context, Diagnostics& diag) {
@@ -67,6 +93,7 @@ AgentsRead read_agents(const TableView& root, const AgentsContext& context, Diag
              "id and start are given in each [[agents]]");
   // Checked once here so that a default nobody inherits is still type-checked.
   (void)read_agent_fields(defaults, AdfUse::partial, diag);
+  (void)read_sensor(defaults.sub("sensor", diag), diag);
 
   const TableView::Found found = root.find("agents");
   if (found.node == nullptr) {
@@ -95,19 +122,26 @@ AgentsRead read_agents(const TableView& root, const AgentsContext& context, Diag
     }
     TableView agent(*table, path);
     agent.add_fallback(defaults);
-    check_keys(agent, known, diag);
+    check_keys(agent, known, diag, {"connectivity"},
+               "the connectivity parameters are the team's, in [connectivity]; an agent only says "
+               "leader = true");
 
     const std::optional<std::uint16_t> id = read_id(agent, seen_ids, diag);
     out.ids_complete = out.ids_complete && id.has_value();
     const std::optional<Pose> start = read_start(agent, context.grid, diag);
     AgentFieldsRead fields = read_agent_fields(agent, AdfUse::complete, diag);
+    const bool leader = read_leader(agent, context.connectivity, diag);
 
     AgentSpec spec;
     spec.config = fields.config;
     spec.config.id = id.value_or(0);
     spec.config.period_s = context.period_s.value_or(spec.config.period_s);
     spec.config.radii = context.radii.value_or(spec.config.radii);
+    if (context.connectivity.params) spec.config.connectivity = *context.connectivity.params;
+    spec.config.connectivity.leader = leader;
+    check_id_for_connectivity(agent, id, spec.config.connectivity, diag);
     spec.start = start.value_or(Pose{});
+    spec.sensor = read_sensor(agent.sub("sensor", diag), diag).spec;
 
     AgentCheckContext check;
     check.agent_path = path;

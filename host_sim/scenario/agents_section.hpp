@@ -5,6 +5,7 @@
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/decide/collision_term.hpp"
+#include "scenario/connectivity_section.hpp"
 #include "scenario/diagnostics.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/table_view.hpp"
@@ -16,6 +17,7 @@ struct AgentsContext {
   std::optional<GridSpec> grid;
   std::optional<double> period_s;
   std::optional<ctrl::CollisionRadii> radii;
+  ConnectivityRead connectivity;  // the team's; each agent adds its own leader flag
 };
 
 struct AgentsRead {

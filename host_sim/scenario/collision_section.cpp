@@ -9,7 +9,8 @@ namespace dfcov::sim::scenario_read {
 
 std::optional<ctrl::CollisionRadii> read_collision(const TableView& collision, Diagnostics& diag) {
   const std::size_t errors_before = diag.count();
-  check_keys(collision, {"safety_m", "detection_m"}, diag);
+  // The obstacle radii share the table; obstacle_radii.cpp reads them.
+  check_keys(collision, {"safety_m", "detection_m", "obstacle_safety_m", "obstacle_detection_m"}, diag);
   ctrl::CollisionRadii radii;
   FieldOrigins origins;
   store(get_number(collision, "safety_m", Need::optional, diag), radii.safety_m, origins, "safety_m");

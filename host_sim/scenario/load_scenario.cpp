@@ -6,9 +6,13 @@
 #include "scenario/agents_section.hpp"
 #include "scenario/collision_section.hpp"
 #include "scenario/comms_section.hpp"
+#include "scenario/connectivity_section.hpp"
 #include "scenario/cost_section.hpp"
 #include "scenario/diagnostics.hpp"
 #include "scenario/faults_section.hpp"
+#include "scenario/obstacle_checks.hpp"
+#include "scenario/obstacle_radii.hpp"
+#include "scenario/obstacles_section.hpp"
 #include "scenario/file_text.hpp"
 #include "scenario/output_section.hpp"
 #include "scenario/retask_section.hpp"
@@ -26,7 +30,7 @@ using namespace scenario_read;
 
 const std::vector<std::string_view> kTopLevelKeys = {
     "name", "description", "world", "time", "task", "cost", "collision", "defaults", "agents",
-    "faults", "retask", "comms", "output"};
+    "faults", "retask", "comms", "connectivity", "obstacles", "obstacles_defaults", "output"};
 
 // A top-level table; a missing required one has no line to point at.
 TableView section(const TableView& root, std::string_view key, Need need, Diagnostics& diag) {
@@ -75,15 +79,24 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   const std::optional<TaskRead> task =
       task_view.present() ? read_task(task_view, grid, base_dir, diag) : std::nullopt;
 
+  // Before the agents: each agent's config carries the team's connectivity parameters.
+  const std::optional<CommsSpec> comms = read_comms(root.sub("comms", diag), diag);
+  const ConnectivityRead connectivity = read_connectivity(
+      root.sub("connectivity", diag), ConnectivityContext{count_listed_agents(root), comms, timing.period_s}, diag);
+
   AgentsContext agents_context;
   agents_context.grid = grid;
   agents_context.period_s = timing.period_s;
   agents_context.radii = radii;
+  agents_context.connectivity = connectivity;
   const AgentsRead agents = read_agents(root, agents_context, diag);
   std::vector<FaultSpec> faults = read_faults(root, agents, timing.duration_s, diag);
   std::vector<RetaskSpec> retasks = read_retasks(root, grid, base_dir, timing.duration_s, diag);
-  const std::optional<CommsSpec> comms = read_comms(root.sub("comms", diag), diag);
   OutputRead output = read_output(root.sub("output", diag), timing.duration_s, diag);
+  const std::optional<ctrl::ObstacleRadii> obstacle_radii = read_obstacle_radii(root.sub("collision", diag), diag);
+  ObstaclesRead obstacles = read_obstacles(root, grid, diag);
+  check_agents_among_obstacles(root, ObstacleCheckContext{&agents.agents, &obstacles, obstacle_radii, timing.period_s},
+                               diag);
 
   // Only meaningful when nothing was reported; the caller then hands it out.
   if (grid) s.grid = *grid;
@@ -99,6 +112,15 @@ void read_scenario(const toml::table& table, const std::filesystem::path& base_d
   s.faults = std::move(faults);
   s.retasks = std::move(retasks);
   if (comms) s.comms = *comms;
+  s.connectivity = connectivity.params;
+  s.obstacles = std::move(obstacles.obstacles);
+  s.obstacle_speed_bound_mps = obstacles.speed_bound_mps;
+  if (obstacle_radii) s.obstacle_radii = *obstacle_radii;
+  // Every controller is told the radii and the speed bound; the obstacles themselves it senses.
+  for (AgentSpec& agent : s.agents) {
+    agent.config.obstacles.radii = s.obstacle_radii;
+    agent.config.obstacles.speed_bound_mps = s.obstacle_speed_bound_mps;
+  }
   s.task_map_times_s = std::move(output.task_map_times_s);
 }
 

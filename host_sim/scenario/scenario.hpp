@@ -8,12 +8,16 @@
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/controller/decide/obstacle_term.hpp"
+#include "world/obstacle_spec.hpp"
+#include "world/proximity_sensor.hpp"
 
 namespace dfcov::sim {
 
 struct AgentSpec {
   ctrl::AgentConfig config{};  // config.id is the agent's id; period and radii come from the scenario
   Pose start{};
+  SensorSpec sensor{};  // its proximity sensor, played by the simulator
 };
 
 enum class FaultKind : std::uint8_t {
@@ -60,6 +64,16 @@ struct Scenario {
   std::vector<FaultSpec> faults;
   std::vector<RetaskSpec> retasks;  // in time order
   CommsSpec comms{};
+  // [connectivity] as written (team_size set, leader false), unset without the table. Each
+  // agent's config.connectivity is a copy with its own leader flag; this one is the truth's.
+  std::optional<ctrl::ConnectivityParams> connectivity;
+
+  // [[obstacles]]: the simulator's alone; the agents only sense them. The speed bound is what
+  // every controller is told (≥ every moving obstacle's speed); the radii are [collision]'s
+  // obstacle_safety_m and obstacle_detection_m.
+  std::vector<ObstacleSpec> obstacles;
+  double obstacle_speed_bound_mps = 0.0;
+  ctrl::ObstacleRadii obstacle_radii{};
 
   std::vector<double> task_map_times_s;  // when to draw the task map picture
 };

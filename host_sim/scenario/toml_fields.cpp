@@ -89,6 +89,18 @@ Field<std::string> get_string(const TableView& view, std::string_view key, Need 
   return field;
 }
 
+Field<bool> get_bool(const TableView& view, std::string_view key, Need need, Diagnostics& diag) {
+  Field<bool> field;
+  if (const toml::node* node = locate(view, key, need, diag, field)) {
+    if (const auto* b = node->as_boolean()) {
+      field.value = b->get();
+    } else {
+      report_type(*node, field.origin.path, "true or false", diag);
+    }
+  }
+  return field;
+}
+
 Field<std::vector<double>> get_numbers(const TableView& view, std::string_view key,
                                        std::size_t count, Need need, Diagnostics& diag) {
   Field<std::vector<double>> field;

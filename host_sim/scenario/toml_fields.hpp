@@ -28,6 +28,7 @@ Field<std::int64_t> get_integer(const TableView& view, std::string_view key, Nee
                                 Diagnostics& diag);
 Field<std::string> get_string(const TableView& view, std::string_view key, Need need,
                               Diagnostics& diag);
+Field<bool> get_bool(const TableView& view, std::string_view key, Need need, Diagnostics& diag);
 // An array of numbers; `count` > 0 demands exactly that many.
 Field<std::vector<double>> get_numbers(const TableView& view, std::string_view key,
                                        std::size_t count, Need need, Diagnostics& diag);

@@ -42,6 +42,8 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
 
   TruthMetrics m;
   std::size_t met = 0;
+  std::size_t reachable = 0;
+  std::size_t met_reachable = 0;
   for (std::int32_t row = 0; row < grid_.rows; ++row) {
     for (std::int32_t col = 0; col < grid_.cols; ++col) {
       const std::size_t cell = grid_.index(col, row);
@@ -49,11 +51,19 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
       const double cost = ctrl::cell_cost(cost_, desired, coverage_[cell]).cost;
       m.xi += cost;
       // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
-      if (information_ ? desired == 0.0 : cost == 0.0) ++met;
+      const bool cell_met = information_ ? desired == 0.0 : cost == 0.0;
+      if (cell_met) ++met;
+      if (!reachable_.empty() && !reachable_[cell]) continue;
+      ++reachable;
+      m.xi_reachable += cost;
+      if (cell_met) ++met_reachable;
     }
   }
   m.xi *= grid_.cell_area_m2();
+  m.xi_reachable *= grid_.cell_area_m2();
   m.covered_fraction = static_cast<double>(met) / static_cast<double>(grid_.cell_count());
+  m.covered_fraction_reachable =
+      reachable > 0 ? static_cast<double>(met_reachable) / static_cast<double>(reachable) : 1.0;
 
   m.min_pair_distance_m = std::numeric_limits<double>::infinity();
   m.min_obstacle_distance_m = std::numeric_limits<double>::infinity();

@@ -14,8 +14,15 @@ struct TruthMetrics {
   double xi = 0.0;                // ξ from the true cTDF (1.17)
   double covered_fraction = 0.0;  // share of weighted cells where the task is met (f(e) = 0)
   double min_pair_distance_m = 0.0;  // +inf with fewer than two agents
-  double min_obstacle_distance_m = 0.0;  // +inf: the worlds have no obstacles yet
+  // Signed distance of the agent nearest an obstacle surface (< 0: inside one); +inf without
+  // obstacles. Filled in by the step recorder, which knows the obstacles' time.
+  double min_obstacle_distance_m = 0.0;
   std::int32_t collisions = 0;    // pairs closer than the safety radius r
+  std::int32_t obstacle_collisions = 0;  // agents closer than r_o to an obstacle surface
+  // ξ and the covered share over the reachable cells only (centres outside every static
+  // obstacle): what the team can be asked to cover. Equal to the above without obstacles.
+  double xi_reachable = 0.0;
+  double covered_fraction_reachable = 0.0;
 };
 
 class GroundTruth {
@@ -36,6 +43,8 @@ class GroundTruth {
 
   const GridSpec& grid() const { return grid_; }
   const std::vector<double>& coverage() const { return coverage_; }  // d per cell
+  // Which cells count for the reachable metrics (map order); empty: every cell.
+  void set_reachable(std::vector<bool> reachable) { reachable_ = std::move(reachable); }
   // d* per cell at the last update.
   std::vector<double> desired_map() const;
 
@@ -46,6 +55,7 @@ class GroundTruth {
   std::unique_ptr<ctrl::TaskField> task_;  // large: kept off the stack
   std::unique_ptr<ctrl::CoverageEstimate> information_;  // the true I, fed with every sample
   std::vector<double> coverage_;
+  std::vector<bool> reachable_;
 };
 
 }  // namespace dfcov::sim

@@ -10,6 +10,12 @@ if(TARGET dfcov_agent_core)
                  LIBS dfcov_agent_file LABELS unit agent)
   dfcov_add_test(NAME test_agent_mission_decoder SOURCES test_mission_decoder.cpp
                  LIBS dfcov_agent_io LABELS unit agent)
+  dfcov_add_test(NAME test_agent_connectivity_conversions SOURCES test_connectivity_conversions.cpp
+                 LIBS dfcov_agent_io LABELS unit agent)
+  dfcov_add_test(NAME test_agent_obstacle_conversions SOURCES test_obstacle_conversions.cpp
+                 LIBS dfcov_agent_io LABELS unit agent)
+  dfcov_add_test(NAME test_agent_round_holdback SOURCES test_round_holdback.cpp
+                 LIBS dfcov_agent_core LABELS unit agent)
 
   # dfcov_add_agent_dds_test(NAME name SOURCES ... [LIBS ...]): + the loopback configuration.
   function(dfcov_add_agent_dds_test)
@@ -23,6 +29,8 @@ if(TARGET dfcov_agent_core)
   dfcov_add_agent_dds_test(NAME test_agent_loop_allocation
                            SOURCES test_agent_loop_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/dds/thread_counting_allocator.cpp
                            ${PROJECT_SOURCE_DIR}/tests/support/heap_interposer.cpp
+                           LIBS dfcov_agent_loop)
+  dfcov_add_agent_dds_test(NAME test_agent_consensus_rounds SOURCES test_agent_consensus_rounds.cpp
                            LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
   target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")

@@ -1,9 +1,13 @@
 // The agent file loader (firmware/agent/agent_file.hpp): every key of docs/processes.md lands in
 // AgentSettings; unknown keys, wrong types and bad values are errors naming FILE:LINE:COLUMN;
-// command-line overrides win over the file.
+// command-line overrides win over the file. [connectivity] and [obstacles] are written here from
+// the tables their readers walk (ctrl::kConnectivityRealFields, agent::kObstacleFields).
+#include <sstream>
 #include <string>
 
 #include "dfcov/agent/agent_file.hpp"
+#include "dfcov/agent/obstacle_fields.hpp"
+#include "dfcov/controller/connect/connectivity_params.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
 namespace {
@@ -177,6 +181,156 @@ void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
   expect_error("agent_id = 1\n[robot]\nguard_share = 1.5\n", "agent.toml: ", "the settings are rejected");
 }
 
+// The [connectivity] table, written from ctrl::kConnectivityRealFields: every real key at 1.1 ×
+// its default (inside every row's range, and k1 < k3 still holds), the others changed too.
+std::string connectivity_text(const ctrl::ConnectivityParams& p, const std::string& extra = "") {
+  std::ostringstream o;
+  o.precision(17);
+  o << "agent_id = 4\n[connectivity]\nenabled = " << (p.enabled ? "true" : "false")
+    << "\nleader = " << (p.leader ? "true" : "false") << "\nteam_size = " << p.team_size
+    << "\nrounds_per_period = " << p.rounds_per_period << "\n";
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) o << f.key << " = " << p.*f.member << "\n";
+  o << extra;
+  return o.str();
+}
+
+ctrl::ConnectivityParams changed_connectivity() {
+  ctrl::ConnectivityParams p;
+  p.enabled = true;
+  p.leader = true;
+  p.team_size = 6;
+  p.rounds_per_period = 3;
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) p.*f.member *= 1.1;
+  return p;
+}
+
+void every_connectivity_key_is_read(void** /*state*/) {
+  const ctrl::ConnectivityParams want = changed_connectivity();
+  AgentSettings s;
+  assert_string_equal(load(connectivity_text(want), s).c_str(), "");
+  const ctrl::ConnectivityParams& got = s.robot.connectivity;
+  assert_true(got.enabled);
+  assert_true(got.leader);
+  assert_int_equal(got.team_size, 6);
+  assert_int_equal(got.rounds_per_period, 3);
+  const ctrl::ConnectivityParams defaults;
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) {
+    assert_true(got.*f.member == want.*f.member);
+    assert_true(got.*f.member != defaults.*f.member);  // the key really moved the value
+  }
+  // Without the table: the controller's defaults, off.
+  assert_string_equal(load("agent_id = 4\n", s).c_str(), "");
+  assert_false(s.robot.connectivity.enabled);
+}
+
+void connectivity_errors_name_the_key(void** /*state*/) {
+  const ctrl::ConnectivityParams good = changed_connectivity();
+  expect_error(connectivity_text(good, "speed = 1.0\n"), "agent.toml:", "unknown key 'connectivity.speed'");
+  // A row's own range, with its meaning: the first bounded row, at twice its maximum.
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) {
+    if (f.max >= ctrl::kConnectivityUnbounded) continue;
+    ctrl::ConnectivityParams p = good;
+    p.*f.member = 2.0 * f.max;
+    expect_error(connectivity_text(p), "agent.toml:", "'connectivity." + std::string(f.key) + "' must be in");
+    expect_error(connectivity_text(p), "agent.toml:", f.doc);
+    break;
+  }
+  // Every row refuses a value below its minimum.
+  for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) {
+    ctrl::ConnectivityParams p = good;
+    p.*f.member = f.min - 1.0;
+    expect_error(connectivity_text(p), "agent.toml:", "'connectivity." + std::string(f.key) + "' must be");
+  }
+  expect_error("agent_id = 4\n[connectivity]\nenabled = true\n", "agent.toml:2:",
+               "'connectivity.team_size' (the team's size N, >= 2) is required");
+  expect_error("agent_id = 4\n[connectivity]\nenabled = true\nteam_size = 1\n", "agent.toml:4:", "is required");
+  expect_error("agent_id = 4\n[connectivity]\nenabled = 1\n", "agent.toml:3:", "must be true or false");
+  expect_error("agent_id = 4\n[connectivity]\nrounds_per_period = 0\n", "agent.toml:3:",
+               "'connectivity.rounds_per_period' must be in 1..");
+  expect_error("agent_id = 0\n[connectivity]\nenabled = true\nteam_size = 3\n", "agent.toml:3:",
+               "agent_id 0 cannot take part");
+  ctrl::ConnectivityParams crossed = good;
+  crossed.k1 = crossed.k3;
+  expect_error(connectivity_text(crossed), "agent.toml:", "must be below");
+}
+
+// The [obstacles] table, written from agent::kObstacleFields.
+std::string obstacles_text(const ctrl::ObstacleParams& p, const std::string& extra = "") {
+  std::ostringstream o;
+  o.precision(17);
+  o << "agent_id = 4\n[obstacles]\n";
+  for (const dfcov::agent::ObstacleField& f : dfcov::agent::kObstacleFields) {
+    o << f.key << " = " << dfcov::agent::value_of(f, p) << "\n";
+  }
+  o << extra;
+  return o.str();
+}
+
+// Every number away from its default, and every rule across keys still kept.
+ctrl::ObstacleParams changed_obstacles() {
+  ctrl::ObstacleParams p;
+  p.radii.safety_m = 0.45;
+  p.radii.detection_m = 1.6;
+  p.gain = 2.5;
+  p.speed_bound_mps = 0.3;
+  p.memory.resolution_m = 0.12;
+  p.memory.erase_width_m = 0.04;
+  p.memory.timeout_s = 7.5;
+  p.memory.static_after_s = 0.5;
+  return p;
+}
+
+void every_obstacle_key_is_read(void** /*state*/) {
+  const ctrl::ObstacleParams want = changed_obstacles();
+  AgentSettings s;
+  assert_string_equal(load(obstacles_text(want), s).c_str(), "");
+  const ctrl::ObstacleParams defaults;
+  for (const dfcov::agent::ObstacleField& f : dfcov::agent::kObstacleFields) {
+    std::printf("obstacles.%s = %g\n", f.key, dfcov::agent::value_of(f, s.robot.obstacles));
+    assert_true(dfcov::agent::value_of(f, s.robot.obstacles) == dfcov::agent::value_of(f, want));
+    assert_true(dfcov::agent::value_of(f, s.robot.obstacles) != dfcov::agent::value_of(f, defaults));
+  }
+  // The rows reach the members they say (a table that swapped two rows would pass the above).
+  assert_true(s.robot.obstacles.radii.safety_m == 0.45);
+  assert_true(s.robot.obstacles.radii.detection_m == 1.6);
+  assert_true(s.robot.obstacles.gain == 2.5);
+  assert_true(s.robot.obstacles.speed_bound_mps == 0.3);
+  assert_true(s.robot.obstacles.memory.resolution_m == 0.12);
+  assert_true(s.robot.obstacles.memory.erase_width_m == 0.04);
+  assert_true(s.robot.obstacles.memory.timeout_s == 7.5);
+  assert_true(s.robot.obstacles.memory.static_after_s == 0.5);
+  // Without the table: the controller's defaults.
+  assert_string_equal(load("agent_id = 4\n", s).c_str(), "");
+  for (const dfcov::agent::ObstacleField& f : dfcov::agent::kObstacleFields) {
+    assert_true(dfcov::agent::value_of(f, s.robot.obstacles) == dfcov::agent::value_of(f, defaults));
+  }
+}
+
+void obstacle_errors_name_the_key(void** /*state*/) {
+  const ctrl::ObstacleParams good = changed_obstacles();
+  expect_error(obstacles_text(good, "range_m = 5.0\n"), "agent.toml:11:", "unknown key 'obstacles.range_m'");
+  // Every row refuses a negative value, on its own line, with its meaning.
+  int line = 3;
+  for (const dfcov::agent::ObstacleField& f : dfcov::agent::kObstacleFields) {
+    ctrl::ObstacleParams p = good;
+    f.value(p) = -1.0;
+    const std::string where = "agent.toml:" + std::to_string(line++) + ":";
+    expect_error(obstacles_text(p), where, "'obstacles." + std::string(f.key) + "' must be");
+    expect_error(obstacles_text(p), where, f.doc);
+  }
+  ctrl::ObstacleParams inverted = good;
+  inverted.radii.detection_m = inverted.radii.safety_m;
+  expect_error(obstacles_text(inverted), "agent.toml:4:",
+               "'obstacles.detection_m' must be greater than obstacles.safety_m");
+  ctrl::ObstacleParams wide = good;
+  wide.memory.erase_width_m = 0.061;
+  expect_error(obstacles_text(wide), "agent.toml:8:", "'obstacles.erase_width_m' must be at most half of");
+  // An obstacle faster than the guard can leave room for breaks the robot's speed rule.
+  expect_error("agent_id = 1\n[robot]\nmax_speed_mps = 2.0\n[obstacles]\nspeed_bound_mps = 3.0\n", "agent.toml:3:",
+               "above what the safety guard allows with this period, guard_share, radii and [obstacles]");
+  expect_error("agent_id = 1\n[obstacles]\ngain = \"high\"\n", "agent.toml:3:", "must be a number");
+}
+
 void defaults_need_only_an_id(void** /*state*/) {
   AgentSettings s;
   assert_string_equal(load("agent_id = 5\n", s).c_str(), "");
@@ -194,6 +348,10 @@ int main() {
       cmocka_unit_test(every_key_is_read),
       cmocka_unit_test(overrides_win),
       cmocka_unit_test(unknown_keys_and_bad_values_are_errors_with_lines),
+      cmocka_unit_test(every_connectivity_key_is_read),
+      cmocka_unit_test(connectivity_errors_name_the_key),
+      cmocka_unit_test(every_obstacle_key_is_read),
+      cmocka_unit_test(obstacle_errors_name_the_key),
       cmocka_unit_test(defaults_need_only_an_id),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -1,12 +1,16 @@
 // Two DdsLinks over Cyclone on the loopback configuration (CYCLONEDDS_URI set by ctest):
-//  - what agent 1 publishes (pose, tile, claim, descriptor) reaches agent 2 field by field;
+//  - what agent 1 publishes (pose, tile with its occupied bits, claim, descriptor, connectivity
+//    state) reaches agent 2 field by field;
 //  - a mission written reliable + transient-local before a late joiner starts still reaches it;
 //  - a full inbox drops its oldest sample and counts it;
 //  - wait_arrival() wakes for a `wake_on` topic and not for others, and a SimClock in the
-//    inbox always has the MocapPose written before it there too (the link's round order).
+//    inbox always has the MocapPose written before it there too (the link's round order);
+//  - a ProximityScan reaches only the agent it is about, "no return" (+inf) intact.
 // Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "dds_test_support.hpp"
@@ -66,7 +70,7 @@ void assert_same_adf(const dfcov_msg_AdfParams& a, const dfcov_msg_AdfParams& b)
 
 void published_messages_arrive_intact(void** /*state*/) {
   const auto kinds = topic_mask(Topic::agent_pose, Topic::coverage_tile, Topic::waypoint_claim,
-                                Topic::agent_descriptor);
+                                Topic::agent_descriptor, Topic::connectivity_state);
   auto sender = started_link(1, kinds, 0);
   auto receiver = started_link(2, 0, kinds);
 
@@ -86,6 +90,9 @@ void published_messages_arrive_intact(void** /*state*/) {
   tile.coverage_per_count = 3.0518509475997192e-05;
   for (std::size_t i = 0; i < dfcov_msg_kTileCells; ++i) tile.counts[i] = static_cast<std::uint16_t>(i * 257u + 11u);
   tile.counts[dfcov_msg_kTileCells - 1] = 65535;
+  tile.occupied[0] = 0x8000000000000001ull;
+  tile.occupied[1] = 0x0123456789abcdefull;
+  tile.occupied[3] = 0xfedcba9876543210ull;
 
   dfcov_msg_WaypointClaim claim{};
   claim.source_id = 1;
@@ -103,11 +110,26 @@ void published_messages_arrive_intact(void** /*state*/) {
   descriptor.collision_radius_m = 0.5;
   descriptor.comms_radius_m = 30.0;
 
+  // Every number distinct and none exactly representable in fewer bits, so a swapped or
+  // truncated member shows.
+  dfcov_msg_ConnectivityState connectivity{};
+  connectivity.source_id = 1;
+  connectivity.time_s = 12.3125;
+  connectivity.x_m = -4.1;
+  connectivity.y_m = 29.9;
+  connectivity.state.x = -1.7320508075688772;
+  connectivity.state.z_mean = 1.0e-7;
+  connectivity.state.w_mean = -0.3;
+  connectivity.state.z_square = 0.9321;
+  connectivity.state.w_square = 2.5e3;
+
   dfcov_msg_AgentPose got_pose{};
   dfcov_msg_CoverageTile got_tile{};
   dfcov_msg_WaypointClaim got_claim{};
   dfcov_msg_AgentDescriptor got_descriptor{};
+  dfcov_msg_ConnectivityState got_connectivity{};
   bool have_pose = false, have_tile = false, have_claim = false, have_descriptor = false;
+  bool have_connectivity = false;
   // Best-effort poses sent before discovery are lost: keep publishing until all have arrived.
   const bool all = wait_until(
       [&] {
@@ -115,18 +137,21 @@ void published_messages_arrive_intact(void** /*state*/) {
         have_tile = receiver->take(got_tile) || have_tile;
         have_claim = receiver->take(got_claim) || have_claim;
         have_descriptor = receiver->take(got_descriptor) || have_descriptor;
-        return have_pose && have_tile && have_claim && have_descriptor;
+        have_connectivity = receiver->take(got_connectivity) || have_connectivity;
+        return have_pose && have_tile && have_claim && have_descriptor && have_connectivity;
       },
       [&] {
         assert_int_equal(static_cast<int>(sender->publish(pose)), static_cast<int>(Status::ok));
         assert_int_equal(static_cast<int>(sender->publish(tile)), static_cast<int>(Status::ok));
         assert_int_equal(static_cast<int>(sender->publish(claim)), static_cast<int>(Status::ok));
         assert_int_equal(static_cast<int>(sender->publish(descriptor)), static_cast<int>(Status::ok));
+        assert_int_equal(static_cast<int>(sender->publish(connectivity)), static_cast<int>(Status::ok));
       });
   assert_true(have_pose);
   assert_true(have_tile);
   assert_true(have_claim);
   assert_true(have_descriptor);
+  assert_true(have_connectivity);
   assert_true(all);
 
   assert_int_equal(got_pose.agent_id, 1);
@@ -142,6 +167,7 @@ void published_messages_arrive_intact(void** /*state*/) {
   assert_int_equal(got_tile.tile_row, -1);
   assert_true(got_tile.coverage_per_count == tile.coverage_per_count);
   for (std::size_t i = 0; i < dfcov_msg_kTileCells; ++i) assert_int_equal(got_tile.counts[i], tile.counts[i]);
+  for (std::size_t w = 0; w < dfcov_msg_kTileOccupiedWords; ++w) assert_true(got_tile.occupied[w] == tile.occupied[w]);
 
   assert_int_equal(got_claim.source_id, 1);
   assert_true(got_claim.time_s == claim.time_s);
@@ -157,6 +183,16 @@ void published_messages_arrive_intact(void** /*state*/) {
   assert_true(got_descriptor.collision_radius_m == descriptor.collision_radius_m);
   assert_true(got_descriptor.comms_radius_m == descriptor.comms_radius_m);
 
+  assert_int_equal(got_connectivity.source_id, 1);
+  assert_true(got_connectivity.time_s == connectivity.time_s);
+  assert_true(got_connectivity.x_m == connectivity.x_m);
+  assert_true(got_connectivity.y_m == connectivity.y_m);
+  assert_true(got_connectivity.state.x == connectivity.state.x);
+  assert_true(got_connectivity.state.z_mean == connectivity.state.z_mean);
+  assert_true(got_connectivity.state.w_mean == connectivity.state.w_mean);
+  assert_true(got_connectivity.state.z_square == connectivity.state.z_square);
+  assert_true(got_connectivity.state.w_square == connectivity.state.w_square);
+
   // Counters agree with what happened on both sides.
   assert_true(sender->counters(Topic::agent_pose).written >= 1);
   assert_int_equal(sender->counters(Topic::agent_pose).write_failed, 0);
@@ -168,6 +204,8 @@ void published_messages_arrive_intact(void** /*state*/) {
   // A link writes only its own agent's instance of an own-keyed topic.
   pose.agent_id = 7;
   assert_int_equal(static_cast<int>(sender->publish(pose)), static_cast<int>(Status::invalid_argument));
+  connectivity.source_id = 7;
+  assert_int_equal(static_cast<int>(sender->publish(connectivity)), static_cast<int>(Status::invalid_argument));
   // ...and only the topics it was started with.
   dfcov_msg_AgentStatus status{};
   status.agent_id = 1;
@@ -315,7 +353,7 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
   for (std::uint64_t step = 1; step <= kSteps; ++step) {
     world->hold_wakes();
     (void)world->publish(dfcov_msg_MocapPose{1, 0.05 * step, 1.0, 2.0, 0.5});
-    (void)world->publish(dfcov_msg_SimClock{step, 0.05 * step, 0.05});
+    (void)world->publish(dfcov_msg_SimClock{step, 0.05 * step, 0.05, 0});
     world->release_wakes();
     dfcov_msg_SimClock clock{};
     bool got = false;
@@ -335,6 +373,45 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
               static_cast<unsigned long long>(kSteps), static_cast<unsigned long long>(clocks_without_fix));
   assert_true(clocks >= kSteps * 9 / 10);
   assert_int_equal(clocks_without_fix, 0);
+  agent->stop();
+  world->stop();
+}
+
+// The simulator's sweep reaches its agent only, with "no return" (+inf) and the maximum range
+// as they were written.
+void a_scan_reaches_its_agent_with_no_return_intact(void** /*state*/) {
+  auto world = started_link(0, topic_mask(Topic::proximity_scan), 0);
+  auto agent = started_link(1, 0, topic_mask(Topic::proximity_scan));
+  dfcov_msg_ProximityScan scan{};
+  scan.agent_id = 1;
+  scan.time_s = 3.05;
+  scan.max_range_m = 4.7f;
+  scan.count = 3;
+  scan.ranges_m[0] = 1.25f;
+  scan.ranges_m[1] = std::numeric_limits<float>::infinity();
+  scan.ranges_m[2] = 4.7f;
+  scan.bearings_rad[1] = 2.0943952f;
+  scan.bearings_rad[2] = -2.0943952f;
+  dfcov_msg_ProximityScan other = scan;
+  other.agent_id = 2;
+  dfcov_msg_ProximityScan got{};
+  // Best effort: keep sending until one arrives (the first ones may precede discovery).
+  const bool arrived = wait_until([&] { return agent->take(got); }, [&] {
+    (void)world->publish(other);
+    (void)world->publish(scan);
+  });
+  assert_true(arrived);
+  assert_int_equal(got.agent_id, 1);
+  assert_true(got.time_s == scan.time_s);
+  assert_true(got.max_range_m == 4.7f);
+  assert_int_equal(got.count, 3);
+  assert_true(got.ranges_m[0] == 1.25f);
+  assert_true(std::isinf(got.ranges_m[1]) && got.ranges_m[1] > 0.0f);
+  assert_true(got.ranges_m[2] == 4.7f);
+  assert_true(got.bearings_rad[1] == scan.bearings_rad[1]);
+  assert_true(got.bearings_rad[2] == scan.bearings_rad[2]);
+  while (agent->take(got)) assert_int_equal(got.agent_id, 1);  // another agent's never reaches us
+  assert_true(agent->counters(Topic::proximity_scan).ignored >= 1);
   agent->stop();
   world->stop();
 }
@@ -369,6 +446,7 @@ int main() {
       cmocka_unit_test(late_joiner_receives_the_mission),
       cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
       cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
+      cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

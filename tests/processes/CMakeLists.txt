@@ -23,9 +23,15 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   dfcov_add_processes_test(NAME test_processes_effective SOURCES test_processes_effective.cpp INTERFACES 3)
   dfcov_add_processes_test(NAME test_processes_retask SOURCES test_processes_retask.cpp INTERFACES 4)
   dfcov_add_processes_test(NAME test_processes_realtime SOURCES test_processes_realtime.cpp INTERFACES 2)
+  dfcov_add_processes_test(NAME test_processes_connectivity SOURCES test_processes_connectivity.cpp INTERFACES 4)
+  target_link_libraries(test_processes_connectivity PRIVATE dfcov_controller)  # link_weight, for the truth
+  dfcov_add_processes_test(NAME test_processes_obstacles SOURCES test_processes_obstacles.cpp INTERFACES 3)
   # Refusals checked before anything starts (no DDS traffic, no CAN).
   dfcov_add_test(NAME test_process_mode_refusal SOURCES test_process_mode_refusal.cpp LIBS dfcov_sim_processes
                  LABELS scenario)
+  # The agent file dfsim writes is the one dfagent reads (no processes, no CAN).
+  dfcov_add_test(NAME test_process_agent_file SOURCES test_process_agent_file.cpp
+                 LIBS dfcov_sim_processes dfcov_agent_file LABELS scenario)
 endif()
 
 # The [[retask]] table of the scenario loader (no processes, no CAN).

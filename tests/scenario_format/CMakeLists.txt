@@ -7,3 +7,16 @@ dfcov_add_test(NAME test_scenario_format
 target_compile_definitions(test_scenario_format PRIVATE
   DFCOV_SCENARIO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DFCOV_SCENARIO_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/scenario-format.md")
+# The obstacle part of the format: [[obstacles]], [obstacles_defaults], the obstacle radii and
+# the agents' sensors.
+dfcov_add_test(NAME test_scenario_obstacles
+  SOURCES test_scenario_obstacles.cpp
+  LIBS dfcov_sim_scenario)
+target_compile_definitions(test_scenario_obstacles PRIVATE
+  DFCOV_SCENARIO_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/scenario-format.md")
+# [connectivity] and leader: every key of the controller's parameter table, every error at its place.
+dfcov_add_test(NAME test_connectivity_section
+  SOURCES test_connectivity_section.cpp
+  LIBS dfcov_sim_scenario)
+target_compile_definitions(test_connectivity_section PRIVATE
+  DFCOV_SCENARIO_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/scenario-format.md")

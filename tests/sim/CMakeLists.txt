@@ -2,7 +2,16 @@
 dfcov_add_test(NAME test_deployment_scenarios SOURCES test_deployment_scenarios.cpp LIBS dfcov_sim LABELS scenario)
 dfcov_add_test(NAME test_discrete_safety SOURCES test_discrete_safety.cpp LIBS dfcov_sim LABELS scenario)
 dfcov_add_test(NAME test_run_outputs SOURCES test_run_outputs.cpp LIBS dfcov_sim LABELS scenario)
+dfcov_add_test(NAME test_run_comparison SOURCES test_run_comparison.cpp LIBS dfcov_sim LABELS sim)
 dfcov_add_test(NAME test_effective_coverage SOURCES test_effective_coverage.cpp LIBS dfcov_sim LABELS scenario)
-foreach(t test_deployment_scenarios test_discrete_safety test_run_outputs test_effective_coverage)
+# Connectivity: the true λ2 against its closed form, the estimators in the in-process runner.
+dfcov_add_test(NAME test_true_connectivity SOURCES test_true_connectivity.cpp LIBS dfcov_sim LABELS unit)
+dfcov_add_test(NAME test_connectivity_in_process SOURCES test_connectivity_in_process.cpp LIBS dfcov_sim LABELS scenario)
+dfcov_add_test(NAME test_connectivity_scenarios SOURCES test_connectivity_scenarios.cpp LIBS dfcov_sim LABELS scenario)
+# Obstacles: the shipped experiments and a randomised campaign sized for CI.
+dfcov_add_test(NAME test_obstacle_scenarios SOURCES test_obstacle_scenarios.cpp LIBS dfcov_sim LABELS scenario)
+dfcov_add_test(NAME test_obstacle_campaign SOURCES test_obstacle_campaign.cpp LIBS dfcov_sim LABELS scenario)
+foreach(t test_deployment_scenarios test_discrete_safety test_run_outputs test_effective_coverage
+          test_connectivity_in_process test_connectivity_scenarios test_obstacle_scenarios test_obstacle_campaign)
   target_compile_definitions(${t} PRIVATE DFCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 endforeach()

@@ -41,7 +41,9 @@ void writes_every_output_with_the_contract_headers(void** /*state*/) {
   const dfcov::sim::WrittenOutputs out = dfcov::sim::write_run_outputs(s, log, dir);
   if (!out.error.empty()) fail_msg("%s", out.error.c_str());
   const std::string metrics = read_file(dir + "/metrics.csv");
-  assert_true(metrics.rfind("t,xi,xi_norm,covered_fraction,min_pair_distance,min_obstacle_distance,collisions\n", 0) == 0);
+  assert_true(metrics.rfind("t,xi,xi_norm,covered_fraction,min_pair_distance,min_obstacle_distance,collisions,"
+                            "obstacle_collisions,xi_reachable,covered_fraction_reachable\n",
+                            0) == 0);
   assert_true(read_file(dir + "/agents.csv").rfind("t,id,x,y,theta,mode,estimate_error\n", 0) == 0);
   const std::string summary = read_file(dir + "/summary.json");
   assert_non_null(std::strstr(summary.c_str(), "\"scenario\": \"deployment-uniform\""));

@@ -18,6 +18,9 @@ dfcov_add_test(NAME test_switching_policy SOURCES test_switching_policy.cpp LIBS
 dfcov_add_test(NAME test_waypoint_term SOURCES test_waypoint_term.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_effective_tick SOURCES test_effective_tick.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_stall_switch SOURCES test_stall_switch.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_obstacle_term SOURCES test_obstacle_term.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_obstacle_memory SOURCES test_obstacle_memory.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_connectivity SOURCES test_connectivity.cpp LIBS dfcov_controller LABELS unit)
 
 # Zero heap use in the run phase. The test replaces the process's allocation functions, so it
 # is its own program. DFCOV_ZERO_ALLOC_STEPS counts team steps of 8 agent ticks each: 10,000

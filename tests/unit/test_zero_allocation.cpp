@@ -7,10 +7,13 @@
 // case first proves the counter sees each kind of allocation. A third case runs the
 // time-varying tasks: 5 agents on a 100 m × 100 m map at 1 m, effective coverage then
 // persistent coverage from half-way, DFCOV_ZERO_ALLOC_TV_STEPS steps, and every step each agent
-// also receives every other agent's pose sample, waypoint claim and one coverage tile.
+// also receives every other agent's pose sample, waypoint claim and one coverage tile, runs
+// its connectivity rounds (estimator state exchanged each round; one agent leads) and takes a
+// proximity scan of a wall (obstacle memory, barrier, obstacle guard, σ = 0 cells).
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <new>
 #include <vector>
@@ -234,6 +237,28 @@ NeighbourState g_tv_neighbours[kTvAgents - 1];
 dfcov::ctrl::CoverageSample g_tv_samples[kTvAgents];
 dfcov::ctrl::WaypointClaim g_tv_claims[kTvAgents];
 dfcov::ctrl::CoverageTile g_tv_tiles[kTvAgents];  // ~0.5 KB each: static too
+dfcov::ctrl::ConnectivityMessage g_tv_rounds[kTvAgents];
+dfcov::ctrl::ProximityScan g_tv_scan;
+
+// A sweep of 16 beams around `pose` that sees a wall along y = 36 when it is within 5 m:
+// the obstacle memory, the barrier and the obstacle guard all run, and cells get σ = 0.
+void fill_scan(std::uint16_t id, double t_s, const Pose& pose, dfcov::ctrl::ProximityScan& scan) {
+  scan.agent_id = id;
+  scan.time_s = t_s;
+  scan.sensor_pose = pose;
+  scan.max_range_m = 5.0;
+  scan.count = 16;
+  for (std::size_t k = 0; k < 16; ++k) {
+    auto& beam = scan.beams[k];
+    beam.bearing_rad = 2.0 * dfcov::kPi * static_cast<double>(k) / 16.0;
+    const double world_rad = pose.theta_rad + beam.bearing_rad;
+    const double dy = 36.0 - pose.y_m;
+    const double along = std::sin(world_rad);
+    const double range = std::fabs(along) > 1e-6 ? dy / along : std::numeric_limits<double>::infinity();
+    beam.returned = range > 0.0 && range <= 5.0;
+    beam.range_m = beam.returned ? range : 0.0;
+  }
+}
 
 void time_varying_team_runs_without_heap(void** /*state*/) {
   const GridSpec grid{0.0, 0.0, 1.0, 100, 100};
@@ -248,6 +273,11 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
     g_tv_configs[i] = config_for(i < 3 ? i : i + 1);  // 3 Gaussian integrators, 2 FoV unicycles
     g_tv_configs[i].id = static_cast<std::uint16_t>(200 + i);
     g_tv_configs[i].switching.idle_recheck_s = 2.0;
+    // Connectivity on (its estimator rounds and term run every step), agent 0 a leader.
+    g_tv_configs[i].connectivity.enabled = true;
+    g_tv_configs[i].connectivity.team_size = kTvAgents;
+    g_tv_configs[i].connectivity.range_m = 60.0;
+    g_tv_configs[i].connectivity.leader = i == 0;
     assert_status(g_agents[i].configure(g_tv_configs[i], grid), Status::ok);
     assert_status(g_agents[i].set_mission(effective), Status::ok);
     g_tv_poses[i] = Pose{15.0 + 17.5 * i, 20.0 + 12.0 * (i % 2), 0.7 * i};
@@ -261,6 +291,8 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
   int tiles_merged = 0;
   int mode_ticks[4] = {0, 0, 0, 0};
   int active_claims = 0;
+  int connectivity_links = 0;
+  int obstacle_ticks = 0;
   double min_distance = INFINITY;
   double moved_m = 0.0;
 
@@ -272,8 +304,21 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
       }
     }
     const double now = 0.05 * (step + 1);
+    const int rounds = g_tv_configs[0].connectivity.rounds_per_period;
+    for (int round = 0; round < rounds; ++round) {
+      const double t_round = now - 0.05 + 0.05 * (round + 1) / rounds;
+      for (int j = 0; j < kTvAgents; ++j) g_tv_rounds[j] = g_agents[j].connectivity_message();
+      for (int i = 0; i < kTvAgents; ++i) {
+        for (int j = 0; j < kTvAgents; ++j) {
+          if (j != i && !dfcov::is_ok(g_agents[i].receive_connectivity(g_tv_rounds[j]))) ++message_failures;
+        }
+        if (!dfcov::is_ok(g_agents[i].connectivity_round(t_round, g_tv_poses[i]))) ++message_failures;
+      }
+    }
     Command commands[kTvAgents];
     for (int i = 0; i < kTvAgents; ++i) {
+      fill_scan(g_tv_configs[i].id, now, g_tv_poses[i], g_tv_scan);
+      if (!dfcov::is_ok(g_agents[i].receive_scan(g_tv_scan))) ++message_failures;
       int m = 0;
       for (int j = 0; j < kTvAgents; ++j) {
         if (j == i) continue;
@@ -292,6 +337,8 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
         if (failures++ == 0) first_failure = s;
       }
       ++mode_ticks[static_cast<int>(report.mode) & 3];
+      connectivity_links += report.connectivity_links;
+      obstacle_ticks += report.obstacle_points_used > 0 ? 1 : 0;
       commands[i] = report.command;
     }
     // Broadcast after every agent has ticked, so no message is newer than its receiver.
@@ -344,6 +391,9 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
   assert_int_equal(message_failures, 0);
   // The messages were used, and the agents moved and never collided.
   assert_true(samples_integrated > 0);
+  assert_true(connectivity_links > kTvSteps * kTvAgents);  // the estimator really had neighbours
+  print_message("%d ticks had obstacle points within R_o\n", obstacle_ticks);
+  assert_true(obstacle_ticks > 0);  // the barrier and the obstacle guard really ran
   assert_int_equal(tiles_merged, kTvSteps * kTvAgents * (kTvAgents - 1));
   assert_true(moved_m > 0.01 * kTvSteps * kTvAgents * 0.05);
   assert_true(min_distance > 0.5);

@@ -2,135 +2,19 @@
 
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <sstream>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "agent_file_connectivity.hpp"
+#include "agent_file_obstacles.hpp"
+#include "agent_file_reader.hpp"
 
 namespace dfcov::agent {
 
 namespace {
 
-enum class Bound { any, positive, non_negative };
-
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  void error_at(const toml::source_region& where, const std::string& message) {
-    std::ostringstream line;
-    line << source_ << ':' << where.begin.line << ':' << where.begin.column << ": " << message;
-    errors_.push_back(line.str());
-  }
-  void error_in_file(const std::string& message) { errors_.push_back(source_ + ": " + message); }
-  std::string joined() const {
-    std::string all;
-    for (const std::string& e : errors_) all += e + '\n';
-    return all;
-  }
-  bool failed() const { return !errors_.empty(); }
-
-  // Unknown keys of a table are errors: a typo must not silently fall back to a default.
-  void check_keys(const toml::table& table, const std::string& path, const std::vector<std::string>& allowed) {
-    for (const auto& [key, node] : table) {
-      bool known = false;
-      for (const std::string& a : allowed) known = known || a == key.str();
-      if (!known) {
-        std::string list;
-        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        error_at(key.source(), "unknown key '" + qualified(path, std::string(key.str())) + "' (expected one of: " +
-                                   list + ")");
-      }
-    }
-  }
-
-  const toml::table* sub(const toml::table& root, const std::string& name) {
-    const toml::node* node = root.get(name);
-    if (node == nullptr) return nullptr;
-    if (!node->is_table()) {
-      error_at(node->source(), "'" + name + "' must be a table ([" + name + "])");
-      return nullptr;
-    }
-    return node->as_table();
-  }
-
-  void number(const toml::table* table, const std::string& path, const std::string& key, Bound bound, double& out) {
-    if (table == nullptr) return;
-    const toml::node* node = table->get(key);
-    if (node == nullptr) return;
-    double v = 0.0;
-    if (const auto* f = node->as_floating_point()) {
-      v = f->get();
-    } else if (const auto* i = node->as_integer()) {
-      v = static_cast<double>(i->get());
-    } else {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be a number");
-      return;
-    }
-    if (!std::isfinite(v)) {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be finite");
-      return;
-    }
-    if (bound == Bound::positive && !(v > 0.0)) {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be > 0");
-      return;
-    }
-    if (bound == Bound::non_negative && v < 0.0) {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be >= 0");
-      return;
-    }
-    out = v;
-  }
-
-  bool integer(const toml::table* table, const std::string& path, const std::string& key, std::int64_t lo,
-               std::int64_t hi, std::int64_t& out) {
-    if (table == nullptr) return false;
-    const toml::node* node = table->get(key);
-    if (node == nullptr) return false;
-    const auto* i = node->as_integer();
-    if (i == nullptr) {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be an integer");
-      return false;
-    }
-    if (i->get() < lo || i->get() > hi) {
-      error_at(node->source(), "'" + qualified(path, key) + "' must be in " + std::to_string(lo) + ".." +
-                                   std::to_string(hi) + ", got " + std::to_string(i->get()));
-      return false;
-    }
-    out = i->get();
-    return true;
-  }
-
-  // Index of the value among `choices`, or -1 when absent or wrong (the latter reported).
-  int choice(const toml::table* table, const std::string& path, const std::string& key,
-             const std::vector<std::string>& choices) {
-    if (table == nullptr) return -1;
-    const toml::node* node = table->get(key);
-    if (node == nullptr) return -1;
-    const auto* s = node->as_string();
-    std::string list;
-    for (const std::string& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-    if (s != nullptr) {
-      for (std::size_t i = 0; i < choices.size(); ++i) {
-        if (s->get() == choices[i]) return static_cast<int>(i);
-      }
-    }
-    error_at(node->source(), "'" + qualified(path, key) + "' must be one of " + list);
-    return -1;
-  }
-
-  const toml::node* node_of(const toml::table* table, const std::string& key) {
-    return table == nullptr ? nullptr : table->get(key);
-  }
-
- private:
-  static std::string qualified(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  std::string source_;
-  std::vector<std::string> errors_;
-};
+using detail::Bound;
+using detail::Reader;
 
 void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   if (can == nullptr) return;
@@ -275,7 +159,7 @@ void check_across_keys(Reader& r, const toml::table& root, const AgentSettings& 
   }
   if (c.guard_share < 1.0 && c.limits.max_speed_mps > ctrl::max_safe_speed_mps(c)) {
     report(at("robot", "max_speed_mps"), "'robot.max_speed_mps' is above what the safety guard allows with this "
-                                         "period, guard_share and radii (" +
+                                         "period, guard_share, radii and [obstacles] (" +
                                              std::to_string(ctrl::max_safe_speed_mps(c)) + " m/s)");
   }
 }
@@ -293,7 +177,8 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
     return r.joined();
   }
   AgentSettings s;
-  r.check_keys(root, "", {"agent_id", "loop", "dds", "can", "robot", "adf", "switching", "comms"});
+  r.check_keys(root, "", {"agent_id", "loop", "dds", "can", "robot", "adf", "switching", "comms", "connectivity",
+                          "obstacles"});
   std::int64_t id = 0;
   const bool has_id = r.integer(&root, "", "agent_id", 0, 65535, id);
   if (!has_id && root.get("agent_id") == nullptr && !overrides.agent_id) r.error_in_file("'agent_id' is required");
@@ -314,6 +199,10 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   read_adf(r, r.sub(root, "adf"), s.robot.adf);
   read_switching(r, r.sub(root, "switching"), s.robot.switching);
   read_comms(r, r.sub(root, "comms"), s.comms);
+  const toml::table* connectivity = r.sub(root, "connectivity");
+  detail::read_connectivity(r, connectivity, s.robot.connectivity);
+  const toml::table* obstacles = r.sub(root, "obstacles");
+  detail::read_obstacles(r, obstacles, s.robot.obstacles);
 
   if (overrides.agent_id) {
     if (*overrides.agent_id < 0 || *overrides.agent_id > 65535) {
@@ -341,7 +230,10 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   s.agent_id = static_cast<std::uint16_t>(id);
   s.robot.id = s.agent_id;
   s.robot.period_s = s.period_s;
-  check_across_keys(r, root, s);
+  // The obstacle radii first: the speed rule of check_across_keys needs them sound.
+  detail::check_obstacles(r, obstacles, s.robot.obstacles);
+  if (!r.failed()) check_across_keys(r, root, s);
+  if (!r.failed()) detail::check_connectivity(r, connectivity, s.agent_id, s.robot.connectivity);
   if (r.failed()) return r.joined();
   const Status status = validate(s);
   if (!is_ok(status)) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dfcov/agent/consensus_rounds.hpp"
 #include "dfcov/agent/fault_bits.hpp"
 #include "dfcov/controller/decide/motion_model.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
@@ -10,6 +11,7 @@ namespace dfcov::agent {
 
 static_assert(kMaxTilesPerTick <= static_cast<std::int32_t>(dds::MessageTraits<dfcov_msg_CoverageTile>::kOutboxDepth),
               "a tick's tiles must fit the link's tile outbox (they go out in one round)");
+static_assert(ctrl::kMaxConsensusRounds <= 255, "SimClock.round is an octet");
 
 namespace {
 
@@ -102,12 +104,18 @@ bool AgentLoop::poll_lockstep() {
     ready_polls_ = 0;
     return false;
   }
+  // Newer: a later step, or (connectivity) a later consensus round of the step ticked last.
+  const std::int32_t rounds = consensus_rounds(settings_.robot.connectivity);
+  const auto newer = [rounds](const dfcov_msg_SimClock& c, std::uint64_t step, std::uint8_t round) {
+    if (c.step != step) return c.step > step;
+    return step > 0 && c.round > round && c.round < rounds;
+  };
   dfcov_msg_SimClock clock{};
   dfcov_msg_SimClock latest{};
   bool fresh = false;
   while (link_.take(clock)) {
-    const std::uint64_t newest = fresh ? latest.step : counters_.last_step;
-    if (clock.step > newest && std::isfinite(clock.time_s)) {
+    const bool is_newer = fresh ? newer(clock, latest.step, latest.round) : newer(clock, counters_.last_step, last_round_);
+    if (is_newer && std::isfinite(clock.time_s)) {
       latest = clock;
       fresh = true;
     } else {
@@ -122,7 +130,13 @@ bool AgentLoop::poll_lockstep() {
     }
     return false;
   }
+  if (latest.step == counters_.last_step) {
+    last_round_ = latest.round;
+    lockstep_round(latest);
+    return false;
+  }
   counters_.last_step = latest.step;
+  last_round_ = 0;
   // The step's MocapPose was delivered before its clock, possibly after the take above.
   take_mocap();
   tick(latest.time_s, latest.step, true);
@@ -139,9 +153,27 @@ bool AgentLoop::serve_lockstep() {
 
 void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
   if (!set_up_ || shut_down_) return;
-  if (first_now_s_ < 0.0) first_now_s_ = now_s;
+  const auto rounds = static_cast<std::uint64_t>(consensus_rounds(settings_.robot.connectivity));
+  const bool control_due = monotonic_calls_++ % rounds == 0;
+  const double t_s = monotonic_time_s(now_s);
+  take_missions();
+  take_mocap();
+  if (!control_due) {
+    if (connectivity_on()) {
+      consensus_round(t_s);
+      publish(to_msg(controller_.connectivity_message()));
+    }
+    return;
+  }
+  // Overruns of the calls between two ticks show in the tick's fault bit.
   const bool overrun = overruns > counters_.loop_overruns;
   counters_.loop_overruns = overruns;
+  tick_faults_ = overrun ? kFaultLoopOverrun : 0u;
+  tick(t_s, 0, false);
+}
+
+double AgentLoop::monotonic_time_s(double now_s) {
+  if (first_now_s_ < 0.0) first_now_s_ = now_s;
   dfcov_msg_SimClock clock{};
   while (link_.take(clock)) {
     if (!std::isfinite(clock.time_s)) {
@@ -155,10 +187,7 @@ void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
   // The simulator's epoch when there is one, so every agent's stamps compare; else our own.
   double t_s = has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_) : now_s - first_now_s_;
   if (t_s < last_t_s_) t_s = last_t_s_;  // a SimClock behind our extrapolation: time does not go back
-  take_missions();
-  take_mocap();
-  tick_faults_ = overrun ? kFaultLoopOverrun : 0u;
-  tick(t_s, 0, false);
+  return t_s;
 }
 
 void AgentLoop::act(const ctrl::Command& command, double t_s) {
@@ -192,7 +221,15 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   // (b, c) missions and the fix were taken by the caller; the pose, then the team around it
   pose_ = sense_pose(t_s);
   table_.set_own_pose(pose_);
+  take_scans(t_s);
   take_neighbours(t_s);
+  // Round 0 of the period's consensus rounds, at our new pose: the tick uses its estimate.
+  state_due_ = connectivity_on();
+  if (state_due_) {
+    consensus_round(t_s);
+  } else {
+    take_connectivity(t_s);
+  }
 
   // (d) the controller
   ctrl::TickReport report;
@@ -249,6 +286,7 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
     }
     publish(to_msg(controller_.own_claim()));
   }
+  if (state_due_) publish(to_msg(controller_.connectivity_message()));
   faults_ = tick_faults_;
   dfcov_msg_AgentStatus status{};
   status.agent_id = settings_.agent_id;
@@ -259,6 +297,7 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.faults = faults_;
   status.rejected_samples = verdicts_.rejected();
   status.controller_errors = static_cast<std::uint32_t>(counters_.controller_errors);
+  status.scans_used = static_cast<std::uint32_t>(counters_.scans_used);
   publish(status);
 }
 

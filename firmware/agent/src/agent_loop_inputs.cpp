@@ -7,6 +7,11 @@
 
 namespace dfcov::agent {
 
+namespace {
+// Stamps and tick times are sums of periods: equal ones may differ in the last bits.
+constexpr double kStampSlack_s = 1e-9;
+}  // namespace
+
 void AgentLoop::take_missions() {
   while (link_.take(mission_msg_)) {
     const std::uint32_t id = mission_msg_.mission_id;
@@ -105,6 +110,31 @@ Pose AgentLoop::sense_pose(double t_s) {
   }
   ++counters_.odometry_ticks;
   return settings_.can.ideal() ? odometry_ : base_.odometry();
+}
+
+// The sensor's sweeps, placed at the tick's pose. In lockstep the scan of step k arrives with
+// its clock, stamped t_k, and the pose is that of t_k; in monotonic mode a scan up to a period
+// old is still placed at the tick's pose, off by at most one period's travel. Before a mission
+// there is no memory to feed: the inbox is drained unread.
+void AgentLoop::take_scans(double now_s) {
+  const bool monotonic = settings_.clock == ClockKind::monotonic;
+  ScanWindow window{settings_.agent_id, last_scan_s_, now_s,
+                    (monotonic ? 1.0 : 0.5) * settings_.period_s + kStampSlack_s,
+                    0.5 * settings_.period_s + kStampSlack_s};
+  while (link_.take(scan_msg_)) {
+    if (!has_mission_) continue;
+    Verdict v = scan_verdict(scan_msg_, window);
+    if (v == Verdict::accepted) {
+      from_msg(scan_msg_, pose_, scan_);
+      v = scan_verdict(controller_.receive_scan(scan_));
+    }
+    if (v == Verdict::accepted) {
+      last_scan_s_ = scan_msg_.time_s;
+      window.last_scan_s = last_scan_s_;
+      ++counters_.scans_used;
+    }
+    verdicts_.count(v);
+  }
 }
 
 void AgentLoop::take_neighbours(double now_s) {

@@ -4,6 +4,9 @@
 
 namespace dfcov::agent {
 
+static_assert(ctrl::kTileCells == dfcov_msg_kTileCells && ctrl::kTileOccupiedWords == dfcov_msg_kTileOccupiedWords,
+              "the wire tile mirrors the controller's");
+
 namespace {
 bool finite(const dfcov_msg_AdfParams& a) {
   return std::isfinite(a.amplitude) && std::isfinite(a.sigma_x_m) && std::isfinite(a.sigma_y_m) &&
@@ -100,6 +103,7 @@ void from_msg(const dfcov_msg_CoverageTile& m, ctrl::CoverageTile& out) {
   out.tile_row = m.tile_row;
   out.coverage_per_count = m.coverage_per_count;
   for (std::size_t i = 0; i < out.counts.size(); ++i) out.counts[i] = m.counts[i];
+  for (std::size_t w = 0; w < out.occupied.size(); ++w) out.occupied[w] = m.occupied[w];
 }
 
 void to_msg(const ctrl::CoverageTile& t, dfcov_msg_CoverageTile& out) {
@@ -109,6 +113,7 @@ void to_msg(const ctrl::CoverageTile& t, dfcov_msg_CoverageTile& out) {
   out.tile_row = t.tile_row;
   out.coverage_per_count = t.coverage_per_count;
   for (std::size_t i = 0; i < t.counts.size(); ++i) out.counts[i] = t.counts[i];
+  for (std::size_t w = 0; w < t.occupied.size(); ++w) out.occupied[w] = t.occupied[w];
 }
 
 ctrl::WaypointClaim from_msg(const dfcov_msg_WaypointClaim& m) {

@@ -40,6 +40,13 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
               static_cast<unsigned long long>(c.odometry_ticks), static_cast<unsigned long long>(c.controller_errors),
               static_cast<unsigned long long>(c.publish_failures), static_cast<unsigned long long>(c.loop_overruns),
               static_cast<unsigned long long>(c.clock_ignored), loop.faults(), v.rejected());
+  std::printf(" consensus_rounds=%llu consensus_round_errors=%llu consensus_states_held=%llu "
+              "consensus_states_dropped=%llu consensus_states_late=%llu lambda2_estimate=%.6g",
+              static_cast<unsigned long long>(c.consensus_rounds), static_cast<unsigned long long>(c.consensus_round_errors),
+              static_cast<unsigned long long>(c.consensus_states_held),
+              static_cast<unsigned long long>(c.consensus_states_dropped),
+              static_cast<unsigned long long>(c.consensus_states_late), loop.lambda2_estimate());
+  std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
   for (std::size_t i = 1; i < dfcov::agent::kVerdictCount; ++i) {
     const auto verdict = static_cast<Verdict>(i);
     std::printf(" %s=%u", dfcov::agent::verdict_name(verdict), v.of(verdict));
@@ -94,7 +101,8 @@ int main(int argc, char** argv) {
     // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock.
     while (g_stop_requested == 0) (void)g_loop.serve_lockstep();
   } else {
-    runtime::PeriodicTimer timer(static_cast<std::int64_t>(settings.period_s * 1e9));
+    // One call per consensus round: every R-th is the control tick (AgentLoop::tick_monotonic).
+    runtime::PeriodicTimer timer(static_cast<std::int64_t>(agent::monotonic_timer_period_s(settings) * 1e9));
     while (g_stop_requested == 0) {
       timer.wait_next();
       g_loop.tick_monotonic(runtime::monotonic_now_s(), timer.overruns());

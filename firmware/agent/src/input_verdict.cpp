@@ -14,6 +14,7 @@ const char* verdict_name(Verdict verdict) {
     case Verdict::bad_params: return "bad_params";
     case Verdict::table_full: return "table_full";
     case Verdict::out_of_range: return "out_of_range";
+    case Verdict::not_ours: return "not_ours";
   }
   return "unknown";
 }

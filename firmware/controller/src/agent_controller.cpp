@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dfcov/controller/connect/connectivity_term.hpp"
 #include "dfcov/controller/decide/coverage_term.hpp"
 #include "dfcov/controller/decide/descent_check.hpp"
 #include "dfcov/controller/decide/motion_model.hpp"
@@ -22,12 +23,42 @@ constexpr double kMaxDescentShrink = 0.9;
 double guarded_radius_m(const CollisionRadii& radii) {
   return radii.safety_m + 0.02 * (radii.detection_m - radii.safety_m);
 }
+double guarded_obstacle_radius_m(const ObstacleRadii& radii) {
+  return radii.safety_m + 0.02 * (radii.detection_m - radii.safety_m);
+}
+
+// Adds a position term's gradient to a pose gradient. A unicycle steered directly turns only by
+// the θ part, which a position term lacks: it could never turn towards (or away from) what the
+// term is about. For a unicycle the term acts on its look-ahead point p̃ = q + l[cos θ, sin θ],
+// whose θ-derivative l(−sin θ, cos θ)·∇ gives it that part.
+void add_position_term(Vec3& total, const Vec2& gradient, DynamicsKind dynamics, double theta_rad,
+                       double look_ahead_m) {
+  total.head<2>() += gradient;
+  if (dynamics == DynamicsKind::unicycle) {
+    total.z() += look_ahead_m * (-std::sin(theta_rad) * gradient.x() + std::cos(theta_rad) * gradient.y());
+  }
+}
 }  // namespace
+
+Status validate(const ObstacleParams& params) {
+  Status s = validate(params.radii);
+  if (is_ok(s)) s = validate(params.memory);
+  if (!is_ok(s)) return s;
+  if (!std::isfinite(params.gain) || !std::isfinite(params.speed_bound_mps)) return Status::not_finite;
+  if (params.gain < 0.0 || params.speed_bound_mps < 0.0) return Status::invalid_argument;
+  return Status::ok;
+}
 
 double max_safe_speed_mps(const AgentConfig& config) {
   // The guard only sees neighbours within R. One beyond R may be ignored only if no step can
   // close the share of the gap the guard would allow it: share·(R − guarded radius).
-  return config.guard_share * (config.radii.detection_m - guarded_radius_m(config.radii)) / config.period_s;
+  const double among_agents =
+      config.guard_share * (config.radii.detection_m - guarded_radius_m(config.radii)) / config.period_s;
+  // The same for sensed obstacle points beyond R_o, which may come on at their speed bound.
+  const ObstacleRadii& o = config.obstacles.radii;
+  const double among_obstacles = config.guard_share * (o.detection_m - guarded_obstacle_radius_m(o)) / config.period_s -
+                                 config.obstacles.speed_bound_mps;
+  return std::min(among_agents, among_obstacles);
 }
 
 Status validate(const AgentConfig& config) {
@@ -36,6 +67,8 @@ Status validate(const AgentConfig& config) {
   if (is_ok(s)) s = validate(config.radii);
   if (is_ok(s)) s = validate(config.switching);
   if (is_ok(s)) s = validate(StepGuardParams{config.radii.safety_m, config.period_s, config.guard_share});
+  if (is_ok(s)) s = validate(config.connectivity);
+  if (is_ok(s)) s = validate(config.obstacles);
   if (!is_ok(s)) return s;
   if (!std::isfinite(config.look_ahead_m) || !std::isfinite(config.gains.coverage) ||
       !std::isfinite(config.gains.collision) || !std::isfinite(config.gains.waypoint)) {
@@ -61,9 +94,13 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   if (is_ok(s) && !WorkArea::fits(grid, config.adf, config.limits.max_speed_mps * config.period_s)) {
     s = Status::capacity_exceeded;
   }
+  if (is_ok(s) && config.connectivity.enabled) s = lambda2_.configure(config.connectivity, config.id);
+  if (is_ok(s)) s = obstacles_.configure(config.obstacles.memory, grid);
   if (!is_ok(s)) return s;
   config_ = config;
   grid_ = grid;
+  last_round_s_ = 0.0;
+  last_round_position_ = Vec2::Zero();
   claims_.clear();
   mode_ = Mode::coverage;
   allowed_fraction_ = 1.0;
@@ -132,7 +169,16 @@ SampleOutcome AgentController::receive_sample(const CoverageSample& sample) {
 Status AgentController::receive_tile(const CoverageTile& tile) {
   if (!has_mission_ || !is_time_varying(mission_.task.kind)) return Status::not_configured;
   if (tile.source_id == config_.id) return Status::invalid_argument;
-  return estimate_.merge_tile(tile);
+  const Status s = estimate_.merge_tile(tile);
+  if (!is_ok(s)) return s;
+  // merge_tile has checked the tile's place on the map; cells past the map's edge are skipped.
+  for (std::int32_t k = 0; k < kTileCells; ++k) {
+    if (((tile.occupied[static_cast<std::size_t>(k / 64)] >> (k % 64)) & 1u) == 0) continue;
+    const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
+    const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;
+    if (col < grid_.cols && row < grid_.rows) weights_[grid_.index(col, row)] = 0.0f;
+  }
+  return Status::ok;
 }
 
 Status AgentController::next_tile(CoverageTile& tile) {
@@ -140,7 +186,66 @@ Status AgentController::next_tile(CoverageTile& tile) {
   const std::int32_t count = estimate_.tile_cols() * estimate_.tile_rows();
   const std::int32_t index = next_tile_index_;
   next_tile_index_ = (next_tile_index_ + 1) % count;
-  return estimate_.make_tile(config_.id, index % estimate_.tile_cols(), index / estimate_.tile_cols(), tile);
+  const Status s = estimate_.make_tile(config_.id, index % estimate_.tile_cols(), index / estimate_.tile_cols(), tile);
+  if (!is_ok(s)) return s;
+  tile.occupied.fill(0);
+  for (std::int32_t k = 0; k < kTileCells; ++k) {
+    const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
+    const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;
+    if (col < grid_.cols && row < grid_.rows && obstacles_.occupied(grid_.index(col, row))) {
+      tile.occupied[static_cast<std::size_t>(k / 64)] |= std::uint64_t{1} << (k % 64);
+    }
+  }
+  return Status::ok;
+}
+
+Status AgentController::receive_connectivity(const ConnectivityMessage& message) {
+  if (!configured_ || !config_.connectivity.enabled) return Status::not_configured;
+  return lambda2_.receive(message);
+}
+
+Status AgentController::connectivity_round(double time_s, const Pose& pose) {
+  if (!configured_ || !config_.connectivity.enabled) return Status::not_configured;
+  if (!std::isfinite(time_s) || !is_finite(pose)) return Status::not_finite;
+  const double dt_s = config_.period_s / config_.connectivity.rounds_per_period;
+  const Status s = lambda2_.round(time_s, pose.position(), dt_s);
+  last_round_s_ = time_s;
+  last_round_position_ = pose.position();
+  return s;
+}
+
+ConnectivityMessage AgentController::connectivity_message() const {
+  return lambda2_.message(last_round_s_, last_round_position_);
+}
+
+Status AgentController::receive_scan(const ProximityScan& scan) {
+  if (!configured_) return Status::not_configured;
+  if (scan.agent_id != config_.id) return Status::unknown_id;
+  const Status s = obstacles_.add_scan(scan);
+  if (!is_ok(s)) return s;
+  // An occupied cell carries no error: nobody should chase coverage it can never give.
+  for (const std::uint32_t cell : obstacles_.newly_occupied_cells()) weights_[cell] = 0.0f;
+  obstacles_.clear_newly_occupied_cells();
+  return Status::ok;
+}
+
+Vec2 AgentController::sense_obstacles(const TickInput& input, TickReport& report) {
+  const ObstacleParams& p = config_.obstacles;
+  const Vec2 own = input.pose.position();
+  obstacles_.positions_near(own, p.radii.detection_m, obstacle_positions_);
+  const ObstacleTerm term = obstacle_term(p.radii, own, obstacle_positions_.view());
+  report.obstacle_points_used = static_cast<std::uint16_t>(obstacle_positions_.size());
+  report.nearest_obstacle_m = term.nearest_m;
+  // The guard's bodies: every point that may now be within R_o, each as far from where it was
+  // seen as the speed bound allows by the end of the coming step (an obstacle does not keep a
+  // guard of its own, so its move during the step is ours to leave room for).
+  obstacles_.points_near(own, p.radii.detection_m, input.time_s, p.speed_bound_mps, obstacle_points_);
+  obstacle_bodies_.clear();
+  for (const ObstaclePoint& point : obstacle_points_) {
+    const double age_s = std::max(0.0, input.time_s - point.seen_s);
+    (void)obstacle_bodies_.push_back(GuardBody{point.position, p.speed_bound_mps * (age_s + config_.period_s)});
+  }
+  return p.gain * term.gradient;
 }
 
 Status AgentController::receive_claim(const WaypointClaim& claim) {
@@ -185,7 +290,15 @@ Vec3 AgentController::switch_and_guide(const TickInput& input, const Vec3& cover
 
   const Switch decision = decide_switch(sw, in);
   if (decision == Switch::to_coverage) mode_ = Mode::coverage;
-  if (decision == Switch::find_waypoint) {
+  // With connectivity on, only leaders explore by waypoints (docs/framework.md §12.3): a
+  // follower heading for its own far waypoint would pull against the graph until the two
+  // balance and the team stands still. A follower whose surroundings are covered waits and
+  // lets the connectivity term carry it after the leaders.
+  const bool explores = !config_.connectivity.enabled || config_.connectivity.leader;
+  if (decision == Switch::find_waypoint && !explores) {
+    last_search_s_ = input.time_s;
+    mode_ = Mode::idle;
+  } else if (decision == Switch::find_waypoint) {
     claimed_points_.clear();
     for (const WaypointClaim& c : claims_) {
       // A claim stamped later than now (a clock that restarted) is as doubtful as an old one.
@@ -273,7 +386,8 @@ void AgentController::sense_neighbours(const TickInput& input, TickReport& repor
   }
 }
 
-double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, Command& command, TickReport& report) {
+double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, const Vec2& unbounded,
+                                         Command& command, TickReport& report) {
   // Shorten the step until the charged potential change is ≤ 0. A quadratic model through the
   // linear prediction ∇Φ·Δp and the failed trial picks the next length, so a tick costs one or
   // two extra own-ADF rows passes, not a long halving chain.
@@ -281,8 +395,15 @@ double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, Co
   double scale = 1.0;
   for (std::int32_t attempt = 0;; ++attempt) {
     const Pose next = predict_pose(pose, command, config_.period_s);
-    const PotentialChange change =
+    PotentialChange change =
         potential_change(work_, mission_.cost, config_.adf, pose, next, barrier_bodies_.view(), params);
+    change.first_order = unbounded.dot(next.position() - pose.position());
+    // l_o is infinite within r_o of a remembered point: no model may buy such a step.
+    for (const Vec2& point : obstacle_positions_) {
+      if ((next.position() - point).norm() <= config_.obstacles.radii.safety_m) {
+        change.first_order = std::numeric_limits<double>::infinity();
+      }
+    }
     ++report.descent_passes;
     report.descent = change;
     if (change.charged() <= 0.0) return scale;
@@ -331,6 +452,21 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   Vec3 total = switching ? switch_and_guide(input, coverage.gradient) : config_.gains.coverage * coverage.gradient;
   const Vec2 avoid = collision_gradient(config_.radii, own, nearby_positions_.view());
   total.head<2>() += config_.gains.collision * avoid;
+  // Connectivity acts in every mode: a waypoint must not pull an agent out of the graph.
+  Vec2 connect = Vec2::Zero();
+  if (config_.connectivity.enabled) {
+    report.lambda2_estimate = lambda2_.lambda2();
+    report.connectivity_links = static_cast<std::uint16_t>(lambda2_.links());
+    if (!config_.connectivity.leader) {
+      connect = connectivity_gradient(config_.connectivity, report.lambda2_estimate,
+                                      lambda2_.lambda2_gradient(input.time_s, own));
+    }
+    report.connectivity_gradient = connect;
+    add_position_term(total, connect, config_.dynamics, input.pose.theta_rad, config_.look_ahead_m);
+  }
+  // Obstacles repel in every mode.
+  const Vec2 repel = sense_obstacles(input, report);
+  add_position_term(total, repel, config_.dynamics, input.pose.theta_rad, config_.look_ahead_m);
 
   // A waypoint is a point to reach: a unicycle steers its look-ahead point onto it.
   const Steering steering = mode_ == Mode::waypoint ? Steering::look_ahead : effective_steering();
@@ -339,11 +475,15 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   report.saturation_scale = saturate(config_.limits, command);
   const StepGuardParams guard{guarded_radius_m(config_.radii), config_.period_s, config_.guard_share};
   report.guard_scale = report.overflow_stop ? 0.0 : step_guard_scale(guard, input.pose, command, guarded_.view());
+  const StepGuardParams obstacle_guard{guarded_obstacle_radius_m(config_.obstacles.radii), config_.period_s,
+                                       config_.guard_share};
+  report.obstacle_guard_scale = step_guard_scale(obstacle_guard, input.pose, command, obstacle_bodies_.view());
+  report.guard_scale = std::min(report.guard_scale, report.obstacle_guard_scale);
   command.scale(report.guard_scale);
 
   // Only coverage mode descends ξ; the waypoint law does not, by design.
   if (mode_ == Mode::coverage && config_.descent_check && report.guard_scale > 0.0) {
-    report.descent_scale = limit_to_descent(input.pose, total, command, report);
+    report.descent_scale = limit_to_descent(input.pose, total, connect + repel, command, report);
   }
   if (mode_ == Mode::coverage) {
     allowed_fraction_ = report.guard_scale * report.descent_scale;

@@ -13,11 +13,13 @@ constexpr dds_duration_t kIdleWait_ns = DDS_MSECS(100);
 constexpr dds_attach_t kGuardTag = 1;
 
 // Write and delivery order within a round: a mission's density tiles before it, sensor data
-// before the clock it belongs to, the clock and StepDone last (see dds_link.hpp).
+// and consensus states before the clock (round) they belong to, the clock and StepDone last
+// (see dds_link.hpp).
 constexpr std::array<Topic, kTopicCount> kRoundOrder = {
-    Topic::density_tile,   Topic::mission,       Topic::agent_descriptor, Topic::agent_pose,
-    Topic::agent_status,   Topic::coverage_sample, Topic::coverage_tile,  Topic::waypoint_claim,
-    Topic::mocap_pose,     Topic::proximity_scan, Topic::sim_clock,       Topic::step_done};
+    Topic::density_tile,   Topic::mission,         Topic::agent_descriptor, Topic::agent_pose,
+    Topic::agent_status,   Topic::coverage_sample, Topic::coverage_tile,    Topic::waypoint_claim,
+    Topic::connectivity_state, Topic::mocap_pose,  Topic::proximity_scan,   Topic::sim_clock,
+    Topic::step_done};
 
 constexpr bool lists_every_topic_once() {
   std::uint32_t seen = 0;

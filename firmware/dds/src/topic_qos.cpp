@@ -27,6 +27,7 @@ QosChoice choice_for(Topic topic) {
     case Topic::sim_clock: return {true, true, 1};
     case Topic::mocap_pose: return {false, false, 1};
     case Topic::proximity_scan: return {false, false, 1};
+    case Topic::connectivity_state: return {false, false, 1};  // latest round wins
   }
   return {true, false, 1};
 }

@@ -16,6 +16,7 @@ const char* topic_name(Topic topic) {
     case Topic::sim_clock: return "dfcov/SimClock";
     case Topic::mocap_pose: return "dfcov/MocapPose";
     case Topic::proximity_scan: return "dfcov/ProximityScan";
+    case Topic::connectivity_state: return "dfcov/ConnectivityState";
   }
   return "dfcov/unknown";
 }

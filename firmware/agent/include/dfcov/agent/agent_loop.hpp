@@ -7,13 +7,17 @@
 // The object is large (the controller ~1.6 MB, the DDS link ~0.5 MB, a raster buffer):
 // give it static storage, or allocate it before the run phase.
 #include <cstdint>
+#include <limits>
 
 #include "dfcov/agent/agent_settings.hpp"
+#include "dfcov/agent/connectivity_conversions.hpp"
 #include "dfcov/agent/conversions.hpp"
 #include "dfcov/agent/input_verdict.hpp"
 #include "dfcov/agent/mission_decoder.hpp"
 #include "dfcov/agent/neighbour_table.hpp"
 #include "dfcov/agent/raster_assembler.hpp"
+#include "dfcov/agent/round_holdback.hpp"
+#include "dfcov/agent/scan_conversions.hpp"
 #include "dfcov/can_bus/drive_bus_link.hpp"
 #include "dfcov/controller/agent_controller.hpp"
 #include "dfcov/dds/dds_link.hpp"
@@ -35,7 +39,20 @@ struct LoopCounters {
   std::uint64_t can_transmit_failures = 0;
   std::uint64_t loop_overruns = 0;        // monotonic: from the periodic timer
   std::uint64_t base_unhealthy_ticks = 0;
+  std::uint64_t consensus_rounds = 0;        // λ2 estimator rounds run (R per control period)
+  std::uint64_t consensus_round_errors = 0;  // rounds the estimator refused (it restarts itself)
+  std::uint64_t consensus_states_held = 0;   // neighbours' states that arrived a round early
+  std::uint64_t consensus_states_dropped = 0;  // early states dropped: more senders than fit
+  // States handed over a round or more after the one they were meant for: in lockstep, a
+  // neighbour's state that reached us after the simulator's clock of the next round (the two
+  // travel different paths, docs/processes.md); in monotonic mode, timers that drift apart.
+  std::uint64_t consensus_states_late = 0;
+  std::uint64_t scans_used = 0;           // proximity scans the controller took in
 };
+
+// The period of dfagent's timer in monotonic mode: the control period divided into its
+// consensus rounds (one tick_monotonic() call each).
+double monotonic_timer_period_s(const AgentSettings& settings);
 
 class AgentLoop {
  public:
@@ -46,7 +63,8 @@ class AgentLoop {
 
   // Lockstep, called in a polling loop. Before joining it waits for a mission (and its raster)
   // and then publishes AgentDescriptor and StepDone{0}; after, it runs one tick per new SimClock
-  // step. True when it ticked.
+  // step, and one consensus round per later round of the same step (SimClock.round ≥ 1,
+  // connectivity only). True when it ticked.
   bool poll_lockstep();
   // poll_lockstep(), and when it did not tick, sleeps until the link delivers a clock or a
   // mission, or kLockstepWait_ns passes (so a stop request and the "ready" repeats get
@@ -55,8 +73,9 @@ class AgentLoop {
   bool serve_lockstep();
   bool joined() const { return joined_; }
 
-  // Monotonic, called once per timer period at monotonic time now_s; `overruns` is the
-  // timer's count so far.
+  // Monotonic, called once per timer period (monotonic_timer_period_s) at monotonic time now_s;
+  // `overruns` is the timer's count so far. Every consensus_rounds()-th call is a control tick
+  // (which runs round 0), the calls between run the period's other rounds.
   void tick_monotonic(double now_s, std::uint64_t overruns);
 
   // Orderly stop frames for the drives (when there is a base), then the DDS link. Idempotent.
@@ -67,6 +86,8 @@ class AgentLoop {
   const VerdictCounters& verdicts() const { return verdicts_; }
   const Pose& pose() const { return pose_; }
   ctrl::Mode mode() const { return mode_; }
+  // The controller's λ̂2 after its last round; NaN without connectivity or a mission.
+  double lambda2_estimate() const;
   std::uint32_t faults() const { return faults_; }
   bool has_mission() const { return has_mission_; }
   std::uint32_t mission_id() const { return current_mission_id_; }
@@ -82,6 +103,12 @@ class AgentLoop {
   Pose sense_pose(double t_s);
   void take_neighbours(double now_s);
   void take_coverage(double now_s);
+  void take_scans(double now_s);
+  bool connectivity_on() const { return has_mission_ && settings_.robot.connectivity.enabled; }
+  void take_connectivity(double round_time_s);
+  void consensus_round(double round_time_s);
+  void lockstep_round(const dfcov_msg_SimClock& clock);
+  double monotonic_time_s(double now_s);
   void act(const ctrl::Command& command, double t_s);
   void tell(double t_s, const ctrl::TickReport& report);
   template <typename T>
@@ -108,6 +135,11 @@ class AgentLoop {
   bool time_varying_ = false;
   bool mission_fault_ = false;
 
+  RoundHoldback holdback_{};
+  std::uint8_t last_round_ = 0;         // lockstep: the last SimClock round run of last_step
+  std::uint64_t monotonic_calls_ = 0;   // monotonic: timer periods so far (R per control period)
+  bool state_due_ = false;              // the tick's round ran: its state goes out with the tick
+
   Pose pose_{};
   Pose odometry_{};  // ideal actuation: the command integrated
   Pose fix_{};
@@ -132,6 +164,9 @@ class AgentLoop {
   dfcov_msg_DensityTile density_msg_{};
   dfcov_msg_CoverageTile tile_msg_{};
   ctrl::CoverageTile tile_{};
+  dfcov_msg_ProximityScan scan_msg_{};
+  ctrl::ProximityScan scan_{};
+  double last_scan_s_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace dfcov::agent

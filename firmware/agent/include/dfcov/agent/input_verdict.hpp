@@ -17,8 +17,9 @@ enum class Verdict : std::uint8_t {
   bad_params,     // ADF or limits the controller rejects, or a malformed field
   table_full,     // a new neighbour beyond the table's capacity
   out_of_range,   // sender farther than R_com: dropped, not an error
+  not_ours,       // sensor data about another agent (the link filters it: a second line of defence)
 };
-inline constexpr std::size_t kVerdictCount = 10;
+inline constexpr std::size_t kVerdictCount = 11;
 
 const char* verdict_name(Verdict verdict);
 

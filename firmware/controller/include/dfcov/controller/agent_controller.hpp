@@ -10,15 +10,19 @@
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/capacity.hpp"
+#include "dfcov/controller/connect/connectivity_params.hpp"
+#include "dfcov/controller/connect/lambda2_estimator.hpp"
 #include "dfcov/controller/decide/collision_term.hpp"
 #include "dfcov/controller/decide/descent_check.hpp"
 #include "dfcov/controller/decide/work_area.hpp"
 #include "dfcov/controller/decide/input_mapping.hpp"
+#include "dfcov/controller/decide/obstacle_term.hpp"
 #include "dfcov/controller/decide/step_guard.hpp"
 #include "dfcov/controller/decide/switching_policy.hpp"
 #include "dfcov/controller/decide/waypoint_search.hpp"
 #include "dfcov/controller/decide/waypoint_term.hpp"
 #include "dfcov/controller/estimate/coverage_estimate.hpp"
+#include "dfcov/controller/sense/obstacle_memory.hpp"
 #include "dfcov/controller/task/cost.hpp"
 #include "dfcov/controller/task/task_field.hpp"
 
@@ -29,6 +33,16 @@ struct Gains {
   double collision = 1.0;  // γ
   double waypoint = 1.0;   // α
 };
+
+// Obstacles the agent senses itself (thesis Ch. 3; docs/framework.md §13).
+struct ObstacleParams {
+  ObstacleRadii radii{};         // r_o, R_o
+  double gain = 1.0;             // γ_o
+  double speed_bound_mps = 0.0;  // no obstacle moves faster: the guard's assumption
+  ObstacleMemoryParams memory{};
+};
+
+Status validate(const ObstacleParams& params);
 
 struct AgentConfig {
   std::uint16_t id = 0;
@@ -45,12 +59,15 @@ struct AgentConfig {
   // costs: without it ξ may rise.
   bool descent_check = true;
   SwitchingParams switching{};  // used by effective and persistent tasks
+  ConnectivityParams connectivity{};  // docs/framework.md §12; off unless enabled
+  ObstacleParams obstacles{};          // docs/framework.md §13; acts once scans arrive
 };
 
 Status validate(const AgentConfig& config);
 
 // The largest max_speed_mps the discrete-time safety guard can honour with this period, share
-// and radii (validate rejects faster agents): share·(R − r_guard)/T with r_guard = r + 0.02(R − r).
+// and radii (validate rejects faster agents): share·(R − r_guard)/T with r_guard = r + 0.02(R − r),
+// and the same for obstacles less their speed bound, share·(R_o − r_guard,o)/T − v_o.
 double max_safe_speed_mps(const AgentConfig& config);
 
 struct Mission {
@@ -95,6 +112,17 @@ struct TickReport {
   // of the dropped could be within R, the agent stops for this tick (overflow_stop).
   std::uint16_t neighbours_dropped = 0;
   bool overflow_stop = false;
+  // Connectivity (when enabled): the estimate used this tick, the neighbours whose estimator
+  // state took part in the last round, and the term's position gradient added to the total
+  // (zero for a leader).
+  double lambda2_estimate = 0.0;
+  std::uint16_t connectivity_links = 0;
+  Vec2 connectivity_gradient = Vec2::Zero();
+  // Obstacles: the remembered points near enough to act this tick, the nearest one's
+  // distance (+inf with none) and the part of the step the obstacle guard allowed.
+  std::uint16_t obstacle_points_used = 0;
+  double nearest_obstacle_m = 0.0;
+  double obstacle_guard_scale = 1.0;
 };
 
 class AgentController {
@@ -122,6 +150,21 @@ class AgentController {
   Status next_tile(CoverageTile& tile);
   const CoverageEstimate& estimate() const { return estimate_; }
 
+  // Connectivity (docs/framework.md §12). Per control period the caller runs
+  // config.connectivity.rounds_per_period rounds, each: hand over the neighbours' messages
+  // that arrived (receive_connectivity), run connectivity_round, broadcast
+  // connectivity_message(). The tick uses the estimate of the last round. not_configured
+  // when connectivity is disabled.
+  Status receive_connectivity(const ConnectivityMessage& message);
+  Status connectivity_round(double time_s, const Pose& pose);
+  ConnectivityMessage connectivity_message() const;
+  double lambda2_estimate() const { return lambda2_.lambda2(); }
+
+  // A sweep of the agent's proximity sensor (docs/framework.md §13): its returns join the
+  // obstacle memory, and cells it has seen occupied get σ = 0. A bad scan is refused whole.
+  Status receive_scan(const ProximityScan& scan);
+  const ObstacleMemory& obstacle_memory() const { return obstacles_; }
+
   // Computes the command for the coming period. On bad input it returns the error and a stop
   // command in `report`, so the caller can always send report.command.
   Status tick(const TickInput& input, TickReport& report);
@@ -138,7 +181,12 @@ class AgentController {
   void sense_neighbours(const TickInput& input, TickReport& report);
   // Discrete-time descent (descent_check.hpp): shortens `command` until the agent's charged
   // potential change is ≤ 0; returns the factor applied (0: the agent waits this tick).
-  double limit_to_descent(const Pose& pose, const Vec3& total, Command& command, TickReport& report);
+  // `unbounded`: the position gradient of the terms the check can only predict to first order
+  // (connectivity, obstacles).
+  double limit_to_descent(const Pose& pose, const Vec3& total, const Vec2& unbounded, Command& command,
+                          TickReport& report);
+  // The obstacle barrier's position gradient (γ_o included) and the obstacle guard's bodies.
+  Vec2 sense_obstacles(const TickInput& input, TickReport& report);
   // Applies the switching policy; returns the pose gradient of the mode's own control term.
   Vec3 switch_and_guide(const TickInput& input, const Vec3& coverage_gradient);
 
@@ -175,6 +223,13 @@ class AgentController {
   FixedVector<Vec2, kMaxNeighbours> barrier_bodies_{};  // within R + 2·reach: the descent check's barrier
   WorkArea work_{};
   WaypointSearch waypoint_search_{};
+  Lambda2Estimator lambda2_{};
+  ObstacleMemory obstacles_{};
+  FixedVector<Vec2, kMaxObstaclePoints> obstacle_positions_{};
+  FixedVector<ObstaclePoint, kMaxObstaclePoints> obstacle_points_{};
+  FixedVector<GuardBody, kMaxObstaclePoints> obstacle_bodies_{};
+  double last_round_s_ = 0.0;
+  Vec2 last_round_position_ = Vec2::Zero();
 };
 
 }  // namespace dfcov::ctrl

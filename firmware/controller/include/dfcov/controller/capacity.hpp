@@ -12,11 +12,19 @@
 #ifndef DFCOV_MAX_TARGETS
 #define DFCOV_MAX_TARGETS 16
 #endif
+#ifndef DFCOV_MAX_OBSTACLE_POINTS
+#define DFCOV_MAX_OBSTACLE_POINTS 256  // sensed obstacle points one agent remembers
+#endif
+#ifndef DFCOV_MAX_SCAN_BEAMS
+#define DFCOV_MAX_SCAN_BEAMS 32  // beams of one proximity scan: idl/dfcov.idl kMaxProximityRays
+#endif
 
 namespace dfcov::ctrl {
 
 inline constexpr std::size_t kMaxMapCells = DFCOV_MAX_MAP_CELLS;
 inline constexpr std::size_t kMaxNeighbours = DFCOV_MAX_NEIGHBOURS;
 inline constexpr std::size_t kMaxTargets = DFCOV_MAX_TARGETS;
+inline constexpr std::size_t kMaxObstaclePoints = DFCOV_MAX_OBSTACLE_POINTS;
+inline constexpr std::size_t kMaxScanBeams = DFCOV_MAX_SCAN_BEAMS;
 
 }  // namespace dfcov::ctrl

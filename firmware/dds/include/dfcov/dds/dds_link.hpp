@@ -126,7 +126,8 @@ class DdsLink {
       detail::Channel<dfcov_msg_CoverageTile>, detail::Channel<dfcov_msg_WaypointClaim>,
       detail::Channel<dfcov_msg_StepDone>, detail::Channel<dfcov_msg_Mission>,
       detail::Channel<dfcov_msg_DensityTile>, detail::Channel<dfcov_msg_SimClock>,
-      detail::Channel<dfcov_msg_MocapPose>, detail::Channel<dfcov_msg_ProximityScan>>;
+      detail::Channel<dfcov_msg_MocapPose>, detail::Channel<dfcov_msg_ProximityScan>,
+      detail::Channel<dfcov_msg_ConnectivityState>>;
 
   template <typename T>
   detail::Channel<T>& channel() {

@@ -19,8 +19,9 @@ enum class Topic : std::uint8_t {
   sim_clock,
   mocap_pose,
   proximity_scan,
+  connectivity_state,
 };
-inline constexpr std::size_t kTopicCount = 12;
+inline constexpr std::size_t kTopicCount = 13;
 
 using TopicMask = std::uint32_t;
 constexpr TopicMask topic_bit(Topic topic) { return TopicMask{1} << static_cast<unsigned>(topic); }
@@ -34,11 +35,11 @@ constexpr bool has_topic(TopicMask mask, Topic topic) { return (mask & topic_bit
 // What an agent writes and reads in a deployment (the simulator and launcher write the rest).
 inline constexpr TopicMask kAgentPublishes =
     topic_mask(Topic::agent_pose, Topic::agent_descriptor, Topic::agent_status, Topic::coverage_sample,
-               Topic::coverage_tile, Topic::waypoint_claim, Topic::step_done);
+               Topic::coverage_tile, Topic::waypoint_claim, Topic::step_done, Topic::connectivity_state);
 inline constexpr TopicMask kAgentSubscribes =
     topic_mask(Topic::agent_pose, Topic::agent_descriptor, Topic::coverage_sample, Topic::coverage_tile,
                Topic::waypoint_claim, Topic::mission, Topic::density_tile, Topic::sim_clock,
-               Topic::mocap_pose, Topic::proximity_scan);
+               Topic::mocap_pose, Topic::proximity_scan, Topic::connectivity_state);
 
 // DDS topic name ("dfcov/AgentPose", ...); never null.
 const char* topic_name(Topic topic);

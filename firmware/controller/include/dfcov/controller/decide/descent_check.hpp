@@ -32,7 +32,11 @@ struct PotentialChange {
   double own = 0.0;          // β Δξ_i with the others held still
   double interaction = 0.0;  // β · the charge for the cross terms with the neighbours' moves
   double barrier = 0.0;      // γ · this agent's share of every pair's change of v
-  double charged() const { return own + interaction + barrier; }
+  // The change of the terms with no local bound, predicted to first order and filled by the
+  // caller: the connectivity barrier (λ2 belongs to the whole graph, docs/framework.md §12.4)
+  // and the obstacle barrier (§13).
+  double first_order = 0.0;
+  double charged() const { return own + interaction + barrier + first_order; }
 };
 
 // `work` must have been prepared for this tick and hold the own ADF at `now` (coverage_term).

@@ -10,6 +10,7 @@ namespace dfcov::ctrl {
 inline constexpr std::int32_t kTileSideCells = 16;
 inline constexpr std::int32_t kTileCells = kTileSideCells * kTileSideCells;
 inline constexpr std::uint16_t kTileMaxCount = 65535;
+inline constexpr std::int32_t kTileOccupiedWords = kTileCells / 64;
 
 struct CoverageTile {
   std::uint16_t source_id = 0;
@@ -18,6 +19,9 @@ struct CoverageTile {
   std::int32_t tile_row = 0;
   double coverage_per_count = 0.0;  // value of one quantisation step, > 0
   std::array<std::uint16_t, kTileCells> counts{};  // row-major within the tile, row 0 at the bottom
+  // Cells the sender has seen occupied by an obstacle (bit k of word k/64 for the k-th cell,
+  // same order as counts): the receiver gives them σ = 0 too (docs/framework.md §13).
+  std::array<std::uint64_t, kTileOccupiedWords> occupied{};
 };
 
 // The quantisation step for a task needing C*: values up to 2·C* are represented, higher

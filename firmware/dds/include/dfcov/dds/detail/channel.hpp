@@ -26,6 +26,7 @@ inline void set_own_id(dfcov_msg_CoverageSample& m, std::uint16_t id) { m.source
 inline void set_own_id(dfcov_msg_CoverageTile& m, std::uint16_t id) { m.source_id = id; }  // tile (0, 0)
 inline void set_own_id(dfcov_msg_WaypointClaim& m, std::uint16_t id) { m.source_id = id; }
 inline void set_own_id(dfcov_msg_StepDone& m, std::uint16_t id) { m.agent_id = id; }
+inline void set_own_id(dfcov_msg_ConnectivityState& m, std::uint16_t id) { m.source_id = id; }
 template <typename T>
 void set_own_id(T& /*message*/, std::uint16_t /*id*/) {}
 
