@@ -278,6 +278,9 @@ void time_varying_team_runs_without_heap(void** /*state*/) {
     g_tv_configs[i].connectivity.team_size = kTvAgents;
     g_tv_configs[i].connectivity.range_m = 60.0;
     g_tv_configs[i].connectivity.leader = i == 0;
+    // R_o wide enough that agents 1 and 3 (starting 4 m from the wall) use its points from the
+    // first tick, whatever path rounding makes them take.
+    g_tv_configs[i].obstacles.radii.detection_m = 4.5;
     assert_status(g_agents[i].configure(g_tv_configs[i], grid), Status::ok);
     assert_status(g_agents[i].set_mission(effective), Status::ok);
     g_tv_poses[i] = Pose{15.0 + 17.5 * i, 20.0 + 12.0 * (i % 2), 0.7 * i};
