@@ -26,6 +26,9 @@ add_library(dfcov_sim STATIC
   report/obstacle_overlay.cpp
   report/run_outputs.cpp
   report/run_comparison.cpp
+  sweep/sweep_plan.cpp
+  sweep/sweep_results.cpp
+  sweep/sweep_runner.cpp
 )
 target_include_directories(dfcov_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfcov_sim PUBLIC dfcov_controller dfcov_sim_scenario dfcov_sim_plot dfcov_version

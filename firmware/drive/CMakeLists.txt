@@ -3,6 +3,7 @@
 # fixed-capacity outbox that the SocketCAN bus (firmware/can) drains.
 add_library(dfcov_drive STATIC
   src/frame_outbox.cpp
+  src/odrive_sdo.cpp
   src/axis_config.cpp
   src/axis_driver.cpp
   src/base_kinematics.cpp

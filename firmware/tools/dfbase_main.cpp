@@ -43,6 +43,11 @@ struct Options {
   double period_s = 0.01;
   double report_period_s = 0.1;
   double heartbeat_timeout_s = 0.35;
+  std::string watchdog = "verify";
+  double drive_watchdog_timeout_s = dfcov::drive::AxisConfig{}.drive_watchdog_timeout_s;
+  int watchdog_timeout_endpoint = dfcov::drive::kEndpointWatchdogTimeout;
+  int enable_watchdog_endpoint = dfcov::drive::kEndpointEnableWatchdog;
+  int recovery_max_attempts = static_cast<int>(dfcov::drive::AxisConfig{}.recovery_max_attempts);
   bool estop_at_end = false;
 };
 
@@ -70,6 +75,17 @@ int main(int argc, char** argv) {
   app.add_option("--period-s", o.period_s, "control period");
   app.add_option("--report-period-s", o.report_period_s, "0: no periodic report");
   app.add_option("--heartbeat-timeout-s", o.heartbeat_timeout_s);
+  app.add_option("--watchdog", o.watchdog,
+                 "verify: configure the drives' watchdog and read it back before closed loop; "
+                 "trust: leave it to the drives' saved configuration")
+      ->check(CLI::IsMember({"verify", "trust"}));
+  app.add_option("--drive-watchdog-timeout-s", o.drive_watchdog_timeout_s, "written to the drives at bring-up");
+  app.add_option("--watchdog-timeout-endpoint", o.watchdog_timeout_endpoint,
+                 "endpoint id of axis0.config.watchdog_timeout in the drives' flat_endpoints.json");
+  app.add_option("--enable-watchdog-endpoint", o.enable_watchdog_endpoint,
+                 "endpoint id of axis0.config.enable_watchdog in the drives' flat_endpoints.json");
+  app.add_option("--recovery-max-attempts", o.recovery_max_attempts,
+                 "automatic recoveries of a faulted drive per minute (0: none)");
   app.add_flag("--estop-at-end", o.estop_at_end, "send Estop instead of an orderly stop");
   CLI11_PARSE(app, argc, argv);
 
@@ -85,6 +101,15 @@ int main(int argc, char** argv) {
     axis.node_id = static_cast<std::uint8_t>(node < 0 || node > 63 ? 255 : node);
     axis.max_speed_revps = o.max_wheel_revps;
     axis.heartbeat_timeout_s = o.heartbeat_timeout_s;
+    axis.watchdog_policy =
+        o.watchdog == "trust" ? drive::WatchdogPolicy::trust_drive_config : drive::WatchdogPolicy::require_verified;
+    axis.drive_watchdog_timeout_s = o.drive_watchdog_timeout_s;
+    // Out-of-range ids become 0, which validate() refuses.
+    axis.watchdog_timeout_endpoint =
+        static_cast<std::uint16_t>(o.watchdog_timeout_endpoint > 0 && o.watchdog_timeout_endpoint < 65536 ? o.watchdog_timeout_endpoint : 0);
+    axis.enable_watchdog_endpoint =
+        static_cast<std::uint16_t>(o.enable_watchdog_endpoint > 0 && o.enable_watchdog_endpoint < 65536 ? o.enable_watchdog_endpoint : 0);
+    axis.recovery_max_attempts = static_cast<std::uint32_t>(o.recovery_max_attempts < 0 ? 1000 : o.recovery_max_attempts);
     axes.push_back(axis);
   }
   static drive::RobotBase base;  // fixed-size, allocation-free; static keeps it off the stack
@@ -118,6 +143,7 @@ int main(int argc, char** argv) {
   base.start(start_s);
   double next_report_s = start_s;
   bool was_ok = false;
+  can_bus::BusState last_bus_state = can_bus::BusState::error_active;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   for (;;) {
     timer.wait_next();
@@ -126,10 +152,19 @@ int main(int argc, char** argv) {
     apply_command();
     link.service(now_s);
     const drive::BaseHealth health = base.health();
+    // Bus-off is reported the moment it is seen: nothing reaches the drives until the
+    // controller restarts (the interface's restart-ms, docs/motor-drives.md).
+    const can_bus::BusState bus_state = link.bus().health().state();
+    if (bus_state != last_bus_state) {
+      std::printf("t=%.3f bus=%s bus_off_events=%u restarts=%u\n", now_s - start_s,
+                  can_bus::bus_state_name(bus_state), link.bus().health().counters().bus_off_events,
+                  link.bus().health().counters().restarts);
+      last_bus_state = bus_state;
+    }
     if (health.ok != was_ok) {
-      std::printf("t=%.3f health=%s node=%u state=%s reason=%s axis_error=0x%08x\n", now_s - start_s,
-                  health.ok ? "ok" : "not_ok", health.node_id, drive::axis_state_name(health.state),
-                  drive::fault_reason_name(health.reason), health.axis_error);
+      std::printf("t=%.3f health=%s node=%u state=%s reason=%s axis_error=0x%08x recovery_exhausted=%d\n",
+                  now_s - start_s, health.ok ? "ok" : "not_ok", health.node_id, drive::axis_state_name(health.state),
+                  drive::fault_reason_name(health.reason), health.axis_error, health.recovery_exhausted ? 1 : 0);
       was_ok = health.ok;
     }
     if (o.report_period_s > 0.0 && now_s >= next_report_s) {

@@ -56,7 +56,10 @@ int main(int argc, char** argv) {
                                     "AT_S seconds after start (repeatable)");
   app.add_option("--duration-s", duration_s, "0: until SIGINT/SIGTERM");
   app.add_option("--step-s", step_s, "emulation step");
-  app.add_option("--watchdog-timeout-s", axis_template.watchdog_timeout_s);
+  app.add_option("--watchdog-timeout-s", axis_template.watchdog_timeout_s,
+                 "watchdog timeout at power-up (the firmware writes its own at bring-up)");
+  app.add_flag("--watchdog-enabled", axis_template.watchdog_enabled,
+               "power up with the watchdog enabled (a real ODrive ships with it off)");
   app.add_option("--motor-tau-s", axis_template.motor.tau_s);
   app.add_option("--motor-accel-limit-revps2", axis_template.motor.accel_limit_revps2);
   app.add_option("--motor-vel-limit-revps", axis_template.motor.vel_limit_revps);

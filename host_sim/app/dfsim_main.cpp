@@ -1,10 +1,12 @@
 // dfsim: the host simulator's command line.
-//   dfsim run SCENARIO --out DIR [--mode in-process|processes] [--realtime] [--quiet]
-//   dfsim check SCENARIO
+//   dfsim run SCENARIO --out DIR [--set KEY=VALUE]... [--mode in-process|processes] [--realtime] [--quiet]
+//   dfsim check SCENARIO [--set KEY=VALUE]...
+//   dfsim sweep SCENARIO --set KEY=V1,V2,... [--set ...] --out DIR [--jobs N] [--plot FIGURE]
 //   dfsim compare RUN_DIR... --out DIR
 // Process mode (docs/processes.md) needs one vcan interface per robot: without them dfsim
 // runs itself again under scripts/run-with-vcan.sh (natively or in user-mode Linux).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <string>
 
 #include "dfcov/version.hpp"
@@ -17,6 +19,11 @@
 #include "report/run_outputs.hpp"
 #include "runner/in_process_runner.hpp"
 #include "scenario/scenario.hpp"
+#include "sweep/sweep_plan.hpp"
+#include "sweep/sweep_results.hpp"
+#include "sweep/sweep_runner.hpp"
+#include <filesystem>
+#include <thread>
 #if DFCOV_SIM_HAS_PROCESSES
 #include <chrono>
 
@@ -29,8 +36,26 @@ namespace {
 constexpr int kExitRunFailed = 1;
 constexpr int kExitBadInput = 2;
 
-bool load_or_report(const std::string& path, dfcov::sim::Scenario& scenario) {
-  dfcov::sim::ScenarioLoad load = dfcov::sim::load_scenario_file(path);
+// "KEY=VALUE" texts → overrides; false (and the reasons on stderr) when one is malformed.
+bool parse_overrides(const std::vector<std::string>& texts, std::vector<dfcov::sim::ScenarioOverride>& out) {
+  bool ok = true;
+  for (const std::string& text : texts) {
+    std::string error;
+    if (const auto o = dfcov::sim::parse_override(text, error)) {
+      out.push_back(*o);
+    } else {
+      std::cerr << "dfsim: --set " << error << '\n';
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+bool load_or_report(const std::string& path, const std::vector<std::string>& set_texts,
+                    dfcov::sim::Scenario& scenario) {
+  std::vector<dfcov::sim::ScenarioOverride> overrides;
+  if (!parse_overrides(set_texts, overrides)) return false;
+  dfcov::sim::ScenarioLoad load = dfcov::sim::load_scenario_file(path, overrides);
   for (const auto& e : load.errors) std::cerr << e.to_string() << '\n';
   if (!load.scenario) return false;
   scenario = std::move(*load.scenario);
@@ -38,7 +63,9 @@ bool load_or_report(const std::string& path, dfcov::sim::Scenario& scenario) {
 }
 
 struct RunOptions {
+  std::vector<std::string> set_texts;  // --set KEY=VALUE
   std::string mode = "in-process";
+  std::string actuation = "drives";
   bool quiet = false;
   bool realtime = false;
   std::string agent_executable;
@@ -80,7 +107,7 @@ class ProgressLine {
 int run(const std::string& path, const std::string& out_dir, const RunOptions& options,
         [[maybe_unused]] const std::vector<std::string>& argv_tail) {
   dfcov::sim::Scenario scenario;
-  if (!load_or_report(path, scenario)) return kExitBadInput;
+  if (!load_or_report(path, options.set_texts, scenario)) return kExitBadInput;
   ModeResult result;
 #if DFCOV_SIM_HAS_PROCESSES
   dfcov::sim::ProcessResult processes;
@@ -91,8 +118,9 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
       std::cerr << path << ": " << refusal << '\n';
       return kExitBadInput;
     }
-    std::string prefix = dfcov::sim::vcan_prefix_from_environment();
-    if (prefix.empty()) {
+    const bool ideal = options.actuation == "ideal";
+    std::string prefix = ideal ? std::string() : dfcov::sim::vcan_prefix_from_environment();
+    if (prefix.empty() && !ideal) {
       if (!options.quiet) {
         std::fprintf(stderr, "dfsim: %s; running under %s with %zu vcan interfaces\n",
                      dfcov::sim::kernel_has_can() ? "no vcan interfaces given" : "this kernel has no CAN",
@@ -111,6 +139,7 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
     p.out_dir = out_dir;
     p.agent_executable = options.agent_executable;
     p.can_prefix = prefix;
+    p.ideal_actuation = ideal;
     p.domain_id = options.domain_id;
     p.realtime = options.realtime;
     p.step_timeout_s = options.step_timeout_given ? options.step_timeout_s : stretch * options.step_timeout_s;
@@ -165,6 +194,69 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
   return 0;
 }
 
+struct SweepOptions {
+  std::vector<std::string> axis_texts;  // --set KEY=V1,V2,...
+  std::string out_dir;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string plot_figure = "final.xi_norm";
+  std::string mode = "in-process";
+  std::string actuation = "drives";
+};
+
+int sweep(const std::string& path, const SweepOptions& options) {
+  std::vector<dfcov::sim::SweepAxis> axes;
+  for (const std::string& text : options.axis_texts) {
+    std::string error;
+    if (const auto axis = dfcov::sim::parse_sweep_axis(text, error)) {
+      axes.push_back(*axis);
+    } else {
+      std::cerr << "dfsim sweep: --set " << error << '\n';
+      return kExitBadInput;
+    }
+  }
+  const dfcov::sim::SweepPlan plan = dfcov::sim::plan_sweep(path, axes, options.out_dir);
+  if (!plan.errors.empty()) {
+    for (const std::string& e : plan.errors) std::cerr << e << '\n';
+    std::cerr << "dfsim sweep: nothing was run\n";
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  dfcov::sim::SweepRunOptions run_options;
+  run_options.dfsim_executable = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) {
+    std::cerr << "dfsim sweep: cannot find this program's own path: " << ec.message() << '\n';
+    return kExitRunFailed;
+  }
+  run_options.jobs = options.jobs;
+  run_options.run_flags = {"--mode", options.mode};
+  if (options.mode == "processes") run_options.run_flags.insert(run_options.run_flags.end(), {"--actuation", options.actuation});
+  std::fprintf(stderr, "dfsim sweep: %zu runs of %s, %d at a time, into %s\n", plan.runs.size(), path.c_str(),
+               options.jobs, options.out_dir.c_str());
+  const std::vector<int> status = dfcov::sim::run_sweep(
+      plan, run_options, [&](std::size_t run, int code, std::size_t finished) {
+        std::fprintf(stderr, "[%zu/%zu] %s (%s): %s\n", finished, plan.runs.size(), plan.runs[run].folder.c_str(),
+                     dfcov::sim::overrides_text(plan.runs[run].overrides).c_str(),
+                     code == 0 ? "ok" : ("failed with status " + std::to_string(code) + ", see log.txt").c_str());
+      });
+  std::string error;
+  const dfcov::sim::SweepTable table = dfcov::sim::collect_sweep_figures(plan, error);
+  const std::string csv = options.out_dir + "/results.csv";
+  const std::string png = options.out_dir + "/sweep.png";
+  if (error.empty()) error = dfcov::sim::write_sweep_csv(plan, status, table, csv);
+  if (error.empty()) error = dfcov::sim::write_sweep_picture(plan, table, options.plot_figure, png);
+  if (!error.empty()) {
+    std::cerr << "dfsim sweep: " << error << '\n';
+    return kExitRunFailed;
+  }
+  std::printf("%s\n%s\n", csv.c_str(), png.c_str());
+  const auto failed = std::count_if(status.begin(), status.end(), [](int s) { return s != 0; });
+  if (failed > 0) {
+    std::cerr << "dfsim sweep: " << failed << " of " << status.size() << " runs failed\n";
+    return kExitRunFailed;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,8 +271,12 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
   run_cmd->add_option("scenario", scenario_path, "scenario file (TOML)")->required();
   run_cmd->add_option("--out", out_dir, "output folder (created if missing)")->required();
+  run_cmd->add_option("--set", options.set_texts, "KEY=VALUE: change one scenario key (repeatable), e.g. task.decay_rate_per_s=-0.05");
   run_cmd->add_option("--mode", options.mode, "in-process (default) or processes (one dfagent per robot)")
       ->check(CLI::IsMember({"in-process", "processes"}));
+  run_cmd->add_option("--actuation", options.actuation,
+                      "processes: drives (emulated ODrives on vcan) or ideal (no CAN; runs natively)")
+      ->check(CLI::IsMember({"drives", "ideal"}));
   run_cmd->add_flag("--quiet", options.quiet, "no progress line");
   run_cmd->add_flag("--realtime", options.realtime, "processes: wall-clock pace, agents on their own timers");
   run_cmd->add_option("--agent", options.agent_executable, "processes: the agent program (default: dfagent next to dfsim)");
@@ -190,8 +286,25 @@ int main(int argc, char** argv) {
                       "processes: wall-clock limit for every agent to be ready");
 
   std::string check_path;
+  std::vector<std::string> check_sets;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario file and exit");
   check_cmd->add_option("scenario", check_path, "scenario file (TOML)")->required();
+  check_cmd->add_option("--set", check_sets, "KEY=VALUE: change one scenario key (repeatable)");
+
+  std::string sweep_path;
+  SweepOptions sweep_options;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "run a scenario for every combination of key values");
+  sweep_cmd->add_option("scenario", sweep_path, "scenario file (TOML)")->required();
+  sweep_cmd->add_option("--set", sweep_options.axis_texts, "KEY=V1,V2,...: one axis of the sweep (repeatable)")
+      ->required();
+  sweep_cmd->add_option("--out", sweep_options.out_dir, "folder for results.csv, sweep.png and run_NNN/")->required();
+  sweep_cmd->add_option("--jobs", sweep_options.jobs, "runs at once (default: the number of CPUs)")
+      ->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--plot", sweep_options.plot_figure, "summary.json figure drawn in sweep.png");
+  sweep_cmd->add_option("--mode", sweep_options.mode, "in-process or processes, for every run")
+      ->check(CLI::IsMember({"in-process", "processes"}));
+  sweep_cmd->add_option("--actuation", sweep_options.actuation, "processes: drives or ideal, for every run")
+      ->check(CLI::IsMember({"drives", "ideal"}));
 
   std::vector<std::string> compare_folders;
   std::vector<std::string> compare_labels;
@@ -210,6 +323,7 @@ int main(int argc, char** argv) {
   options.step_timeout_given = run_cmd->count("--step-timeout-s") > 0;
   options.join_timeout_given = run_cmd->count("--join-timeout-s") > 0;
   if (*run_cmd) return run(scenario_path, out_dir, options, std::vector<std::string>(argv + 1, argv + argc));
+  if (*sweep_cmd) return sweep(sweep_path, sweep_options);
   if (*compare_cmd) {
     if (!compare_labels.empty() && compare_labels.size() != compare_folders.size()) {
       std::cerr << "dfsim compare: " << compare_labels.size() << " labels for " << compare_folders.size() << " runs\n";
@@ -230,7 +344,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   dfcov::sim::Scenario scenario;
-  if (!load_or_report(check_path, scenario)) return kExitBadInput;
+  if (!load_or_report(check_path, check_sets, scenario)) return kExitBadInput;
   std::printf("%s: ok (%zu agents, %d x %d cells)\n", scenario.name.c_str(), scenario.agents.size(),
               scenario.grid.cols, scenario.grid.rows);
   return 0;

@@ -9,5 +9,6 @@ add_library(dfcov_sim_drives STATIC
 )
 # Users write #include "drives/emulated_axis.hpp".
 target_include_directories(dfcov_sim_drives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(dfcov_sim_drives PUBLIC dfcov_common)
+# The endpoint (SDO) layout is shared with the firmware: it is one fact about the drive.
+target_link_libraries(dfcov_sim_drives PUBLIC dfcov_common dfcov_drive)
 dfcov_warnings(dfcov_sim_drives)

@@ -2,7 +2,8 @@
 // Faults the simulator can inject into an emulated drive, to test the firmware's reaction.
 //  - silent: a dead CAN transceiver. The drive neither receives nor transmits; its motor keeps
 //    doing what it did, and — because nothing feeds it any more — its own watchdog stops it
-//    after watchdog_timeout_s if it was in closed loop. Nothing else stops it.
+//    after its watchdog timeout if it was in closed loop with the watchdog enabled. Nothing
+//    else stops it: with the watchdog off (the factory setting) it runs on.
 //  - error: a gate-driver fault. DRV_FAULT (0x20) is raised, the axis goes idle and the motor
 //    coasts down; heartbeats report it. While the fault is injected Clear_Errors cannot clear
 //    it (the hardware still reports it); after clear_fault() a Clear_Errors does.

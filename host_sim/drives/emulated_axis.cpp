@@ -26,7 +26,8 @@ Status validate(const EmulatedAxisConfig& c) {
     if (!is_ok(status)) return status;
   }
   if (std::isnan(c.watchdog_timeout_s)) return Status::not_finite;
-  if (!(c.watchdog_timeout_s > 0.0)) return Status::invalid_argument;
+  if (!(c.watchdog_timeout_s >= 0.0)) return Status::invalid_argument;
+  if (c.watchdog_timeout_endpoint == c.enable_watchdog_endpoint) return Status::invalid_argument;
   return validate(c.motor);
 }
 
@@ -35,6 +36,8 @@ Status EmulatedAxis::configure(const EmulatedAxisConfig& config) {
   if (!is_ok(status)) return status;
   *this = EmulatedAxis{};
   config_ = config;
+  watchdog_enabled_ = config.watchdog_enabled;
+  watchdog_timeout_s_ = config.watchdog_timeout_s;
   (void)motor_.configure(config.motor);  // validated above
   configured_ = true;
   return Status::ok;
@@ -69,8 +72,8 @@ void EmulatedAxis::run_until(double t_s, FrameSink& sink) {
   for (;;) {
     const double heartbeat_s = origin_s_ + static_cast<double>(heartbeats_due_ + 1) * config_.heartbeat_period_s;
     const double encoder_s = origin_s_ + static_cast<double>(encoders_due_ + 1) * config_.encoder_period_s;
-    const double watchdog_s = axis_state_ == can::kAxisStateClosedLoop
-                                  ? last_command_s_ + config_.watchdog_timeout_s
+    const double watchdog_s = axis_state_ == can::kAxisStateClosedLoop && watchdog_enabled_
+                                  ? last_command_s_ + watchdog_timeout_s_
                                   : kNever_s;
     const double next_s = std::max(clock_s_, std::min({heartbeat_s, encoder_s, watchdog_s}));
     if (next_s > t_s) break;
@@ -131,6 +134,17 @@ Status EmulatedAxis::on_frame(const can::Frame& frame, double now_s) {
     return Status::ok;
   }
   ++counters_.frames_received;
+  if (drive::is_sdo_frame(frame)) {
+    drive::SdoMessage sdo;
+    const Status decoded = drive::decode_sdo(frame, sdo);
+    if (!is_ok(decoded) || sdo.reply) {
+      ++counters_.frames_rejected;  // malformed, or an answer only a drive sends
+      return Status::invalid_argument;
+    }
+    last_command_s_ = at_s;
+    apply_endpoint(sdo, at_s);
+    return Status::ok;
+  }
   can::Message message;
   const Status decoded = can::decode(frame, message);
   if (!is_ok(decoded)) {
@@ -176,6 +190,39 @@ void EmulatedAxis::apply(const can::Message& m) {
     case can::CommandId::get_encoder_estimates:
       break;  // rejected by on_frame
   }
+}
+
+void EmulatedAxis::apply_endpoint(const drive::SdoMessage& m, double at_s) {
+  const bool timeout = m.endpoint_id == config_.watchdog_timeout_endpoint;
+  const bool enable = m.endpoint_id == config_.enable_watchdog_endpoint;
+  if (!timeout && !enable) {
+    ++counters_.requests_refused;  // an endpoint this emulation does not hold
+    return;
+  }
+  if (m.opcode == drive::SdoOpcode::write) {
+    if (timeout) {
+      const double value_s = static_cast<double>(drive::sdo_float_of(m.value));
+      if (!(value_s >= 0.0)) {  // NaN and negative times are refused
+        ++counters_.requests_refused;
+        return;
+      }
+      watchdog_timeout_s_ = value_s;
+    } else {
+      watchdog_enabled_ = (m.value & 0xFFu) != 0;
+    }
+    ++counters_.endpoint_writes;
+    return;
+  }
+  drive::SdoMessage answer;
+  answer.node_id = config_.node_id;
+  answer.reply = true;
+  answer.endpoint_id = m.endpoint_id;
+  answer.value = timeout ? drive::sdo_value_of(static_cast<float>(watchdog_timeout_s_)) : (watchdog_enabled_ ? 1u : 0u);
+  can::Frame frame;
+  if (!is_ok(drive::encode_sdo(answer, frame))) return;
+  // Answered at the instant of the request; it goes out with the next advance().
+  pending_.send(frame, at_s);
+  ++counters_.endpoint_reads;
 }
 
 bool EmulatedAxis::mode_supported() const {

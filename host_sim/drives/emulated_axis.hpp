@@ -24,17 +24,24 @@
 //  - Set_Input_Vel stores the set-point (its torque feed-forward is ignored); it drives the
 //    motor only in closed loop. Every transition to idle zeroes it, so the motor coasts to 0
 //    through its model.
-//  - Every well-formed command addressed to the axis feeds the watchdog; in closed loop,
-//    watchdog_timeout_s without one raises WATCHDOG_TIMER_EXPIRED and goes idle (the trip
-//    happens at exactly last_frame + timeout, inside whatever step spans it).
+//  - The watchdog powers up as ODrive's factory configuration has it: off (enable_watchdog
+//    false, watchdog_timeout 0). Endpoint writes (RxSdo 0x004) to watchdog_timeout_endpoint
+//    (float, ≥ 0) and enable_watchdog_endpoint (bool) change it; reads of either are answered
+//    with TxSdo 0x005 carrying the value held. Other endpoints and invalid values are refused
+//    (counted, no answer). Every well-formed command addressed to the axis, endpoint access
+//    included, feeds the watchdog; once enabled, in closed loop, watchdog_timeout without one
+//    raises WATCHDOG_TIMER_EXPIRED and goes idle (the trip happens at exactly last_frame +
+//    timeout, inside whatever step spans it; a timeout of 0 trips at the first instant with no
+//    frame, as the real drive's zero tolerance does).
 //  - Estop raises ESTOP_REQUESTED and goes idle. Clear_Errors zeroes axis_error, state stays.
 //  - Malformed frames (wrong length, unknown command, NaN) and frames only a drive sends
-//    (heartbeat, encoder estimates) are counted in frames_rejected and never acted on; they do
-//    not feed the watchdog.
+//    (heartbeat, encoder estimates, TxSdo) are counted in frames_rejected and never acted on;
+//    they do not feed the watchdog.
 #include <cstdint>
 
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "dfcov/common/status.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 #include "drives/axis_errors.hpp"
 #include "drives/drive_fault.hpp"
 #include "drives/frame_sink.hpp"
@@ -46,7 +53,12 @@ struct EmulatedAxisConfig {
   std::uint8_t node_id = 0;          // 0..63
   double heartbeat_period_s = 0.1;   // ≥ 1e-4
   double encoder_period_s = 0.01;    // ≥ 1e-4
-  double watchdog_timeout_s = 0.25;  // > 0; +infinity disables the watchdog
+  // The watchdog's power-up (saved) configuration; the default is the factory one: off.
+  bool watchdog_enabled = false;
+  double watchdog_timeout_s = 0.0;  // ≥ 0; +infinity never trips
+  // The endpoint table of the firmware release emulated (odrive_sdo.hpp).
+  std::uint16_t watchdog_timeout_endpoint = drive::kEndpointWatchdogTimeout;
+  std::uint16_t enable_watchdog_endpoint = drive::kEndpointEnableWatchdog;
   MotorParams motor{};
 };
 
@@ -56,7 +68,9 @@ struct AxisCounters {
   std::uint64_t frames_received = 0;       // addressed to this node while it could hear
   std::uint64_t frames_rejected = 0;       // of those, malformed or not a command
   std::uint64_t frames_unheard = 0;        // addressed to it while silent
-  std::uint64_t requests_refused = 0;      // state requests it did not carry out
+  std::uint64_t requests_refused = 0;      // state requests and endpoint accesses it did not carry out
+  std::uint64_t endpoint_writes = 0;       // accepted RxSdo writes
+  std::uint64_t endpoint_reads = 0;        // RxSdo reads answered
   std::uint64_t watchdog_trips = 0;
   std::uint64_t heartbeats_sent = 0;       // corrupt ones included
   std::uint64_t encoder_frames_sent = 0;   // corrupt ones included
@@ -101,12 +115,15 @@ class EmulatedAxis {
   double input_velocity_revps() const { return input_velocity_revps_; }
   double input_torque_nm() const { return input_torque_nm_; }
   DriveFault fault() const { return fault_; }
+  bool watchdog_enabled() const { return watchdog_enabled_; }
+  double watchdog_timeout_s() const { return watchdog_timeout_s_; }
   AxisCounters counters() const;
 
  private:
   Status catch_up(double now_s, FrameSink& sink, double& at_s);
   void run_until(double t_s, FrameSink& sink);
   void apply(const can::Message& message);
+  void apply_endpoint(const drive::SdoMessage& message, double at_s);
   void request_state(std::uint32_t requested_state);
   bool mode_supported() const;
   void go_idle();
@@ -123,6 +140,8 @@ class EmulatedAxis {
   double input_velocity_revps_ = 0.0;
   double input_torque_nm_ = 0.0;
   DriveFault fault_ = DriveFault::none;
+  bool watchdog_enabled_ = false;
+  double watchdog_timeout_s_ = 0.0;
 
   bool started_ = false;
   double origin_s_ = 0.0;

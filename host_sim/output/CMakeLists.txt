@@ -14,6 +14,7 @@ add_library(dfcov_sim_plot STATIC
   map_areas.cpp
   map_overlays.cpp
   map_picture.cpp
+  npy_file.cpp
 )
 target_include_directories(dfcov_sim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dfcov_sim_plot PUBLIC dfcov_common PkgConfig::CAIRO)

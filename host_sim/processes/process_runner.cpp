@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "processes/world_link.hpp"
 #include "runner/step_recorder.hpp"
 #include "world/obstacle_world.hpp"
+#include "world/plant.hpp"
 #include "world/proximity_sensor.hpp"
 
 namespace dfcov::sim {
@@ -63,13 +65,19 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 struct WorldAgent {
   std::uint16_t id = 0;
-  std::unique_ptr<RobotPlant> plant;
+  std::unique_ptr<RobotPlant> plant;  // null with ideal actuation
+  // Ideal actuation: the command of the agent's latest StepDone, held for the period.
+  Pose ideal_pose{};
+  ctrl::Command ideal_command{};
+  std::int64_t ideal_command_step = -1;
   std::unique_ptr<AgentProcess> process;
   std::string mode = "stopped";  // until its first AgentPose
   std::int64_t last_step_done = -1;
   bool described = false;
   bool killed_by_fault = false;
   AgentOutcome outcome;
+
+  const Pose& pose() const { return plant ? plant->pose() : ideal_pose; }
 };
 
 struct Retask {
@@ -78,6 +86,19 @@ struct Retask {
   std::vector<float> raster;
   bool done = false;
 };
+
+// The command a StepDone carries; an unknown dynamics byte keeps the robot's own kind and stops.
+ctrl::Command ideal_command_of(const dfcov_msg_StepDone& done, ctrl::DynamicsKind dynamics) {
+  if (done.command_dynamics != static_cast<std::uint8_t>(dynamics)) return ctrl::Command::stop(dynamics);
+  ctrl::Command c = ctrl::Command::stop(dynamics);
+  c.velocity_mps = Vec2(done.command_vx_mps, done.command_vy_mps);
+  c.forward_mps = done.command_forward_mps;
+  c.turn_radps = done.command_turn_radps;
+  if (!c.velocity_mps.allFinite() || !std::isfinite(c.forward_mps) || !std::isfinite(c.turn_radps)) {
+    return ctrl::Command::stop(dynamics);
+  }
+  return c;
+}
 
 const char* pose_mode_name(std::uint8_t mode) {
   return mode <= static_cast<std::uint8_t>(ctrl::Mode::idle) ? ctrl::mode_name(static_cast<ctrl::Mode>(mode))
@@ -146,6 +167,10 @@ std::string World::prepare() {
   if (access(executable.c_str(), X_OK) != 0) return "no agent executable at " + executable;
 
   if (const std::string e = process_mode_refusal(scenario_); !e.empty()) return e;
+  if (options_.ideal_actuation && options_.realtime) {
+    return "ideal actuation needs lockstep: the world integrates the command of each StepDone, and a real-time "
+           "agent sends none";
+  }
   if (const std::string e = link_.start(domain); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;
@@ -157,19 +182,24 @@ std::string World::prepare() {
     agent.id = spec.config.id;
     agent.outcome.id = spec.config.id;
     AgentFileOptions file;
-    file.can_interface = options_.can_prefix + std::to_string(i);
+    file.can_interface = options_.ideal_actuation ? std::string() : options_.can_prefix + std::to_string(i);
     file.domain_id = domain;
     file.realtime = options_.realtime;
     const std::string path = agent_file_path(options_.out_dir, spec.config.id);
     if (const std::string e = write_agent_file(path, agent_file_text(scenario_, spec, file)); !e.empty()) return e;
 
-    RobotPlantConfig plant;
-    plant.interface_name = file.can_interface;
-    plant.geometry = base_geometry_for(spec.config.dynamics);
-    plant.max_wheel_revps = max_wheel_revps_for(spec);
-    plant.start = spec.start;
-    agent.plant = std::make_unique<RobotPlant>();
-    if (const std::string e = agent.plant->open(plant); !e.empty()) return "agent " + std::to_string(agent.id) + ": " + e;
+    if (options_.ideal_actuation) {
+      agent.ideal_pose = spec.start;
+      agent.ideal_command = ctrl::Command::stop(spec.config.dynamics);
+    } else {
+      RobotPlantConfig plant;
+      plant.interface_name = file.can_interface;
+      plant.geometry = base_geometry_for(spec.config.dynamics);
+      plant.max_wheel_revps = max_wheel_revps_for(spec);
+      plant.start = spec.start;
+      agent.plant = std::make_unique<RobotPlant>();
+      if (const std::string e = agent.plant->open(plant); !e.empty()) return "agent " + std::to_string(agent.id) + ": " + e;
+    }
 
     agent.process = std::make_unique<AgentProcess>();
     const std::string log_path = options_.out_dir + "/agents/agent_" + std::to_string(agent.id) + ".log";
@@ -219,7 +249,12 @@ void World::take_agent_messages() {
     const auto it = index_of_.find(done.agent_id);
     if (it == index_of_.end()) continue;
     WorldAgent& a = agents_[it->second];
-    a.last_step_done = std::max<std::int64_t>(a.last_step_done, static_cast<std::int64_t>(done.step));
+    const auto step = static_cast<std::int64_t>(done.step);
+    a.last_step_done = std::max<std::int64_t>(a.last_step_done, step);
+    if (step > a.ideal_command_step && !a.outcome.dead) {
+      a.ideal_command_step = step;
+      a.ideal_command = ideal_command_of(done, a.ideal_command.dynamics);
+    }
   }
   dfcov_msg_AgentPose pose{};
   while (link.take(pose)) {
@@ -308,7 +343,7 @@ void World::publish_scans(double t_s) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     WorldAgent& a = agents_[i];
     if (a.outcome.dead || !sensors_[i].scan_due(t_s)) continue;
-    agent::to_msg(sensors_[i].scan(a.plant->pose(), t_s), scan_msg_);
+    agent::to_msg(sensors_[i].scan(a.pose(), t_s), scan_msg_);
     if (link_.publish_scan(scan_msg_)) ++a.outcome.scans_sent;
   }
 }
@@ -375,7 +410,7 @@ void World::record(std::int64_t step, double t_s) {
     const WorldAgent& a = agents_[i];
     // A dead agent's last estimate is not its estimate now.
     const double lambda2 = a.outcome.dead ? std::numeric_limits<double>::quiet_NaN() : connectivity_.lambda2_estimate(a.id);
-    states_[i] = {a.plant->pose(), !a.outcome.dead, a.mode, lambda2};
+    states_[i] = {a.pose(), !a.outcome.dead, a.mode, lambda2};
   }
   recorder_->record(step, t_s, states_);
 }
@@ -388,6 +423,7 @@ void World::finish_agent(WorldAgent& a) {
   a.outcome.connectivity_states = connectivity_.states(a.id);
   a.outcome.consensus_rounds_missed = connectivity_.missed_rounds(a.id);
   a.outcome.lambda2_estimate = connectivity_.lambda2_estimate(a.id);
+  if (!a.plant) return;
   const DriveBank& bank = a.plant->drives();
   for (std::size_t k = 0; k < bank.axis_count(); ++k) {
     a.outcome.axis_errors.push_back(bank.axis(k).axis_error());
@@ -427,7 +463,7 @@ std::string World::run(const ProgressFn& progress) {
       link_.link().hold_wakes();
       for (WorldAgent& a : agents_) {
         if (a.outcome.dead) continue;
-        const Pose& p = a.plant->pose();
+        const Pose& p = a.pose();
         (void)link_.publish_mocap({a.id, t_s, p.x_m, p.y_m, p.theta_rad});
       }
       publish_scans(t_s);
@@ -446,11 +482,20 @@ std::string World::run(const ProgressFn& progress) {
         run_rounds(step, t_s);
       }
       // 3. Their set-points reach the drives at t_k.
-      for (WorldAgent& a : agents_) a.plant->receive_commands(t_s);
+      for (WorldAgent& a : agents_) {
+        if (a.plant) a.plant->receive_commands(t_s);
+      }
     }
     record(step, t_s);
     if (step == total_steps) break;
-    for (WorldAgent& a : agents_) a.plant->advance(t_s + period_s);
+    for (WorldAgent& a : agents_) {
+      if (a.plant) {
+        a.plant->advance(t_s + period_s);
+      } else if (!a.outcome.dead && step > 0) {
+        // A dead agent has no drives to coast on: it stands where it died.
+        a.ideal_pose = integrate_pose(a.ideal_pose, a.ideal_command, period_s);
+      }
+    }
     if (progress) progress(t_s + period_s, scenario_.duration_s);
   }
 
@@ -502,6 +547,7 @@ std::string default_agent_executable() {
 
 ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& options, const ProgressFn& progress) {
   ProcessResult result;
+  result.ideal_actuation = options.ideal_actuation;
   InterruptGuard interrupts;
   if (std::getenv("CYCLONEDDS_URI") == nullptr) setenv("CYCLONEDDS_URI", DFCOV_SIM_CYCLONEDDS_URI, 1);
   World world(scenario, options, result);

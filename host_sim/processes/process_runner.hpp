@@ -18,6 +18,9 @@ struct ProcessRunOptions {
   std::string out_dir;           // agent files and logs go to out_dir/agents
   std::string agent_executable;  // empty: the dfagent next to this program
   std::string can_prefix;        // interface i is "<prefix><i>", i in scenario order
+  // No drives and no CAN: each agent's StepDone carries its command and the world integrates
+  // it (the in-process mode's ideal plant). Lockstep only; needs no vcan, so it runs natively.
+  bool ideal_actuation = false;
   std::int64_t domain_id = -1;   // < 0: 1 + pid mod 99, so parallel runs stay apart
   bool realtime = false;         // wall-clock pace, agents on their own timers
   double step_timeout_s = 2.0;   // wall-clock limit for a StepDone
@@ -51,6 +54,7 @@ struct ProcessResult {
   RunLog log;
   std::vector<AgentOutcome> agents;
   std::uint32_t domain_id = 0;
+  bool ideal_actuation = false;  // ProcessRunOptions::ideal_actuation
   std::string error;  // empty on success
 };
 

@@ -66,7 +66,10 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                                     {"scans", {{"sent", a.scans_sent}, {"used", a.scans_used}}}};
     peak_rss_kb = std::max(peak_rss_kb, a.peak_rss_kb);
   }
-  j["processes"] = {{"domain_id", result.domain_id}, {"agent_peak_rss_kb_max", peak_rss_kb}, {"agents", agents}};
+  j["processes"] = {{"domain_id", result.domain_id},
+                    {"actuation", result.ideal_actuation ? "ideal" : "drives"},
+                    {"agent_peak_rss_kb_max", peak_rss_kb},
+                    {"agents", agents}};
   std::ofstream out(summary_path);
   if (!out) return "cannot write " + summary_path;
   out << j.dump(2) << '\n';

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <utility>
 
+#include "output/npy_file.hpp"
 #include "output/plot.hpp"
 #include "report/obstacle_overlay.hpp"
 #include "report/run_outputs.hpp"
@@ -130,6 +132,8 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
     beliefs.colour_max = std::max(1.0, static_cast<double>(scenario.agents.size()));
     add_obstacle_areas(scenario, log.agents.empty() ? 0.0 : log.agents.back().t_s, beliefs);
     keep(out_dir + "/believed_occupied.png", write_map_png(out_dir + "/believed_occupied.png", beliefs));
+    const std::string npy = out_dir + "/believed_occupied.npy";
+    keep(npy, write_npy_grid(npy, log.believed_occupied, scenario.grid.rows, scenario.grid.cols));
   }
 
   for (const MapSnapshot& snap : log.maps) {
@@ -144,6 +148,11 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
     add_markers(ctdf, scenario, snap.poses);
     const std::string ctdf_path = out_dir + "/ctdf_" + tag + ".png";
     keep(ctdf_path, write_map_png(ctdf_path, ctdf));
+    // The numbers behind both pictures, to redraw them without running again.
+    for (const auto& [name, values] : {std::pair{"task_map_", &snap.desired}, std::pair{"ctdf_", &snap.coverage}}) {
+      const std::string npy = out_dir + "/" + name + tag + ".npy";
+      keep(npy, write_npy_grid(npy, *values, scenario.grid.rows, scenario.grid.cols));
+    }
   }
   return files;
 }

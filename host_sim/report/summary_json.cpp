@@ -24,6 +24,10 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
   j["version"] = kVersion;
   j["commit"] = kCommit;
   j["scenario_file"] = scenario.source_path;
+  nlohmann::json overrides = nlohmann::json::array();
+  for (const ScenarioOverride& o : scenario.overrides) overrides.push_back(o.key + '=' + o.value);
+  j["overrides"] = overrides;
+  j["seed"] = scenario.comms.seed;  // the only random draws in-process are the radio's losses
   j["mode"] = log.mode;
   j["steps"] = log.steps;
   j["period_s"] = scenario.period_s;
@@ -50,9 +54,23 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
                   {"collisions", last.truth.collisions}};
     j["xi0"] = log.metrics.front().truth.xi;
   }
+  // Persistent tasks never finish: their figure of merit is the level ξ settles at, taken as
+  // the mean over the second half of the run.
+  double xi_sum = 0.0;
+  double xi_norm_sum = 0.0;
+  int second_half = 0;
+  for (const MetricsRow& row : log.metrics) {
+    if (row.t_s < 0.5 * log.simulated_s) continue;
+    xi_sum += row.truth.xi;
+    xi_norm_sum += row.xi_norm;
+    ++second_half;
+  }
   j["run"] = {{"min_pair_distance", finite_or_null(min_pair)},
               {"max_collisions", collisions},
-              {"largest_xi_rise_between_logged_steps", worst_xi_rise}};
+              {"largest_xi_rise_between_logged_steps", worst_xi_rise},
+              {"xi_mean_second_half", second_half > 0 ? nlohmann::json(xi_sum / second_half) : nlohmann::json(nullptr)},
+              {"xi_norm_mean_second_half",
+               second_half > 0 ? nlohmann::json(xi_norm_sum / second_half) : nlohmann::json(nullptr)}};
   nlohmann::json errors = nlohmann::json::object();
   for (std::size_t i = 0; i < log.agent_ids.size(); ++i) {
     errors[std::to_string(log.agent_ids[i])] = log.controller_errors[i];

@@ -21,11 +21,13 @@ add_library(dfcov_sim_scenario STATIC
   obstacle_shape_table.cpp
   obstacles_section.cpp
   output_section.cpp
+  override_apply.cpp
   point_list.cpp
   raster_csv.cpp
   raster_value_check.cpp
   retask_section.cpp
   scenario_error.cpp
+  scenario_override.cpp
   sensor_table.cpp
   table_view.cpp
   task_section.cpp

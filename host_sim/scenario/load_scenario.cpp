@@ -2,6 +2,7 @@
 // either a complete scenario or every problem found.
 #include <exception>
 #include <filesystem>
+#include <sstream>
 
 #include "scenario/agents_section.hpp"
 #include "scenario/collision_section.hpp"
@@ -15,6 +16,7 @@
 #include "scenario/obstacles_section.hpp"
 #include "scenario/file_text.hpp"
 #include "scenario/output_section.hpp"
+#include "scenario/override_apply.hpp"
 #include "scenario/retask_section.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/task_section.hpp"
@@ -133,17 +135,53 @@ ScenarioLoad single_error(const std::string& file, std::string message) {
   return load;
 }
 
+// A value put in by --set has no line in the file; its errors name the override instead.
+void blame_overrides(const std::vector<ScenarioOverride>& overrides, std::vector<ScenarioError>& errors) {
+  for (ScenarioError& e : errors) {
+    if (e.line > 0 || e.message.rfind("--set ", 0) == 0) continue;
+    for (const ScenarioOverride& o : overrides) {
+      const std::string last = o.key.substr(o.key.find_last_of('.') + 1);
+      const std::string bare = last.substr(0, last.find('['));
+      if (e.message.find(o.key) != std::string::npos || e.message.find('\'' + bare + '\'') != std::string::npos) {
+        e.message = "--set " + o.key + '=' + o.value + ": " + e.message;
+        break;
+      }
+    }
+  }
+}
+
+// The text a run with overrides really ran: the changed document, headed by how it came about.
+std::string overridden_text(const toml::table& table, const std::string& source_name,
+                            const std::vector<ScenarioOverride>& overrides) {
+  std::ostringstream out;
+  out << "# Written by dfsim: " << source_name << " with " << overrides_text(overrides) << ".\n"
+      << "# Relative paths in it are relative to the folder of " << source_name << ".\n\n"
+      << toml::toml_formatter(table) << '\n';
+  return out.str();
+}
+
 }  // namespace
 
-ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name) {
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name,
+                                const std::vector<ScenarioOverride>& overrides) {
   // Host code may throw inside, but a caller of the loader only ever gets errors back.
   try {
     Diagnostics diag(source_name);
     Scenario scenario;
     scenario.source_path = source_name;
+    scenario.source_text = text;
+    scenario.overrides = overrides;
     try {
-      const toml::table table = toml::parse(text, source_name);
-      read_scenario(table, std::filesystem::path(source_name).parent_path(), diag, scenario);
+      toml::table table = toml::parse(text, source_name);
+      bool placed = true;
+      for (const ScenarioOverride& o : overrides) {
+        if (const std::string e = scenario_read::apply_override(table, o); !e.empty()) {
+          diag.error(Place{}, e);
+          placed = false;
+        }
+      }
+      if (!overrides.empty() && placed) scenario.source_text = overridden_text(table, source_name, overrides);
+      if (placed) read_scenario(table, std::filesystem::path(source_name).parent_path(), diag, scenario);
     } catch (const toml::parse_error& e) {
       diag.error(place_of(e.source()), "TOML syntax error: " + std::string(e.description()));
     } catch (const std::exception& e) {
@@ -151,6 +189,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& sour
     }
     ScenarioLoad load;
     load.errors = diag.sorted();
+    blame_overrides(overrides, load.errors);
     if (load.errors.empty()) load.scenario = std::move(scenario);
     return load;
   } catch (const std::exception& e) {
@@ -160,12 +199,12 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& sour
   }
 }
 
-ScenarioLoad load_scenario_file(const std::string& path) {
+ScenarioLoad load_scenario_file(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   try {
     std::string reason;
     const std::optional<std::string> text = read_file_text(path, reason);
     if (!text) return single_error(path, "cannot read the scenario file: " + reason);
-    return load_scenario_text(*text, path);
+    return load_scenario_text(*text, path, overrides);
   } catch (...) {
     return single_error(path, "internal error while reading the scenario file");
   }

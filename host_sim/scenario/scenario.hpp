@@ -11,6 +11,7 @@
 #include "dfcov/controller/decide/obstacle_term.hpp"
 #include "world/obstacle_spec.hpp"
 #include "world/proximity_sensor.hpp"
+#include "scenario/scenario_override.hpp"
 
 namespace dfcov::sim {
 
@@ -51,6 +52,10 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string source_path;  // the file it was read from
+  // The TOML that was run: the file's text, or with overrides the changed document (written
+  // next to the outputs, so a run can be repeated exactly).
+  std::string source_text;
+  std::vector<ScenarioOverride> overrides;  // --set, in order
 
   GridSpec grid{};
   double duration_s = 20.0;
@@ -95,9 +100,11 @@ struct ScenarioLoad {
 
 // Reads and validates a scenario file. Relative paths inside it (a raster) are taken relative
 // to the scenario file's folder.
-ScenarioLoad load_scenario_file(const std::string& path);
+// `overrides` are applied in order to the parsed file before it is read.
+ScenarioLoad load_scenario_file(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
 // The same from text; `source_name` is used in errors.
-ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name);
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& source_name,
+                                const std::vector<ScenarioOverride>& overrides = {});
 
 }  // namespace dfcov::sim

@@ -6,6 +6,9 @@ dfcov_add_test(NAME test_axis_driver SOURCES test_axis_driver.cpp LIBS dfcov_dri
 dfcov_add_test(NAME test_robot_base SOURCES test_robot_base.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_base_kinematics SOURCES test_base_kinematics.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_wheel_odometry SOURCES test_wheel_odometry.cpp LIBS dfcov_drive LABELS unit drive)
+# The watchdog step's endpoint frames through the kernel-side transmit queue (firmware/can).
+dfcov_add_test(NAME test_tx_queue_endpoints SOURCES test_tx_queue_endpoints.cpp LIBS dfcov_drive dfcov_can_core
+               LABELS unit drive)
 
 # Link-level proof of the restricted rules for the drive library, as for the controller
 # (tests/unit/check_symbols.sh): dfcov_common is passed too because the drive layer calls its codec.

@@ -5,6 +5,8 @@
 // The fake answers like an ODrive 0.6 over CAN Simple, simplified: the motor follows the
 // set-point at once; Set_Axis_State(8) enters closed loop only without error and in velocity
 // mode; Estop and a starved watchdog set their error bits and go idle; Clear_Errors clears.
+// Its watchdog is off, as a real drive's is from the factory, until endpoint writes (RxSdo)
+// set its timeout and enable it; endpoint reads are answered (TxSdo) at the next millisecond.
 // Test code: heap and std::vector are fine here.
 #include <cmath>
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include "can_frames.hpp"
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "dfcov/drive/frame_outbox.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 #include "dfcov/drive/robot_base.hpp"
 
 namespace dfcov::test {
@@ -29,7 +32,10 @@ struct FakeDrive {
   std::uint32_t input_mode = 0;
   double input_vel_revps = 0.0;
   double position_rev = 0.0;
-  double watchdog_timeout_s = 0.25;
+  bool watchdog_enabled = false;
+  double watchdog_timeout_s = 0.0;
+  bool answers_endpoints = true;     // false: a drive whose firmware has no endpoint access
+  float stored_timeout_override = 0; // ≠ 0: reads of the timeout answer this instead
   double last_rx_s = 0.0;
   double last_advance_s = 0.0;
   double next_heartbeat_s = 0.0;
@@ -38,8 +44,10 @@ struct FakeDrive {
   bool refuse_closed_loop = false;  // e.g. a missing encoder: stays idle
   bool encoder_silent = false;      // heartbeats go on, encoder estimates stop
 
-  // What it received, in order.
+  // What it received, in order (endpoint accesses apart).
   std::vector<can::Message> received;
+  std::vector<drive::SdoMessage> endpoint_requests;
+  std::vector<can::Frame> pending_answers;
 
   explicit FakeDrive(std::uint8_t node) : node_id(node) {}
 
@@ -49,6 +57,14 @@ struct FakeDrive {
 
   void receive(const can::Frame& frame, double now_s) {
     if (silent) return;
+    if (drive::is_sdo_frame(frame)) {
+      drive::SdoMessage request;
+      if (!is_ok(drive::decode_sdo(frame, request)) || request.node_id != node_id || request.reply) return;
+      endpoint_requests.push_back(request);
+      last_rx_s = now_s;
+      if (answers_endpoints) on_endpoint(request);
+      return;
+    }
     can::Message m;
     if (!is_ok(can::decode(frame, m)) || m.node_id != node_id) return;
     received.push_back(m);
@@ -77,6 +93,30 @@ struct FakeDrive {
     }
   }
 
+  void on_endpoint(const drive::SdoMessage& request) {
+    const bool timeout = request.endpoint_id == drive::kEndpointWatchdogTimeout;
+    const bool enable = request.endpoint_id == drive::kEndpointEnableWatchdog;
+    if (!timeout && !enable) return;
+    if (request.opcode == drive::SdoOpcode::write) {
+      if (timeout) watchdog_timeout_s = static_cast<double>(drive::sdo_float_of(request.value));
+      if (enable) watchdog_enabled = (request.value & 0xFFu) != 0;
+      return;
+    }
+    drive::SdoMessage answer;
+    answer.node_id = node_id;
+    answer.reply = true;
+    answer.endpoint_id = request.endpoint_id;
+    const float held = stored_timeout_override != 0.0f ? stored_timeout_override : static_cast<float>(watchdog_timeout_s);
+    answer.value = timeout ? drive::sdo_value_of(held) : (watchdog_enabled ? 1u : 0u);
+    can::Frame frame;
+    if (is_ok(drive::encode_sdo(answer, frame))) pending_answers.push_back(frame);
+  }
+  std::size_t endpoint_writes() const {
+    std::size_t n = 0;
+    for (const drive::SdoMessage& m : endpoint_requests) n += m.opcode == drive::SdoOpcode::write ? 1 : 0;
+    return n;
+  }
+
   void raise_error(std::uint32_t bits) {
     axis_error |= bits;
     axis_state = static_cast<std::uint8_t>(can::kAxisStateIdle);
@@ -86,10 +126,12 @@ struct FakeDrive {
   void advance(double now_s, std::vector<can::Frame>& out) {
     position_rev += velocity_revps() * (now_s - last_advance_s);
     last_advance_s = now_s;
-    if (axis_state == can::kAxisStateClosedLoop && now_s - last_rx_s > watchdog_timeout_s) {
+    if (watchdog_enabled && axis_state == can::kAxisStateClosedLoop && now_s - last_rx_s > watchdog_timeout_s) {
       raise_error(can::kAxisErrorWatchdogExpired);
     }
     if (silent) return;
+    out.insert(out.end(), pending_answers.begin(), pending_answers.end());
+    pending_answers.clear();
     // The small allowance keeps the sums of 0.1 and 0.01 from slipping a millisecond.
     if (now_s + 1e-9 >= next_heartbeat_s) {
       next_heartbeat_s += 0.1;

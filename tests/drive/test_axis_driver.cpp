@@ -19,6 +19,8 @@ using dfcov::drive::AxisDriver;
 using dfcov::drive::AxisState;
 using dfcov::drive::FaultReason;
 using dfcov::drive::FrameOutbox;
+using dfcov::drive::SdoMessage;
+using dfcov::drive::SdoOpcode;
 using dfcov::test::FakeDrive;
 using dfcov::test::is_stop_sequence;
 namespace can = dfcov::can;
@@ -27,6 +29,9 @@ AxisConfig config_for(std::uint8_t node) {
   AxisConfig c;
   c.node_id = node;
   c.max_speed_revps = 5.0;
+  // These tests watch faulted axes for longer than the first recovery delay; recovery has its
+  // own tests, which configure it.
+  c.recovery_max_attempts = 0;
   return c;
 }
 
@@ -43,7 +48,8 @@ struct AxisBench {
   long now_ms = 0;
   long period_ms = 20;
   bool polling = true;
-  std::vector<std::vector<Message>> polls;  // what each poll sent
+  std::vector<std::vector<Message>> polls;  // what each poll sent (endpoint accesses apart)
+  std::vector<std::vector<SdoMessage>> endpoint_polls;  // ... and the endpoint accesses
 
   AxisBench() { assert_status(axis.configure(config_for(3)), Status::ok); }
   double now_s() const { return static_cast<double>(now_ms) * 1e-3; }
@@ -54,6 +60,12 @@ struct AxisBench {
     std::vector<Frame> frames;
     drive.advance(t, frames);
     for (const Frame& f : frames) {
+      if (dfcov::drive::is_sdo_frame(f)) {
+        SdoMessage answer;
+        assert_status(dfcov::drive::decode_sdo(f, answer), Status::ok);
+        assert_status(axis.on_sdo(answer, t), Status::ok);
+        continue;
+      }
       Message m;
       assert_status(can::decode(f, m), Status::ok);
       assert_status(axis.on_message(m, t), Status::ok);
@@ -61,13 +73,21 @@ struct AxisBench {
     if (polling && now_ms % period_ms == 0) {
       assert_status(axis.poll(t, outbox), Status::ok);
       std::vector<Message> sent;
+      std::vector<SdoMessage> sent_endpoints;
       for (const Frame& f : outbox) {
-        Message m;
-        assert_status(can::decode(f, m), Status::ok);
-        sent.push_back(m);
+        if (dfcov::drive::is_sdo_frame(f)) {
+          SdoMessage request;
+          assert_status(dfcov::drive::decode_sdo(f, request), Status::ok);
+          sent_endpoints.push_back(request);
+        } else {
+          Message m;
+          assert_status(can::decode(f, m), Status::ok);
+          sent.push_back(m);
+        }
         drive.receive(f, t);
       }
       polls.push_back(sent);
+      endpoint_polls.push_back(sent_endpoints);
       outbox.clear();
     }
   }
@@ -127,12 +147,38 @@ void bring_up_then_stream_setpoints(void** /*state*/) {
   b.run_for(0.1);
   for (const auto& sent : b.polls) assert_true(sent.empty());
   b.polls.clear();
+  b.endpoint_polls.clear();
   assert_status(b.axis.start(b.now_s()), Status::ok);
   assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::bringing_up));
   b.run_for(0.02);
-  // The first bring-up poll: mode (velocity, passthrough), zero set-point, closed loop.
+  // The first bring-up poll configures the drive's watchdog (timeout first, then the enable
+  // flag), reads both back, and sends a zero set-point: no closed loop yet.
   assert_int_equal(b.polls.size(), 1);
-  const std::vector<Message>& first = b.polls[0];
+  const std::vector<SdoMessage>& watchdog = b.endpoint_polls[0];
+  assert_int_equal(watchdog.size(), 4);
+  assert_int_equal(static_cast<int>(watchdog[0].opcode), static_cast<int>(SdoOpcode::write));
+  assert_int_equal(watchdog[0].endpoint_id, dfcov::drive::kEndpointWatchdogTimeout);
+  assert_true(dfcov::drive::sdo_float_of(watchdog[0].value) == 0.25f);
+  assert_int_equal(static_cast<int>(watchdog[1].opcode), static_cast<int>(SdoOpcode::write));
+  assert_int_equal(watchdog[1].endpoint_id, dfcov::drive::kEndpointEnableWatchdog);
+  assert_int_equal(watchdog[1].value, 1);
+  assert_int_equal(static_cast<int>(watchdog[2].opcode), static_cast<int>(SdoOpcode::read));
+  assert_int_equal(watchdog[2].endpoint_id, dfcov::drive::kEndpointWatchdogTimeout);
+  assert_int_equal(static_cast<int>(watchdog[3].opcode), static_cast<int>(SdoOpcode::read));
+  assert_int_equal(watchdog[3].endpoint_id, dfcov::drive::kEndpointEnableWatchdog);
+  assert_int_equal(b.polls[0].size(), 1);
+  assert_int_equal(static_cast<int>(b.polls[0][0].command), static_cast<int>(CommandId::set_input_vel));
+  assert_true(b.polls[0][0].input_velocity_revps == 0.0f);
+  assert_true(b.drive.watchdog_enabled);
+  assert_false(b.axis.watchdog_ready());
+  // The answers came back a millisecond later; the next poll asks for mode (velocity,
+  // passthrough), a zero set-point and closed loop, and configures nothing more.
+  b.run_for(0.02);
+  assert_true(b.axis.watchdog_ready());
+  assert_int_equal(b.axis.counters().sdo_replies, 2);
+  assert_int_equal(b.polls.size(), 2);
+  assert_true(b.endpoint_polls[1].empty());
+  const std::vector<Message>& first = b.polls[1];
   assert_int_equal(first.size(), 3);
   assert_int_equal(static_cast<int>(first[0].command), static_cast<int>(CommandId::set_controller_mode));
   assert_int_equal(first[0].control_mode, can::kControlModeVelocity);
@@ -185,7 +231,8 @@ void bring_up_request_is_repeated_every_half_second(void** /*state*/) {
   assert_status(b.axis.start(b.now_s()), Status::ok);
   b.run_for(1.9);
   assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::bringing_up));
-  // Requests at 0.02, 0.52, 1.02, 1.52 s; a zero set-point on every poll in between.
+  // Requests at 0.04, 0.54, 1.04, 1.54 s (the watchdog was confirmed after the first poll);
+  // a zero set-point on every poll in between.
   assert_int_equal(b.drive.count(CommandId::set_axis_state), 4);
   assert_int_equal(b.drive.count(CommandId::set_controller_mode), 4);
   assert_int_equal(b.drive.count(CommandId::set_input_vel), b.polls.size());
@@ -249,8 +296,10 @@ void error_heartbeat_faults_and_keeps_the_bits(void** /*state*/) {
   // Clear errors and restart: Clear_Errors first, then the bring-up sequence.
   assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
   assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
+  // (Between the two, the watchdog is configured again with a zero set-point.)
   assert_int_equal(static_cast<int>(b.drive.received[received].command), static_cast<int>(CommandId::clear_errors));
-  assert_int_equal(static_cast<int>(b.drive.received[received + 1].command),
+  assert_int_equal(static_cast<int>(b.drive.received[received + 1].command), static_cast<int>(CommandId::set_input_vel));
+  assert_int_equal(static_cast<int>(b.drive.received[received + 2].command),
                    static_cast<int>(CommandId::set_controller_mode));
   assert_int_equal(b.drive.count(CommandId::clear_errors), 1);
   assert_int_equal(b.axis.fault_axis_error(), 0);
@@ -504,7 +553,9 @@ void stale_encoder_with_live_heartbeats_is_a_fault(void** /*state*/) {
 
 void foreign_and_non_finite_input_is_rejected(void** /*state*/) {
   AxisDriver axis;
-  assert_status(axis.configure(config_for(7)), Status::ok);
+  AxisConfig trusting = config_for(7);
+  trusting.watchdog_policy = dfcov::drive::WatchdogPolicy::trust_drive_config;  // no drive here
+  assert_status(axis.configure(trusting), Status::ok);
   Message enc;
   enc.node_id = 8;
   enc.command = CommandId::get_encoder_estimates;
@@ -545,6 +596,199 @@ void foreign_and_non_finite_input_is_rejected(void** /*state*/) {
   hb.node_id = 7;
   assert_status(axis.on_message(hb, 1.01), Status::ok);
   assert_true(axis.running());
+  // Endpoint answers: another node's is rejected, a request of another client on the bus is
+  // ignored, and only answers read after this bring-up's requests went out count.
+  AxisDriver strict;
+  assert_status(strict.configure(config_for(7)), Status::ok);
+  SdoMessage answer;
+  answer.node_id = 8;
+  answer.reply = true;
+  answer.endpoint_id = dfcov::drive::kEndpointEnableWatchdog;
+  answer.value = 1;
+  assert_status(strict.on_sdo(answer, 0.0), Status::unknown_id);
+  answer.node_id = 7;
+  assert_status(strict.on_sdo(answer, std::nan("")), Status::not_finite);
+  SdoMessage request = answer;
+  request.reply = false;
+  assert_status(strict.on_sdo(request, 0.0), Status::ok);
+  assert_int_equal(strict.counters().ignored, 1);
+  assert_status(strict.start(1.0), Status::ok);
+  SdoMessage timeout = answer;
+  timeout.endpoint_id = dfcov::drive::kEndpointWatchdogTimeout;
+  timeout.value = dfcov::drive::sdo_value_of(0.25f);
+  assert_status(strict.on_sdo(answer, 1.0), Status::ok);  // read before the requests went out
+  assert_status(strict.on_sdo(timeout, 1.0), Status::ok);
+  assert_false(strict.watchdog_ready());
+  FrameOutbox requests;
+  assert_status(strict.poll(1.0, requests), Status::ok);
+  // Stamped a little before the request (a receive time's error), but read after it: counts.
+  assert_status(strict.on_sdo(answer, 0.9995), Status::ok);
+  assert_false(strict.watchdog_ready());
+  assert_status(strict.on_sdo(timeout, 0.9995), Status::ok);
+  assert_true(strict.watchdog_ready());
+}
+
+// The factory watchdog is off; the firmware must not bring up a drive it could not configure.
+void a_drive_that_does_not_confirm_its_watchdog_is_not_brought_up(void** /*state*/) {
+  AxisBench b;
+  b.drive.answers_endpoints = false;
+  assert_status(b.axis.start(b.now_s()), Status::ok);
+  b.run_for(2.0);
+  assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::bringing_up));
+  // Never asked for closed loop; the configuration is repeated every 0.5 s (4 frames each);
+  // a zero set-point on every poll.
+  assert_int_equal(b.drive.count(CommandId::set_axis_state), 0);
+  assert_int_equal(b.drive.count(CommandId::set_controller_mode), 0);
+  assert_int_equal(b.drive.endpoint_requests.size(), 4 * 4);
+  assert_int_equal(b.drive.count(CommandId::set_input_vel), b.polls.size());
+  assert_int_equal(b.drive.axis_state, can::kAxisStateIdle);
+  // After bringup_timeout_s: faulted, with its own reason, and told to stop.
+  b.run_for(0.02);
+  assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(static_cast<int>(b.axis.fault_reason()), static_cast<int>(FaultReason::watchdog_unverified));
+  assert_string_equal(dfcov::drive::fault_reason_name(b.axis.fault_reason()), "watchdog unverified");
+  assert_true(only_stop_sequence(b.polls.back()));
+
+  // A drive that answers with another value (a different firmware's endpoint table, or a
+  // refused write) is no better: the mismatches are counted and the axis stays down.
+  AxisBench wrong;
+  wrong.drive.stored_timeout_override = 0.5f;
+  assert_status(wrong.axis.start(wrong.now_s()), Status::ok);
+  wrong.run_for(2.02);
+  assert_int_equal(static_cast<int>(wrong.axis.fault_reason()), static_cast<int>(FaultReason::watchdog_unverified));
+  assert_true(wrong.axis.counters().watchdog_mismatches >= 4);
+  assert_int_equal(wrong.drive.count(CommandId::set_axis_state), 1);  // the stop sequence's idle only
+
+  // The other policy touches no endpoint and asks for closed loop on the first poll.
+  AxisBench trusting;
+  AxisConfig c = config_for(3);
+  c.watchdog_policy = dfcov::drive::WatchdogPolicy::trust_drive_config;
+  assert_status(trusting.axis.configure(c), Status::ok);
+  trusting.drive.answers_endpoints = false;
+  assert_status(trusting.axis.start(trusting.now_s()), Status::ok);
+  trusting.run_for(0.02);
+  assert_int_equal(trusting.polls[0].size(), 3);
+  assert_int_equal(static_cast<int>(trusting.polls[0][2].command), static_cast<int>(CommandId::set_axis_state));
+  assert_true(trusting.run_until([&] { return trusting.axis.running(); }, 0.12));
+  assert_true(trusting.drive.endpoint_requests.empty());
+  assert_false(trusting.drive.watchdog_enabled);
+
+  AxisConfig bad = config_for(3);
+  bad.enable_watchdog_endpoint = bad.watchdog_timeout_endpoint;
+  assert_status(dfcov::drive::validate(bad), Status::invalid_argument);
+  bad = config_for(3);
+  bad.drive_watchdog_timeout_s = 0.0;
+  assert_status(dfcov::drive::validate(bad), Status::invalid_argument);
+}
+
+// Each reconfiguration after a restart: the watchdog set by the firmware is what stops the drive
+// when the firmware stops (starved_watchdog_is_reported_by_the_drive), and a drive that
+// rebooted (factory watchdog again) is configured anew by the next bring-up.
+void every_bring_up_configures_the_watchdog_again(void** /*state*/) {
+  AxisBench b;
+  b.bring_up();
+  const std::size_t writes = b.drive.endpoint_writes();
+  assert_int_equal(writes, 2);
+  // The drive reboots: watchdog off again, idle.
+  b.drive.watchdog_enabled = false;
+  b.drive.watchdog_timeout_s = 0.0;
+  b.drive.axis_state = static_cast<std::uint8_t>(can::kAxisStateIdle);
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+  assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
+  assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
+  assert_int_equal(b.drive.endpoint_writes(), 4);
+  assert_true(b.drive.watchdog_enabled);
+  assert_close(b.drive.watchdog_timeout_s, 0.25, 0.0, 0.0);
+}
+
+// A fault is recovered on its own: after recovery_backoff_s, doubling with every recovery in the
+// window, at most recovery_max_attempts times per recovery_window_s; then the axis stays down.
+void faults_recover_with_backoff_within_a_bound(void** /*state*/) {
+  AxisBench b;
+  AxisConfig c = config_for(3);
+  c.recovery_max_attempts = 3;
+  c.recovery_window_s = 60.0;
+  c.recovery_backoff_s = 1.0;
+  assert_status(b.axis.configure(c), Status::ok);
+  b.bring_up();
+  const double delays_s[] = {1.0, 2.0, 4.0};
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    b.drive.raise_error(dfcov::test::kFakeDrvFault);
+    assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+    const double fault_s = b.now_s();
+    assert_true(b.axis.recovery_pending());
+    assert_close(b.axis.recovery_due_s(), fault_s + delays_s[attempt], 1e-9, 0.0);
+    // Until then: faulted, told to stop, no restart.
+    assert_false(b.run_until([&] { return b.axis.state() != AxisState::faulted; }, delays_s[attempt] - 0.021));
+    assert_int_equal(b.drive.axis_state, can::kAxisStateIdle);
+    // Then Clear_Errors and a bring-up, which the drive accepts: running again.
+    const std::size_t clears = b.drive.count(CommandId::clear_errors);
+    assert_true(b.run_until([&] { return b.axis.running(); }, 0.2));
+    assert_int_equal(b.drive.count(CommandId::clear_errors), clears + 1);
+    assert_int_equal(b.axis.counters().recoveries, attempt + 1);
+  }
+  // A fourth fault within the minute: the budget is spent, the axis stays faulted and keeps
+  // being told to stop.
+  b.drive.raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+  assert_true(b.axis.recovery_exhausted());
+  assert_false(b.axis.recovery_pending());
+  const std::uint32_t stops = b.axis.counters().stop_sequences;
+  b.run_for(10.0);
+  assert_int_equal(static_cast<int>(b.axis.state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(b.axis.counters().recoveries, 3);
+  assert_int_equal(b.axis.counters().stop_sequences, stops + 100);
+  // The owner's restart brings it back; the history stays, so a fault soon after is not
+  // recovered automatically...
+  assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
+  assert_false(b.axis.recovery_exhausted());
+  assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
+  b.drive.raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+  assert_true(b.axis.recovery_exhausted());
+  // ... but once the recoveries are older than the window, a fault is recovered again.
+  b.run_for(60.0);
+  assert_status(b.axis.clear_errors_and_restart(b.now_s()), Status::ok);
+  assert_true(b.run_until([&] { return b.axis.running(); }, 0.5));
+  b.drive.raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(b.run_until([&] { return !b.axis.running(); }, 0.11));
+  assert_true(b.axis.recovery_pending());
+  assert_true(b.run_until([&] { return b.axis.running(); }, 1.2));
+  assert_int_equal(b.axis.counters().recoveries, 4);
+}
+
+// Recovery never overrides the owner: an estop stays, and stop() on a faulted axis cancels it.
+void estop_and_stop_are_never_recovered(void** /*state*/) {
+  AxisConfig c = config_for(3);
+  c.recovery_max_attempts = 3;
+  AxisBench estopped;
+  assert_status(estopped.axis.configure(c), Status::ok);
+  estopped.bring_up();
+  assert_status(estopped.axis.estop(estopped.now_s()), Status::ok);
+  assert_false(estopped.axis.recovery_pending());
+  estopped.run_for(5.0);
+  assert_int_equal(static_cast<int>(estopped.axis.state()), static_cast<int>(AxisState::estopped));
+  assert_int_equal(estopped.drive.count(CommandId::clear_errors), 0);
+
+  AxisBench stopped;
+  assert_status(stopped.axis.configure(c), Status::ok);
+  stopped.bring_up();
+  stopped.drive.raise_error(dfcov::test::kFakeDrvFault);
+  assert_true(stopped.run_until([&] { return !stopped.axis.running(); }, 0.11));
+  assert_true(stopped.axis.recovery_pending());
+  assert_status(stopped.axis.stop(stopped.now_s()), Status::ok);
+  assert_false(stopped.axis.recovery_pending());
+  stopped.run_for(5.0);
+  assert_int_equal(static_cast<int>(stopped.axis.state()), static_cast<int>(AxisState::faulted));
+  assert_int_equal(stopped.axis.counters().recoveries, 0);
+  assert_int_equal(stopped.drive.count(CommandId::clear_errors), 0);
+
+  AxisConfig bad = c;
+  bad.recovery_max_attempts = dfcov::drive::kMaxRecoveryAttempts + 1;
+  assert_status(dfcov::drive::validate(bad), Status::invalid_argument);
+  bad = c;
+  bad.recovery_backoff_s = 0.0;
+  assert_status(dfcov::drive::validate(bad), Status::invalid_argument);
 }
 
 }  // namespace
@@ -567,6 +811,10 @@ int main() {
       cmocka_unit_test(stop_sequence_rate_is_bounded_by_the_resend_period),
       cmocka_unit_test(stale_encoder_with_live_heartbeats_is_a_fault),
       cmocka_unit_test(foreign_and_non_finite_input_is_rejected),
+      cmocka_unit_test(a_drive_that_does_not_confirm_its_watchdog_is_not_brought_up),
+      cmocka_unit_test(every_bring_up_configures_the_watchdog_again),
+      cmocka_unit_test(faults_recover_with_backoff_within_a_bound),
+      cmocka_unit_test(estop_and_stop_are_never_recovered),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

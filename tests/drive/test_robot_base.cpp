@@ -482,7 +482,9 @@ void commands_map_saturate_and_rotate(void** /*state*/) {
 
 void a_full_outbox_is_reported(void** /*state*/) {
   RobotBase base;
-  const AxisConfig four[] = {axis(1), axis(2), axis(3), axis(4)};
+  // No drive answers here, so the closed-loop request is not held back for the watchdog.
+  AxisConfig four[] = {axis(1), axis(2), axis(3), axis(4)};
+  for (AxisConfig& c : four) c.watchdog_policy = dfcov::drive::WatchdogPolicy::trust_drive_config;
   assert_status(base.configure(mecanum(), Span<const AxisConfig>(four)), Status::ok);
   assert_status(base.start(0.0), Status::ok);
   drive::FrameOutbox outbox;

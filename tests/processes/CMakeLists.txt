@@ -26,6 +26,16 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   dfcov_add_processes_test(NAME test_processes_connectivity SOURCES test_processes_connectivity.cpp INTERFACES 4)
   target_link_libraries(test_processes_connectivity PRIVATE dfcov_controller)  # link_weight, for the truth
   dfcov_add_processes_test(NAME test_processes_obstacles SOURCES test_processes_obstacles.cpp INTERFACES 3)
+  # Ideal actuation needs no CAN: the same support, run natively (not under run-with-vcan.sh).
+  dfcov_add_test(NAME test_processes_ideal SOURCES test_processes_ideal.cpp
+                 LIBS dfcov_common nlohmann_json::nlohmann_json LABELS processes)
+  set_property(TEST test_processes_ideal APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
+  set_tests_properties(test_processes_ideal PROPERTIES TIMEOUT 900)
+  target_compile_definitions(test_processes_ideal PRIVATE
+    DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
+    DFCOV_PROCESS_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+    DFCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  add_dependencies(test_processes_ideal dfsim dfagent)
   # Refusals checked before anything starts (no DDS traffic, no CAN).
   dfcov_add_test(NAME test_process_mode_refusal SOURCES test_process_mode_refusal.cpp LIBS dfcov_sim_processes
                  LABELS scenario)

@@ -20,3 +20,7 @@ dfcov_add_test(NAME test_connectivity_section
   LIBS dfcov_sim_scenario)
 target_compile_definitions(test_connectivity_section PRIVATE
   DFCOV_SCENARIO_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/scenario-format.md")
+# --set KEY=VALUE: overrides meet the loader's checks, errors name them, the kept text reads back.
+dfcov_add_test(NAME test_scenario_overrides
+  SOURCES test_scenario_overrides.cpp
+  LIBS dfcov_sim_scenario)

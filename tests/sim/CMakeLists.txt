@@ -15,3 +15,7 @@ foreach(t test_deployment_scenarios test_discrete_safety test_run_outputs test_e
           test_connectivity_in_process test_connectivity_scenarios test_obstacle_scenarios test_obstacle_campaign)
   target_compile_definitions(${t} PRIVATE DFCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 endforeach()
+# dfsim sweep as a user runs it: the program itself, a 2 × 2 sweep, and a misspelt key.
+dfcov_add_test(NAME test_sweep SOURCES test_sweep.cpp LIBS dfcov_sim LABELS sim)
+target_compile_definitions(test_sweep PRIVATE DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>")
+add_dependencies(test_sweep dfsim)

@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+#include <vector>
 
 #include "report/run_outputs.hpp"
 #include "sim_test_support.hpp"
@@ -51,10 +55,31 @@ void writes_every_output_with_the_contract_headers(void** /*state*/) {
   assert_non_null(std::strstr(summary.c_str(), "\"version\": \"0."));
   assert_non_null(std::strstr(summary.c_str(), "\"commit\": \""));
   assert_non_null(std::strstr(summary.c_str(), "\"real_time_factor\""));
+  assert_non_null(std::strstr(summary.c_str(), "\"overrides\": []"));
+  // The scenario that ran, kept beside its outputs.
+  assert_true(read_file(dir + "/scenario.toml") == s.source_text && s.source_text.size() > 100);
   for (const char* png : {"xi.png", "pair_distances.png", "trajectories.png", "task_map_0001.00s.png",
                           "ctdf_0002.00s.png"}) {
     if (!fs::exists(dir + "/" + png) || fs::file_size(dir + "/" + png) < 1000) fail_msg("missing %s", png);
   }
+  // The grids behind the map pictures, as .npy: the logged values, row-major, shape (rows, cols).
+  for (std::size_t k = 0; k < log.maps.size(); ++k) {
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "%07.2fs", log.maps[k].t_s);
+    for (const auto& [name, values] :
+         {std::pair{"task_map_", &log.maps[k].desired}, std::pair{"ctdf_", &log.maps[k].coverage}}) {
+      const std::string bytes = read_file(dir + "/" + name + tag + ".npy");
+      const std::size_t data_at = 10 + (static_cast<unsigned char>(bytes[8]) | static_cast<unsigned char>(bytes[9]) << 8);
+      assert_int_equal(data_at % 64, 0);
+      const std::string shape = "'shape': (" + std::to_string(s.grid.rows) + ", " + std::to_string(s.grid.cols) + ")";
+      assert_true(bytes.find(shape) != std::string::npos && bytes.find(shape) < data_at);
+      assert_int_equal(bytes.size() - data_at, 8 * values->size());
+      std::vector<double> read(values->size());
+      std::memcpy(read.data(), bytes.data() + data_at, 8 * read.size());  // this host is little-endian
+      assert_true(read == *values);
+    }
+  }
+  assert_true(log.maps.size() == 3);
   // One metrics row per logged step (every step here) and one agents row per agent per row.
   const std::size_t rows = static_cast<std::size_t>(std::count(metrics.begin(), metrics.end(), '\n')) - 1;
   assert_int_equal(rows, 41);

@@ -6,6 +6,7 @@
 
 #include "can_frames.hpp"
 #include "dfcov/common/can/odrive_can_simple.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 #include "drives/emulated_axis.hpp"
 
 namespace dfcov::sim::test {
@@ -32,6 +33,29 @@ using dfcov::test::bare_command;
 using dfcov::test::set_axis_state;
 using dfcov::test::set_controller_mode;
 using dfcov::test::set_input_vel;
+
+// Endpoint accesses (RxSdo) as the firmware sends them.
+inline can::Frame endpoint_access(std::uint8_t node, drive::SdoOpcode opcode, std::uint16_t endpoint,
+                                  std::uint32_t value = 0) {
+  drive::SdoMessage m;
+  m.node_id = node;
+  m.opcode = opcode;
+  m.endpoint_id = endpoint;
+  m.value = value;
+  can::Frame frame;
+  (void)drive::encode_sdo(m, frame);
+  return frame;
+}
+
+// What the firmware's bring-up does first: the watchdog's timeout, then its enable flag. A real
+// drive (and the emulation) ships with it off.
+inline void enable_watchdog(EmulatedAxis& axis, double timeout_s, double at_s) {
+  (void)axis.on_frame(endpoint_access(axis.node_id(), drive::SdoOpcode::write, drive::kEndpointWatchdogTimeout,
+                                      drive::sdo_value_of(static_cast<float>(timeout_s))),
+                      at_s);
+  (void)axis.on_frame(endpoint_access(axis.node_id(), drive::SdoOpcode::write, drive::kEndpointEnableWatchdog, 1),
+                      at_s);
+}
 
 inline EmulatedAxisConfig axis_config(std::uint8_t node) {
   EmulatedAxisConfig config;

@@ -25,7 +25,7 @@ struct Loop {
   double now_s = 0.0;
   bool firmware_alive = true;
 
-  Loop() {
+  explicit Loop(drive::WatchdogPolicy policy = drive::WatchdogPolicy::require_verified) {
     drive::BaseGeometry geometry;
     geometry.kind = drive::BaseKind::differential;
     geometry.wheel_radius_m = kWheelRadius_m;
@@ -35,7 +35,8 @@ struct Loop {
     for (int i = 0; i < 2; ++i) {
       axes[i].node_id = static_cast<std::uint8_t>(i + 1);
       axes[i].max_speed_revps = 10.0;
-      emulated[i].node_id = axes[i].node_id;
+      axes[i].watchdog_policy = policy;
+      emulated[i].node_id = axes[i].node_id;  // factory watchdog: off
     }
     assert_int_equal(base.configure(geometry, Span<const drive::AxisConfig>(axes)), 0);
     assert_int_equal(bank.configure(Span<const sim::EmulatedAxisConfig>(emulated)), 0);
@@ -101,6 +102,69 @@ void firmware_death_trips_both_watchdogs(void**) {
   assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);  // coasted to rest
 }
 
+// The drives power up with their watchdog off, as real ones do; it is the firmware's bring-up
+// that turns it on. Without that (a drive trusted to be configured, but not), the death of the
+// firmware leaves the wheels turning.
+void the_firmware_turns_the_drive_watchdog_on(void**) {
+  Loop loop;
+  for (std::size_t i = 0; i < 2; ++i) assert_false(loop.bank.axis(i).watchdog_enabled());
+  loop.base.start(loop.now_s);
+  assert_true(loop.run_until(1.0, 0.0, [&] { return loop.base.health().ok; }));
+  for (std::size_t i = 0; i < 2; ++i) {
+    assert_true(loop.bank.axis(i).watchdog_enabled());
+    assert_close(loop.bank.axis(i).watchdog_timeout_s(), 0.25, 0.0, 0.0);
+    assert_true(loop.base.axis(i).watchdog_ready());
+  }
+
+  Loop unconfigured(drive::WatchdogPolicy::trust_drive_config);
+  unconfigured.base.start(unconfigured.now_s);
+  assert_true(unconfigured.run_until(1.0, 0.0, [&] { return unconfigured.base.health().ok; }));
+  unconfigured.run_for(1.0, 0.2);
+  unconfigured.firmware_alive = false;
+  unconfigured.run_for(5.0, 0.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    assert_int_equal(unconfigured.bank.axis(i).axis_state(), can::kAxisStateClosedLoop);
+    assert_true(std::fabs(unconfigured.bank.axis(i).velocity_revps()) > 0.5);
+  }
+}
+
+// A transient drive error (the emulator's fault injection, then the fault gone) is recovered
+// without anyone calling clear_errors_and_restart; a lasting one is retried a bounded number of
+// times, with growing delays, and then the robot stays stopped.
+void a_transient_fault_is_recovered_and_a_lasting_one_is_given_up(void**) {
+  Loop loop;
+  loop.base.start(loop.now_s);
+  assert_true(loop.run_until(1.0, 0.2, [&] { return loop.base.health().ok; }));
+  loop.run_for(0.5, 0.2);
+  assert_int_equal(loop.bank.inject(2, sim::DriveFault::error, loop.now_s), 0);
+  assert_true(loop.run_until(0.2, 0.2, [&] { return !loop.base.health().ok; }));
+  const double fault_s = loop.now_s;
+  assert_true(loop.base.axis(1).recovery_pending());
+  loop.run_for(0.3, 0.2);
+  assert_int_equal(loop.bank.inject(2, sim::DriveFault::none, loop.now_s), 0);  // the hardware is fine again
+  // Recovery 1 s after the fault; the bring-up takes a few periods and one heartbeat.
+  assert_true(loop.run_until(2.0, 0.2, [&] { return loop.base.health().ok; }));
+  assert_true(loop.now_s - fault_s >= 1.0 && loop.now_s - fault_s <= 1.0 + 0.2);
+  assert_int_equal(loop.base.axis(1).counters().recoveries, 1);
+  loop.run_for(1.0, 0.2);
+  const double expected_revps = 0.2 / (2.0 * M_PI * kWheelRadius_m);
+  assert_true(std::fabs(loop.bank.axis(1).velocity_revps() - expected_revps) < 1e-2);
+
+  // A lasting gate-driver fault: Clear_Errors cannot clear it, so each recovery's bring-up
+  // times out. The budget is 3 recoveries a minute and one is spent: two more (after 2 and
+  // 4 s, the delay doubling with each), then the axis stays faulted.
+  assert_int_equal(loop.bank.inject(2, sim::DriveFault::error, loop.now_s), 0);
+  assert_true(loop.run_until(0.2, 0.2, [&] { return !loop.base.health().ok; }));
+  assert_true(loop.run_until(30.0, 0.2, [&] { return loop.base.health().recovery_exhausted; }));
+  assert_int_equal(loop.base.axis(1).counters().recoveries, 3);
+  assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(drive::FaultReason::bringup_timeout));
+  assert_int_equal(loop.base.health().axis_error, 0x20);  // DRV_FAULT, still reported
+  loop.run_for(20.0, 0.2);
+  assert_int_equal(loop.base.axis(1).counters().recoveries, 3);
+  assert_int_equal(static_cast<int>(loop.base.axis(1).state()), static_cast<int>(drive::AxisState::faulted));
+  for (std::size_t i = 0; i < 2; ++i) assert_true(std::fabs(loop.bank.axis(i).velocity_revps()) < 1e-3);
+}
+
 void each_drive_fault_stops_the_robot(void**) {
   const sim::DriveFault faults[] = {sim::DriveFault::silent, sim::DriveFault::error,
                                     sim::DriveFault::corrupt_frames};
@@ -142,6 +206,8 @@ int main() {
   const CMUnitTest tests[] = {
       cmocka_unit_test(bring_up_and_drive_forward),
       cmocka_unit_test(firmware_death_trips_both_watchdogs),
+      cmocka_unit_test(the_firmware_turns_the_drive_watchdog_on),
+      cmocka_unit_test(a_transient_fault_is_recovered_and_a_lasting_one_is_given_up),
       cmocka_unit_test(each_drive_fault_stops_the_robot),
       cmocka_unit_test(scheduled_faults_act_on_time),
   };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "drive_test_support.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
@@ -35,9 +36,12 @@ Message decoded(const TimedFrame* f) {
   return m;
 }
 
-// Powered up at t0, velocity mode, closed loop at t0 + 0.02.
+// Powered up at t0, watchdog configured (0.25 s) and velocity mode at t0 + 0.01, closed loop at
+// t0 + 0.02: what the firmware's bring-up does.
 void bring_up(EmulatedAxis& axis, RecordingSink& sink, double t0) {
   assert_status(axis.advance(t0, sink), Status::ok);
+  dfcov::sim::test::enable_watchdog(axis, 0.25, t0 + 0.01);
+  assert_true(axis.watchdog_enabled());
   assert_status(axis.on_frame(set_controller_mode(kNode, can::kControlModeVelocity, can::kInputModePassthrough),
                               t0 + 0.01),
                 Status::ok);
@@ -402,14 +406,93 @@ void configuration_and_time_checked(void** /*state*/) {
   assert_int_equal(axis.control_mode(), can::kControlModeVelocity);
   assert_close(axis.clock_s(), 1.0, 0.0, 0.0);
 
-  // An infinite timeout disables the watchdog.
+  // An infinite timeout never trips, even enabled at power-up.
   sim::EmulatedAxisConfig no_watchdog = axis_config(kNode);
+  no_watchdog.watchdog_enabled = true;
   no_watchdog.watchdog_timeout_s = std::numeric_limits<double>::infinity();
   EmulatedAxis free_running;
   assert_status(free_running.configure(no_watchdog), Status::ok);
-  bring_up(free_running, sink, 0.0);
+  assert_status(free_running.advance(0.0, sink), Status::ok);
+  assert_status(free_running.on_frame(set_controller_mode(kNode, can::kControlModeVelocity, 1), 0.01), Status::ok);
+  assert_status(free_running.on_frame(set_axis_state(kNode, can::kAxisStateClosedLoop), 0.02), Status::ok);
   assert_status(free_running.advance(100.0, sink), Status::ok);
   assert_int_equal(free_running.axis_state(), can::kAxisStateClosedLoop);
+  bad = axis_config(kNode);
+  bad.enable_watchdog_endpoint = bad.watchdog_timeout_endpoint;
+  assert_status(axis.configure(bad), Status::invalid_argument);
+}
+
+// As a real drive from the factory: the watchdog is off, so a closed-loop axis whose commands
+// stop runs on for ever. Endpoint reads tell so; writes change it; bad accesses are refused.
+void watchdog_is_off_until_configured_over_endpoints(void** /*state*/) {
+  EmulatedAxis axis = configured_axis();
+  RecordingSink sink;
+  assert_false(axis.watchdog_enabled());
+  assert_close(axis.watchdog_timeout_s(), 0.0, 0.0, 0.0);
+  assert_status(axis.advance(0.0, sink), Status::ok);
+  assert_status(axis.on_frame(set_controller_mode(kNode, can::kControlModeVelocity, 1), 0.01), Status::ok);
+  assert_status(axis.on_frame(set_axis_state(kNode, can::kAxisStateClosedLoop), 0.02), Status::ok);
+  assert_status(axis.on_frame(set_input_vel(kNode, 3.0f), 0.03), Status::ok);
+  assert_status(axis.advance(10.0, sink), Status::ok);
+  assert_int_equal(axis.axis_state(), can::kAxisStateClosedLoop);  // nobody stops it
+  assert_close(axis.velocity_revps(), 3.0, 1e-9, 0.0);
+  assert_int_equal(axis.counters().watchdog_trips, 0);
+
+  // Reads answer with TxSdo (id node<<5 | 0x005), stamped at the request, sent at the next advance.
+  using dfcov::drive::SdoOpcode;
+  using dfcov::sim::test::endpoint_access;
+  const std::uint16_t kTimeout = dfcov::drive::kEndpointWatchdogTimeout;
+  const std::uint16_t kEnable = dfcov::drive::kEndpointEnableWatchdog;
+  sink.frames.clear();
+  assert_status(axis.on_frame(endpoint_access(kNode, SdoOpcode::read, kTimeout), 10.0), Status::ok);
+  assert_status(axis.on_frame(endpoint_access(kNode, SdoOpcode::read, kEnable), 10.0), Status::ok);
+  assert_true(sink.frames.empty());
+  assert_status(axis.advance(10.001, sink), Status::ok);
+  std::vector<dfcov::drive::SdoMessage> answers;
+  for (const TimedFrame& f : sink.frames) {
+    if (f.frame.id != ((static_cast<std::uint32_t>(kNode) << 5) | 0x005u)) continue;
+    dfcov::drive::SdoMessage m;
+    assert_status(dfcov::drive::decode_sdo(f.frame, m), Status::ok);
+    assert_close(f.at_s, 10.0, 0.0, 0.0);
+    answers.push_back(m);
+  }
+  assert_int_equal(answers.size(), 2);
+  assert_true(answers[0].reply && answers[0].endpoint_id == kTimeout && answers[0].value == 0u);
+  assert_true(answers[1].reply && answers[1].endpoint_id == kEnable && answers[1].value == 0u);
+
+  // Refused, and no answer: a NaN or negative timeout, an endpoint it does not hold, a TxSdo
+  // (only a drive sends those), a wrong length.
+  const auto before = axis.counters();
+  sink.frames.clear();
+  assert_status(axis.on_frame(endpoint_access(kNode, SdoOpcode::write, kTimeout, dfcov::drive::sdo_value_of(-1.0f)), 10.01),
+                Status::ok);
+  assert_status(axis.on_frame(endpoint_access(kNode, SdoOpcode::write, kTimeout,
+                                              dfcov::drive::sdo_value_of(std::numeric_limits<float>::quiet_NaN())),
+                              10.01),
+                Status::ok);
+  assert_status(axis.on_frame(endpoint_access(kNode, SdoOpcode::read, 77), 10.01), Status::ok);
+  assert_int_equal(axis.counters().requests_refused - before.requests_refused, 3);
+  Frame answer_frame = endpoint_access(kNode, SdoOpcode::read, kTimeout);
+  answer_frame.id = (static_cast<std::uint32_t>(kNode) << 5) | 0x005u;
+  assert_status(axis.on_frame(answer_frame, 10.01), Status::invalid_argument);
+  Frame short_frame = endpoint_access(kNode, SdoOpcode::read, kTimeout);
+  short_frame.length = 4;
+  assert_status(axis.on_frame(short_frame, 10.01), Status::invalid_argument);
+  assert_int_equal(axis.counters().frames_rejected - before.frames_rejected, 2);
+  assert_status(axis.advance(10.02, sink), Status::ok);
+  for (const TimedFrame& f : sink.frames) assert_false((f.frame.id & 0x1Fu) == 0x005u);
+  assert_false(axis.watchdog_enabled());
+
+  // Configured: the next gap of 0.25 s in closed loop trips it.
+  dfcov::sim::test::enable_watchdog(axis, 0.25, 10.05);
+  assert_true(axis.watchdog_enabled());
+  assert_close(axis.watchdog_timeout_s(), 0.25, 0.0, 0.0);
+  assert_status(axis.advance(10.05 + 0.25 - 1e-6, sink), Status::ok);
+  assert_int_equal(axis.axis_state(), can::kAxisStateClosedLoop);
+  assert_status(axis.advance(10.5, sink), Status::ok);
+  assert_int_equal(axis.axis_state(), can::kAxisStateIdle);
+  assert_int_equal(axis.axis_error(), sim::kAxisErrorWatchdogTimerExpired);
+  assert_int_equal(axis.counters().watchdog_trips, 1);
 }
 
 }  // namespace
@@ -423,6 +506,7 @@ int main() {
       cmocka_unit_test(input_velocity_clamped_and_idle_ignores_it),
       cmocka_unit_test(watchdog_trips_after_the_timeout_not_before),
       cmocka_unit_test(watchdog_quiet_while_idle),
+      cmocka_unit_test(watchdog_is_off_until_configured_over_endpoints),
       cmocka_unit_test(closed_loop_refused_while_an_error_is_set),
       cmocka_unit_test(closed_loop_needs_a_velocity_mode),
       cmocka_unit_test(idle_request_coasts_the_motor_down),

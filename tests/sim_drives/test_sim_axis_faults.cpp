@@ -29,6 +29,7 @@ EmulatedAxis running_axis(RecordingSink& sink, double until_s) {
   EmulatedAxis axis;
   assert_status(axis.configure(axis_config(kNode)), Status::ok);
   assert_status(axis.advance(0.0, sink), Status::ok);
+  dfcov::sim::test::enable_watchdog(axis, 0.25, 0.0);  // as the firmware's bring-up does
   assert_status(axis.on_frame(set_controller_mode(kNode, can::kControlModeVelocity, 1), 0.0), Status::ok);
   assert_status(axis.on_frame(set_axis_state(kNode, can::kAxisStateClosedLoop), 0.0), Status::ok);
   for (double t = 0.0; t <= until_s + 1e-9; t += 0.01) {

@@ -234,13 +234,22 @@ void malformed_frames_are_rejected_and_counted(void**) {
 }
 
 void a_cleared_drive_error_is_recovered_by_restart(void**) {
+  // The hardware fault lasts 0.7 s; the error bit stays latched until Clear_Errors, which the
+  // firmware's recovery sends recovery_backoff_s (1 s) after it saw the fault.
   ChildProcess drives = start_drives("recover", {"--fault", "2:error:0.8", "--fault", "2:none:1.5"});
   Firmware fw;
   fw.base.start(monotonic_now_s());
   assert_true(fw.run_until(3.0, 0.0, [&] { return fw.base.health().ok; }));
   assert_true(fw.run_until(3.0, 0.0, [&] { return !fw.base.health().ok; }));
-  fw.run_for(1.2, 0.0);  // the hardware fault has gone; the error bit is still latched
-  assert_false(fw.base.health().ok);
+  assert_true(fw.base.axis(1).recovery_pending());
+  const double due_s = fw.base.axis(1).recovery_due_s();  // the firmware's clock
+  assert_true(fw.run_until(3.0, 0.0, [&] { return fw.base.axis(1).state() != AxisState::faulted; }));
+  assert_true(monotonic_now_s() >= due_s);  // not before the recovery delay
+  assert_true(fw.run_until(3.0, 0.0, [&] { return fw.base.health().ok; }));
+  assert_int_equal(fw.base.axis(1).counters().recoveries, 1);
+  // The owner's restart works as well, and is what brings back an exhausted axis.
+  fw.base.estop(monotonic_now_s());
+  fw.run_for(0.2, 0.0);
   fw.base.clear_errors_and_restart(monotonic_now_s());
   assert_true(fw.run_until(3.0, 0.0, [&] { return fw.base.health().ok; }));
 }

@@ -263,6 +263,11 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     dfcov_msg_StepDone done{};
     done.agent_id = settings_.agent_id;
     done.step = step;
+    done.command_dynamics = static_cast<std::uint8_t>(command.dynamics);
+    done.command_vx_mps = command.velocity_mps.x();
+    done.command_vy_mps = command.velocity_mps.y();
+    done.command_forward_mps = command.forward_mps;
+    done.command_turn_radps = command.turn_radps;
     publish(done);
   }
   link_.release_wakes();

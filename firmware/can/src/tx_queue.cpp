@@ -12,6 +12,15 @@ bool is_set_point(const can::Frame& frame) {
   return c == static_cast<std::uint32_t>(can::CommandId::set_input_vel) ||
          c == static_cast<std::uint32_t>(can::CommandId::set_input_torque);
 }
+// Endpoint accesses (RxSdo) share one id per node but are different requests: the watchdog's
+// timeout write, its enable write and their reads must all arrive, in order. Only a newer access
+// of the same kind to the same endpoint (opcode and endpoint id, bytes 0..2) supersedes one.
+constexpr std::uint32_t kCommandRxSdo = 0x04;
+bool same_intent(const can::Frame& queued, const can::Frame& frame) {
+  if (queued.id != frame.id) return false;
+  if (command_of(frame) != kCommandRxSdo) return true;
+  return queued.data[0] == frame.data[0] && queued.data[1] == frame.data[1] && queued.data[2] == frame.data[2];
+}
 }  // namespace
 
 void TxQueue::push_estop(const can::Frame& frame) {
@@ -45,7 +54,7 @@ void TxQueue::push(const can::Frame& frame) {
   }
   for (std::size_t i = 0; i < size_; ++i) {
     can::Frame& queued = slots_[(head_ + i) % kTxQueueCapacity];
-    if (queued.id == frame.id) {
+    if (same_intent(queued, frame)) {
       queued = frame;
       ++replaced_;
       return;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace dfcov::drive {
 
@@ -32,6 +33,7 @@ const char* fault_reason_name(FaultReason reason) {
     case FaultReason::drive_error: return "drive error";
     case FaultReason::drive_silent: return "drive silent";
     case FaultReason::encoder_stale: return "encoder stale";
+    case FaultReason::watchdog_unverified: return "watchdog unverified";
   }
   return "unknown fault reason";
 }
@@ -54,18 +56,58 @@ void AxisDriver::enter(AxisState state, double now_s) {
   if (state == AxisState::bringing_up) {
     request_sent_ = false;
     next_request_s_ = now_s;
+    watchdog_sent_ = false;
+    watchdog_timeout_confirmed_ = false;
+    watchdog_enable_confirmed_ = false;
   }
+  // Only a fault schedules a recovery; every other transition ends a pending one.
+  recovery_scheduled_ = false;
   // A new unhealthy state is told to stop at once, not one resend period later.
   stop_due_ = true;
 }
 
-void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error) {
+void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error, double now_s) {
   state_ = AxisState::faulted;
   setpoint_revps_ = 0.0;
   fault_reason_ = reason;
   fault_axis_error_ = axis_error;
   ++counters_.faults;
   stop_due_ = true;
+  schedule_recovery(now_s);
+}
+
+std::uint32_t AxisDriver::recoveries_within_window(double now_s) const {
+  // The ring holds the newest recovery_max_attempts times; older ones cannot change the answer.
+  const std::uint32_t held = std::min(recovery_history_, config_.recovery_max_attempts);
+  std::uint32_t recent = 0;
+  for (std::uint32_t i = 0; i < held; ++i) {
+    if (now_s - recovery_times_s_[i] < config_.recovery_window_s) ++recent;
+  }
+  return recent;
+}
+
+void AxisDriver::schedule_recovery(double now_s) {
+  recovery_scheduled_ = false;
+  // stop() is the owner's decision to keep the axis off; a fault must not undo it.
+  if (config_.recovery_max_attempts == 0 || stop_requested_) return;
+  const std::uint32_t recent = recoveries_within_window(now_s);
+  if (recent >= config_.recovery_max_attempts) {
+    recovery_exhausted_ = true;
+    return;
+  }
+  // Each recovery already made in the window doubles the wait: a drive that keeps failing is
+  // given more time to settle before it is asked again.
+  double delay_s = config_.recovery_backoff_s;
+  for (std::uint32_t i = 0; i < recent; ++i) delay_s *= 2.0;
+  next_recovery_s_ = now_s + delay_s;
+  recovery_scheduled_ = true;
+}
+
+void AxisDriver::cancel_recovery() { recovery_scheduled_ = false; }
+
+bool AxisDriver::watchdog_ready() const {
+  return config_.watchdog_policy == WatchdogPolicy::trust_drive_config ||
+         (watchdog_timeout_confirmed_ && watchdog_enable_confirmed_);
 }
 
 bool AxisDriver::holding_stopped() const {
@@ -97,6 +139,7 @@ Status AxisDriver::stop(double now_s) {
   if (state_ == AxisState::bringing_up || state_ == AxisState::running) enter(AxisState::off, now_s);
   // Faulted and estopped keep their state and reason; every axis gets the stop sequence now.
   stop_requested_ = true;
+  cancel_recovery();
   stop_due_ = true;
   return Status::ok;
 }
@@ -116,6 +159,9 @@ Status AxisDriver::clear_errors_and_restart(double now_s) {
   if (!std::isfinite(now_s)) return Status::not_finite;
   pending_clear_errors_ = true;
   stop_requested_ = false;
+  // The owner's restart: a new chance, but the history stays, so the window still bounds how
+  // often the axis is restarted automatically.
+  recovery_exhausted_ = false;
   enter(AxisState::bringing_up, now_s);
   return Status::ok;
 }
@@ -179,14 +225,49 @@ void AxisDriver::on_heartbeat(const can::Message& message, double rx_time_s) {
     // A drive may still report the error we asked it to clear; bring-up keeps asking until
     // its timeout, which then reports the last error seen.
     fault_axis_error_ = message.axis_error;
-    if (closed_loop_ok && request_sent_ && rx_time_s >= request_sent_s_) {
+    if (closed_loop_ok && request_sent_ && rx_time_s >= request_sent_s_ && watchdog_ready()) {
       enter(AxisState::running, rx_time_s);
       last_heartbeat_s_ = rx_time_s;
     }
   } else if (state_ == AxisState::running) {
     last_heartbeat_s_ = std::max(last_heartbeat_s_, rx_time_s);
-    if (!closed_loop_ok) fault(FaultReason::drive_error, message.axis_error);
+    if (!closed_loop_ok) fault(FaultReason::drive_error, message.axis_error, rx_time_s);
   }
+}
+
+Status AxisDriver::on_sdo(const SdoMessage& message, double rx_time_s) {
+  if (!configured_) return Status::not_configured;
+  if (message.node_id != config_.node_id) {
+    ++counters_.rejected;
+    return Status::unknown_id;
+  }
+  if (!std::isfinite(rx_time_s)) {
+    ++counters_.rejected;
+    return Status::not_finite;
+  }
+  if (!message.reply) {
+    ++counters_.ignored;
+    return Status::ok;
+  }
+  ++counters_.sdo_replies;
+  // Only answers read after this bring-up's first request went out confirm anything: an older
+  // one may describe a drive that has rebooted since. Judged by order, not by receive time: an
+  // answer arrives within a millisecond of its request, closer than the receive stamp's error.
+  if (state_ != AxisState::bringing_up || config_.watchdog_policy != WatchdogPolicy::require_verified ||
+      !watchdog_sent_) {
+    return Status::ok;
+  }
+  if (message.endpoint_id == config_.watchdog_timeout_endpoint) {
+    // Compared as the float32 written, bit for bit: the drive stores exactly that.
+    const bool same = message.value == sdo_value_of(static_cast<float>(config_.drive_watchdog_timeout_s));
+    watchdog_timeout_confirmed_ = same;
+    if (!same) ++counters_.watchdog_mismatches;
+  } else if (message.endpoint_id == config_.enable_watchdog_endpoint) {
+    const bool same = (message.value & 0xFFu) == 1u;
+    watchdog_enable_confirmed_ = same;
+    if (!same) ++counters_.watchdog_mismatches;
+  }
+  return Status::ok;
 }
 
 bool AxisDriver::feedback_fresh(double now_s) const {
@@ -196,15 +277,22 @@ bool AxisDriver::feedback_fresh(double now_s) const {
 void AxisDriver::update(double now_s) {
   if (!configured_ || !std::isfinite(now_s)) return;
   if (state_ == AxisState::bringing_up && now_s - state_entered_s_ > config_.bringup_timeout_s) {
-    fault(FaultReason::bringup_timeout, fault_axis_error_);
+    fault(watchdog_ready() ? FaultReason::bringup_timeout : FaultReason::watchdog_unverified,
+          fault_axis_error_, now_s);
   } else if (state_ == AxisState::running) {
     if (now_s - last_heartbeat_s_ > config_.heartbeat_timeout_s) {
-      fault(FaultReason::drive_silent, 0);
+      fault(FaultReason::drive_silent, 0, now_s);
     } else if (last_heartbeat_s_ - encoder_reference_s() > config_.encoder_stale_timeout_s) {
       // The drive talks (a heartbeat arrived) but its encoder estimates stopped. Judged after
       // all of the period's frames were read, so a burst of late frames is no false alarm.
-      fault(FaultReason::encoder_stale, last_heartbeat_error_);
+      fault(FaultReason::encoder_stale, last_heartbeat_error_, now_s);
     }
+  } else if (state_ == AxisState::faulted && recovery_scheduled_ && now_s >= next_recovery_s_) {
+    recovery_times_s_[recovery_history_ % config_.recovery_max_attempts] = now_s;
+    ++recovery_history_;
+    ++counters_.recoveries;
+    pending_clear_errors_ = true;
+    enter(AxisState::bringing_up, now_s);
   }
 }
 
@@ -250,6 +338,31 @@ Status AxisDriver::send_stop_sequence(FrameOutbox& outbox) {
   return result;
 }
 
+Status AxisDriver::send_watchdog_config(FrameOutbox& outbox) {
+  SdoMessage m;
+  m.node_id = config_.node_id;
+  m.opcode = SdoOpcode::write;
+  // The timeout before the enable flag: enabled with the factory timeout of 0, the drive's
+  // watchdog would have no tolerance at all.
+  m.endpoint_id = config_.watchdog_timeout_endpoint;
+  m.value = sdo_value_of(static_cast<float>(config_.drive_watchdog_timeout_s));
+  can::Frame frame;
+  Status result = encode_sdo(m, frame);
+  if (is_ok(result)) result = outbox.push(frame);
+  m.endpoint_id = config_.enable_watchdog_endpoint;
+  m.value = 1;
+  keep_first(result, encode_sdo(m, frame));
+  keep_first(result, outbox.push(frame));
+  m.opcode = SdoOpcode::read;
+  m.value = 0;
+  for (const std::uint16_t endpoint : {config_.watchdog_timeout_endpoint, config_.enable_watchdog_endpoint}) {
+    m.endpoint_id = endpoint;
+    keep_first(result, encode_sdo(m, frame));
+    keep_first(result, outbox.push(frame));
+  }
+  return result;
+}
+
 Status AxisDriver::poll_bringup(double now_s, FrameOutbox& outbox) {
   if (pending_clear_errors_) {
     can::Message clear;
@@ -259,6 +372,21 @@ Status AxisDriver::poll_bringup(double now_s, FrameOutbox& outbox) {
     // The drive refuses closed loop while an error is set: no request before the clear.
     if (!is_ok(cleared)) return cleared;
     pending_clear_errors_ = false;
+  }
+  if (!watchdog_ready()) {
+    // No closed loop before the drive has confirmed its watchdog: without it a dead loop would
+    // leave the wheel on its last set-point. The zero set-point still goes out on every poll.
+    Status result = Status::ok;
+    if (!watchdog_sent_ || now_s >= next_watchdog_request_s_) {
+      const Status sent = send_watchdog_config(outbox);
+      if (is_ok(sent)) {
+        watchdog_sent_ = true;
+        next_watchdog_request_s_ = now_s + kBringupResendPeriod_s;
+      }
+      keep_first(result, sent);
+    }
+    keep_first(result, send_velocity(outbox, 0.0));
+    return result;
   }
   const bool request_due = !request_sent_ || now_s >= next_request_s_;
   Status result = Status::ok;

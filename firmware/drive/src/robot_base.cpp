@@ -81,6 +81,19 @@ Status RobotBase::clear_errors_and_restart(double now_s) {
 Status RobotBase::on_frame(const can::Frame& frame, double rx_time_s) {
   if (!configured_) return Status::not_configured;
   ++counters_.frames;
+  if (is_sdo_frame(frame)) {
+    SdoMessage sdo;
+    const Status decoded = decode_sdo(frame, sdo);
+    if (!is_ok(decoded)) {
+      ++counters_.malformed;
+      return decoded;
+    }
+    for (std::size_t i = 0; i < axis_count_; ++i) {
+      if (node_ids_[i] == sdo.node_id) return axes_[i].on_sdo(sdo, rx_time_s);
+    }
+    ++counters_.unknown_node;
+    return Status::unknown_id;
+  }
   can::Message message;
   const Status decoded = can::decode(frame, message);
   if (!is_ok(decoded)) {
@@ -191,6 +204,7 @@ BaseHealth RobotBase::health() const {
   for (std::size_t i = 0; i < axis_count_; ++i) {
     const AxisDriver& a = axes_[i];
     if (a.state() == AxisState::faulted || a.state() == AxisState::estopped) ++h.faulted_axes;
+    if (a.recovery_exhausted()) h.recovery_exhausted = true;
     if (named || a.running()) continue;
     named = true;
     h.node_id = node_ids_[i];

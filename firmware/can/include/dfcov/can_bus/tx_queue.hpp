@@ -1,8 +1,10 @@
 #pragma once
 // Frames the kernel could not take yet (ENOBUFS/EAGAIN). Bounded, and keyed by CAN id: a newer
 // frame with the same id replaces the queued one in place, so after a burst each axis gets its
-// newest set-point, in the order the axes were first queued, and never a stale one. An Estop
-// never waits: it goes to the front and takes that node's queued set-points with it.
+// newest set-point, in the order the axes were first queued, and never a stale one. Endpoint
+// accesses (RxSdo) are keyed by id, opcode and endpoint, so a bring-up's four watchdog frames
+// all stay. An Estop never waits: it goes to the front and takes that node's queued set-points
+// with it.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -4,8 +4,25 @@
 
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "dfcov/common/status.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 
 namespace dfcov::drive {
+
+// What bring-up does about the drive's own watchdog. An ODrive leaves the factory with it off
+// (enable_watchdog false, watchdog_timeout 0): a drive whose firmware stops talking then keeps
+// its last set-point for ever, so the firmware does not rely on it having been set.
+enum class WatchdogPolicy : std::uint8_t {
+  // Write watchdog_timeout, then enable_watchdog, read both back, and ask for closed loop only
+  // once the drive has answered with the values written. Not confirmed within
+  // bringup_timeout_s: faulted as watchdog_unverified.
+  require_verified = 0,
+  // Send nothing about it: the drive's saved configuration must enable its watchdog. For drives
+  // that cannot answer endpoint reads; the firmware cannot tell whether it is on.
+  trust_drive_config = 1,
+};
+
+// Bounds the recovery history an axis keeps (recovery_max_attempts must not exceed it).
+inline constexpr std::uint32_t kMaxRecoveryAttempts = 8;
 
 struct AxisConfig {
   std::uint8_t node_id = 0;
@@ -26,6 +43,21 @@ struct AxisConfig {
   // again at the first poll at least this long after the last one (the heartbeat period:
   // 2 frames per axis at 10 Hz however fast the loop polls).
   double stop_resend_period_s = 0.1;
+  WatchdogPolicy watchdog_policy = WatchdogPolicy::require_verified;
+  // The drive idles its motor this long after the last frame it heard from us: five periods of
+  // the agent's 0.05 s loop, so a late tick is no trip and a dead loop coasts at most 0.25 s.
+  double drive_watchdog_timeout_s = 0.25;
+  // Where that drive's firmware release keeps axis0.config.watchdog_timeout (float) and
+  // axis0.config.enable_watchdog (bool); see odrive_sdo.hpp.
+  std::uint16_t watchdog_timeout_endpoint = kEndpointWatchdogTimeout;
+  std::uint16_t enable_watchdog_endpoint = kEndpointEnableWatchdog;
+  // Recovery from faults (not from estop or stop()): a faulted axis is cleared and brought up
+  // again recovery_backoff_s after the fault, the delay doubling with every recovery already
+  // made in the last recovery_window_s; a fault that finds recovery_max_attempts of them in
+  // that window stays faulted (recovery_exhausted) until clear_errors_and_restart(). 0: never.
+  std::uint32_t recovery_max_attempts = 3;
+  double recovery_window_s = 60.0;
+  double recovery_backoff_s = 1.0;
   // No default on purpose: a motor's safe speed is a property of the robot, not of this code.
   double max_speed_revps = 0.0;
   std::uint32_t input_mode = can::kInputModePassthrough;

@@ -6,8 +6,15 @@
 //                      │ not confirmed in bringup_timeout_s          │ error heartbeat / silence /
 //                      ▼                                             ▼ stale encoder estimates
 //                   faulted ◀────────────────────────────────────────┘
+//                      └──after the recovery delay (bounded, see AxisConfig)──▶ bringing_up
 //   any ──estop──▶ estopped          faulted | estopped ──clear_errors_and_restart──▶ bringing_up
 //   bringing_up | running | off ──stop──▶ off (stopped)       faulted | estopped ──stop──▶ same
+//
+// Bring-up has two steps. With WatchdogPolicy::require_verified it first writes the drive's
+// watchdog timeout and enable flag and reads both back (RxSdo/TxSdo, odrive_sdo.hpp), repeated
+// every kBringupResendPeriod_s; only when both answers carry the values written does it ask for
+// velocity control and closed loop. Every bring-up does this again, because a drive that
+// rebooted has its saved configuration back.
 //
 // Requests (start, stop, estop, restart) change the state at once; their frames go out on the
 // next poll, and a one-shot frame stays pending until the outbox accepts it.
@@ -24,12 +31,14 @@
 // and let go. These frames and Estop are urgent (FrameOutbox::push_urgent): they go out ahead of
 // every set-point in the outbox and replace this node's pending set-points. An axis that was
 // never started is ours to command only after start() or stop(): it is sent nothing.
+#include <array>
 #include <cstdint>
 
 #include "dfcov/common/can/odrive_can_simple.hpp"
 #include "dfcov/common/status.hpp"
 #include "dfcov/drive/axis_config.hpp"
 #include "dfcov/drive/frame_outbox.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 
 namespace dfcov::drive {
 
@@ -41,6 +50,7 @@ enum class FaultReason : std::uint8_t {
   drive_error,      // a heartbeat with axis_error ≠ 0 or a state other than closed loop
   drive_silent,     // no heartbeat for heartbeat_timeout_s while running
   encoder_stale,    // heartbeats go on, but no encoder estimate for encoder_stale_timeout_s
+  watchdog_unverified,  // the drive did not confirm its watchdog settings within bringup_timeout_s
 };
 
 const char* axis_state_name(AxisState state);
@@ -53,6 +63,9 @@ struct AxisCounters {
   std::uint32_t ignored = 0;         // robot → drive commands seen on the bus (not ours to act on)
   std::uint32_t faults = 0;          // transitions into faulted
   std::uint32_t stop_sequences = 0;  // stop sequences (zero set-point + idle request) queued
+  std::uint32_t sdo_replies = 0;     // accepted TxSdo answers
+  std::uint32_t watchdog_mismatches = 0;  // answers with another value than the one written
+  std::uint32_t recoveries = 0;      // automatic clear-and-restart after a fault
 };
 
 struct AxisFeedback {
@@ -84,6 +97,8 @@ class AxisDriver {
 
   // Rejects other node ids (unknown_id) and non-finite values or times (not_finite); both counted.
   Status on_message(const can::Message& message, double rx_time_s);
+  // Endpoint answers (TxSdo); requests of another client on the bus are counted as ignored.
+  Status on_sdo(const SdoMessage& message, double rx_time_s);
 
   // Wheel set-point used while running; clamped to ±max_speed_revps when sent. Reset to 0 by
   // every state change.
@@ -104,6 +119,15 @@ class AxisDriver {
   std::uint8_t last_reported_state() const { return last_reported_state_; }
   // Faulted, estopped, or off after stop(): the axis is being sent the stop sequence.
   bool holding_stopped() const;
+  // This bring-up has seen the drive confirm its watchdog settings (always true with
+  // WatchdogPolicy::trust_drive_config).
+  bool watchdog_ready() const;
+  // Faulted and waiting for its automatic recovery, at recovery_due_s().
+  bool recovery_pending() const { return recovery_scheduled_; }
+  double recovery_due_s() const { return next_recovery_s_; }
+  // A fault found the recovery budget spent: the axis stays faulted until
+  // clear_errors_and_restart().
+  bool recovery_exhausted() const { return recovery_exhausted_; }
 
   bool has_feedback() const { return feedback_.sequence > 0; }
   const AxisFeedback& feedback() const { return feedback_; }
@@ -114,7 +138,11 @@ class AxisDriver {
 
  private:
   void enter(AxisState state, double now_s);
-  void fault(FaultReason reason, std::uint32_t axis_error);
+  void fault(FaultReason reason, std::uint32_t axis_error, double now_s);
+  void schedule_recovery(double now_s);
+  std::uint32_t recoveries_within_window(double now_s) const;
+  void cancel_recovery();
+  Status send_watchdog_config(FrameOutbox& outbox);
   void on_heartbeat(const can::Message& message, double rx_time_s);
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
@@ -146,6 +174,20 @@ class AxisDriver {
   bool stop_requested_ = false;
   bool stop_due_ = false;
   double last_stop_s_ = 0.0;
+
+  // The watchdog step of this bring-up: only answers read after its first requests went out
+  // count.
+  bool watchdog_sent_ = false;
+  double next_watchdog_request_s_ = 0.0;
+  bool watchdog_timeout_confirmed_ = false;
+  bool watchdog_enable_confirmed_ = false;
+
+  // Automatic recovery: the times of the last recoveries (a ring of recovery_max_attempts).
+  std::array<double, kMaxRecoveryAttempts> recovery_times_s_{};
+  std::uint32_t recovery_history_ = 0;  // recoveries recorded (the ring holds the newest)
+  bool recovery_scheduled_ = false;
+  double next_recovery_s_ = 0.0;
+  bool recovery_exhausted_ = false;
 
   double setpoint_revps_ = 0.0;
   AxisFeedback feedback_{};

@@ -21,8 +21,8 @@
 
 namespace dfcov::drive {
 
-// 4 axes × at most 5 frames per poll (Estop or stop pair, Clear_Errors, mode, set-point, state)
-// fit with room to spare.
+// 4 axes × at most 6 frames per poll (a restart's first poll: Clear_Errors, the four watchdog
+// endpoint accesses and a zero set-point) fit with room to spare.
 inline constexpr std::size_t kOutboxCapacity = 32;
 
 class FrameOutbox {

@@ -8,6 +8,10 @@
 // would spin the robot), and health() names the first such axis and why. The axes that are not
 // healthy are themselves sent the stop sequence (zero, then idle; see axis_driver.hpp).
 //
+// Recovery: a faulted axis is cleared and brought up again on its own, within the bounds of its
+// AxisConfig (recovery_*); the base's command stays dropped, so the robot moves again only on a
+// fresh command once every axis runs.
+//
 // Command timeout: a command holds for command_timeout_s. A command counts as given at the
 // first poll after it (the command calls take no time); a poll that finds the standing command
 // older than the timeout commands zero to every axis until the next command.
@@ -22,6 +26,7 @@
 #include "dfcov/drive/axis_driver.hpp"
 #include "dfcov/drive/base_kinematics.hpp"
 #include "dfcov/drive/frame_outbox.hpp"
+#include "dfcov/drive/odrive_sdo.hpp"
 #include "dfcov/drive/wheel_odometry.hpp"
 
 namespace dfcov::drive {
@@ -45,6 +50,7 @@ struct BaseHealth {
   std::uint32_t axis_error = 0;            // ... and the drive's error bits
   std::size_t faulted_axes = 0;            // faulted or estopped
   bool command_timed_out = false;          // the last command is older than command_timeout_s
+  bool recovery_exhausted = false;         // an axis stays faulted: its recovery budget is spent
 };
 
 struct BaseCounters {
@@ -71,8 +77,8 @@ class RobotBase {
   // Faulted, estopped and off axes are cleared and brought up again; running ones stay.
   Status clear_errors_and_restart(double now_s);
 
-  // Decodes and routes. Codec errors are counted and returned; frames of other nodes are
-  // counted and answered with unknown_id.
+  // Decodes and routes (endpoint answers, TxSdo, included). Codec errors are counted and
+  // returned; frames of other nodes are counted and answered with unknown_id.
   Status on_frame(const can::Frame& frame, double rx_time_s);
 
   // Commands hold until the next command or command_timeout_s. A differential base takes (v, ω) and a body

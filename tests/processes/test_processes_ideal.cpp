@@ -1,0 +1,102 @@
+// Process mode with ideal actuation (dfsim run --mode processes --actuation ideal): every robot
+// a dfagent over DDS, no drives and no CAN, the world integrating each StepDone's command. It
+// runs natively, so the thesis-sized experiments run here in full:
+//  (a) effective_coverage_small against the in-process mode (the tolerances of the drive path);
+//  (b) the connectivity experiment (effective_coverage_connected.toml, 600 s): the true λ2 stays
+//      > 0 for the whole run, ξ/ξ0 ≤ 0.01 at the end, no consensus round missed;
+//  (c) the obstacle experiments, static and moving (400 s): no agent ever within r_o of an
+//      obstacle, no pair within r, ≥ 99 % of the reachable cells covered.
+#include <cmath>
+
+#include "process_test_support.hpp"
+#include "dfcov_test.hpp"  // last
+
+namespace {
+
+const std::vector<std::string> kIdeal = {"--actuation", "ideal"};
+
+double min_column(const std::vector<std::map<std::string, std::string>>& rows, const char* column) {
+  double m = INFINITY;
+  for (const auto& row : rows) m = std::fmin(m, dfcov::test::number(row, column));
+  return m;
+}
+
+void no_agent_died(const nlohmann::json& summary) {
+  assert_string_equal(summary["processes"]["actuation"].get<std::string>().c_str(), "ideal");
+  for (const auto& [id, agent] : summary["processes"]["agents"].items()) {
+    if (agent["dead"].get<bool>()) fail_msg("agent %s died", id.c_str());
+  }
+}
+
+void ideal_processes_cover_like_in_process(void** /*state*/) {
+  const std::string scenario = dfcov::test::repo_scenario_path("effective_coverage_small.toml");
+  const std::string in_dir = dfcov::test::fresh_out_dir("ideal-in");
+  const std::string pr_dir = dfcov::test::fresh_out_dir("ideal-pr");
+  assert_int_equal(dfcov::test::run_dfsim(scenario, in_dir, "in-process"), 0);
+  assert_int_equal(dfcov::test::run_dfsim(scenario, pr_dir, "processes", kIdeal), 0);
+  const nlohmann::json si = dfcov::test::read_summary(in_dir);
+  const nlohmann::json sp = dfcov::test::read_summary(pr_dir);
+  no_agent_died(sp);
+  const double xi_in = si["final"]["xi_norm"].get<double>();
+  const double xi_pr = sp["final"]["xi_norm"].get<double>();
+  const double cov_in = si["final"]["covered_fraction"].get<double>();
+  const double cov_pr = sp["final"]["covered_fraction"].get<double>();
+  std::printf("final xi/xi0: in-process %.4f, processes %.4f; covered %.4f / %.4f; real-time factor %.2f\n", xi_in,
+              xi_pr, cov_in, cov_pr, sp["real_time_factor"].get<double>());
+  assert_true(std::fabs(xi_in - xi_pr) <= 0.05);
+  assert_true(std::fabs(cov_in - cov_pr) <= 0.10);
+}
+
+void connectivity_holds_over_dds_for_the_whole_run(void** /*state*/) {
+  const std::string on = dfcov::test::fresh_out_dir("ideal-connected");
+  assert_int_equal(dfcov::test::run_dfsim(dfcov::test::repo_scenario_path("effective_coverage_connected.toml"), on,
+                                          "processes", kIdeal),
+                   0);
+  const nlohmann::json s = dfcov::test::read_summary(on);
+  no_agent_died(s);
+  const auto graph = dfcov::test::read_csv(on + "/connectivity.csv");
+  const double min_lambda2 = min_column(graph, "lambda2_true");
+  const double xi_norm = s["final"]["xi_norm"].get<double>();
+  std::printf("connected: min true lambda2 %.4f over %zu logged steps, final xi/xi0 %.2e, closest pair %.3f m\n",
+              min_lambda2, graph.size(), xi_norm, s["run"]["min_pair_distance"].get<double>());
+  assert_true(graph.size() > 1000);
+  assert_false(s["connectivity"]["disconnected"].get<bool>());
+  assert_true(min_lambda2 > 0.1);
+  assert_true(xi_norm <= 0.01);
+  assert_true(s["run"]["min_pair_distance"].get<double>() > 0.5);
+  for (const auto& [id, agent] : s["processes"]["agents"].items()) {
+    assert_int_equal(agent["connectivity"]["rounds_missed"].get<int>(), 0);
+  }
+}
+
+void obstacles_are_never_reached_over_dds(void** /*state*/) {
+  for (const char* file : {"effective_coverage_obstacles.toml", "effective_coverage_moving_obstacles.toml"}) {
+    const std::string out = dfcov::test::fresh_out_dir(file);
+    assert_int_equal(dfcov::test::run_dfsim(dfcov::test::repo_scenario_path(file), out, "processes", kIdeal), 0);
+    const nlohmann::json s = dfcov::test::read_summary(out);
+    no_agent_died(s);
+    const nlohmann::json& o = s["obstacles"];
+    const double closest = o["min_distance"].get<double>();
+    const double covered = o["final"]["covered_fraction_reachable"].get<double>();
+    std::printf("%s: closest approach %.3f m (r_o %.2f m), closest pair %.3f m, reachable covered %.4f\n", file,
+                closest, o["safety_m"].get<double>(), s["run"]["min_pair_distance"].get<double>(), covered);
+    assert_int_equal(o["collision_agent_steps"].get<int>(), 0);
+    assert_true(closest > o["safety_m"].get<double>());
+    assert_true(s["run"]["min_pair_distance"].get<double>() > 0.5);
+    assert_true(covered >= 0.99);
+    for (const auto& [id, agent] : s["processes"]["agents"].items()) {
+      assert_true(agent["scans"]["used"].get<int>() > 0);
+    }
+  }
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(ideal_processes_cover_like_in_process),
+      cmocka_unit_test(connectivity_holds_over_dds_for_the_whole_run),
+      cmocka_unit_test(obstacles_are_never_reached_over_dds),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
