@@ -5,11 +5,17 @@
 //  (b) the connectivity experiment (effective_coverage_connected.toml, 600 s): the true λ2 stays
 //      > 0 for the whole run, ξ/ξ0 ≤ 0.01 at the end, no consensus round missed;
 //  (c) the obstacle experiments, static and moving (400 s): no agent ever within r_o of an
-//      obstacle, no pair within r, ≥ 99 % of the reachable cells covered.
+//      obstacle, no pair within r, ≥ 99 % of the reachable cells covered;
+//  (d) the randomised obstacle campaign of tests/sim/test_obstacle_campaign.cpp in process mode:
+//      DFCOV_PROCESS_OBSTACLE_CAMPAIGN_RUNS layouts (3) of DFCOV_PROCESS_OBSTACLE_CAMPAIGN_DURATION_S
+//      (60 s), no agent within r_o, no pair
+//      within r (the recorded, larger campaign: docs/obstacles.md).
 #include <cmath>
+#include <cstdlib>
 
 #include "process_test_support.hpp"
 #include "dfcov_test.hpp"  // last
+#include "obstacle_layouts.hpp"
 
 namespace {
 
@@ -90,6 +96,48 @@ void obstacles_are_never_reached_over_dds(void** /*state*/) {
   }
 }
 
+void a_random_obstacle_campaign_over_dds_never_collides(void** /*state*/) {
+  const char* runs_text = std::getenv("DFCOV_PROCESS_OBSTACLE_CAMPAIGN_RUNS");
+  const int runs = runs_text != nullptr ? std::atoi(runs_text) : 3;
+  const char* duration_text = std::getenv("DFCOV_PROCESS_OBSTACLE_CAMPAIGN_DURATION_S");
+  const double duration_s = duration_text != nullptr ? std::atof(duration_text) : 60.0;
+  const std::string base = dfcov::test::read_text_file(dfcov::test::repo_scenario_path("effective_coverage_obstacles.toml"));
+  assert_false(base.empty());
+  dfcov::test::Rng rng(4711);  // not the in-process campaign's seed: other layouts
+  int done = 0;
+  int refused = 0;
+  int barrier_engaged = 0;
+  double closest_m = INFINITY;
+  double closest_pair_m = INFINITY;
+  while (done < runs) {
+    const std::string dir = dfcov::test::fresh_out_dir(("campaign-" + std::to_string(done)).c_str());
+    const std::string scenario = dir + "/layout.toml";
+    std::ofstream(scenario) << dfcov::test::random_layout(base, rng, duration_s);
+    const int code = dfcov::test::run_dfsim(scenario, dir, "processes", kIdeal);
+    if (code == 2) {  // the loader refused a start inside or too near an obstacle: draw again
+      assert_true(++refused < 50 * runs);
+      continue;
+    }
+    assert_int_equal(code, 0);
+    const nlohmann::json s = dfcov::test::read_summary(dir);
+    no_agent_died(s);
+    const nlohmann::json& o = s["obstacles"];
+    const double closest = o["min_distance"].get<double>();
+    if (o["collision_agent_steps"].get<int>() != 0 || !(closest > o["safety_m"].get<double>())) {
+      fail_msg("layout %d (%s) came within r_o: closest %.3f m", done, scenario.c_str(), closest);
+    }
+    assert_int_equal(s["run"]["max_collisions"].get<int>(), 0);
+    if (closest < o["detection_m"].get<double>()) ++barrier_engaged;
+    closest_m = std::fmin(closest_m, closest);
+    closest_pair_m = std::fmin(closest_pair_m, s["run"]["min_pair_distance"].get<double>());
+    ++done;
+  }
+  std::printf("process-mode campaign: %d layouts of %.0f s (%d refused and drawn again): closest approach %.3f m, "
+              "closest pair %.3f m, barrier engaged in %d\n",
+              runs, duration_s, refused, closest_m, closest_pair_m, barrier_engaged);
+  assert_true(closest_pair_m > 0.5);
+}
+
 }  // namespace
 
 int main() {
@@ -97,6 +145,7 @@ int main() {
       cmocka_unit_test(ideal_processes_cover_like_in_process),
       cmocka_unit_test(connectivity_holds_over_dds_for_the_whole_run),
       cmocka_unit_test(obstacles_are_never_reached_over_dds),
+      cmocka_unit_test(a_random_obstacle_campaign_over_dds_never_collides),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -24,3 +24,4 @@ target_compile_definitions(test_connectivity_section PRIVATE
 dfcov_add_test(NAME test_scenario_overrides
   SOURCES test_scenario_overrides.cpp
   LIBS dfcov_sim_scenario)
+target_compile_definitions(test_scenario_overrides PRIVATE DFCOV_SCENARIO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,6 +1,8 @@
 // --set KEY=VALUE (scenario/scenario_override.hpp): an override reaches exactly the checks a
 // value in the file meets, says which override an error came from, and the text a run keeps
 // reads back to the same scenario.
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,40 +15,10 @@ namespace {
 using dfcov::sim::ScenarioOverride;
 using dfcov::sim::SweepAxis;
 
-const char* const kScenario = R"(name = "override-test"
-
-[world]
-origin_m = [0.0, 0.0]
-size_m = [20.0, 20.0]
-cell_m = 1.0
-
-[time]
-duration_s = 10.0
-period_s = 0.05
-
-[task]
-kind = "effective"
-required_coverage = 2.0
-
-[defaults]
-gains = { coverage = 1.0, collision = 1.0 }
-limits = { max_speed_mps = 2.0, max_turn_radps = 2.0 }
-
-[[agents]]
-id = 1
-dynamics = "single_integrator"
-start = [5.0, 5.0, 0.0]
-adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
-
-[[agents]]
-id = 2
-dynamics = "single_integrator"
-start = [15.0, 15.0, 0.0]
-adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
-)";
+const char* const kFile = DFCOV_SCENARIO_TEST_DATA "/two_agents.toml";
 
 dfcov::sim::ScenarioLoad load_with(const std::vector<ScenarioOverride>& overrides) {
-  return dfcov::sim::load_scenario_text(kScenario, "override-test.toml", overrides);
+  return dfcov::sim::load_scenario_file(kFile, overrides);
 }
 
 ScenarioOverride parsed(const char* text) {
@@ -66,7 +38,7 @@ void overrides_change_values_in_tables_and_arrays(void** /*state*/) {
   const auto& s = *load.scenario;
   assert_true(s.duration_s == 4.5);
   assert_true(s.agents[1].start.x_m == 12.0 && s.agents[1].start.y_m == 3.0 && s.agents[1].start.theta_rad == 1.0);
-  assert_true(s.agents[0].start.x_m == 5.0);  // the other entry untouched
+  assert_true(s.agents[0].start.x_m == 8.0);  // the other entry untouched
   assert_true(s.agents[0].config.gains.coverage == 2.5 && s.agents[1].config.gains.coverage == 2.5);
   assert_true(s.mission.task.required_coverage == 3.0);  // an integer where a number is expected
   assert_int_equal(s.overrides.size(), 4);
@@ -79,7 +51,7 @@ void an_override_may_add_an_optional_key_and_table(void** /*state*/) {
   assert_int_equal(load.scenario->log_every_steps, 5);
   // The loader's cross-checks see overrides too: a leader needs a [connectivity] table.
   const auto leader = load_with({parsed("agents[0].leader=true")});
-  assert_scenario_error(leader, "override-test.toml", 0, 0, "--set agents[0].leader=true: agents[0].leader: needs a [connectivity]");
+  assert_scenario_error(leader, kFile, 0, 0, "--set agents[0].leader=true: agents[0].leader: needs a [connectivity]");
 }
 
 void bare_words_are_strings(void** /*state*/) {
@@ -92,23 +64,23 @@ void bare_words_are_strings(void** /*state*/) {
 void errors_name_the_override(void** /*state*/) {
   // A key the loader does not know: its usual message, with the override in front.
   auto load = load_with({parsed("task.required_coverag=3")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "--set task.required_coverag=3: unknown key 'required_coverag'");
+  assert_scenario_error(load, kFile, 0, 0, "--set task.required_coverag=3: unknown key 'required_coverag'");
   // A wrong type and a value out of range: the loader's checks, no line in the file.
   load = load_with({parsed("time.duration_s=long")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "--set time.duration_s=long: time.duration_s: expected a number");
+  assert_scenario_error(load, kFile, 0, 0, "--set time.duration_s=long: time.duration_s: expected a number");
   load = load_with({parsed("time.period_s=-1")});
   assert_true(!load.scenario.has_value());
   // Paths that cannot be placed.
   load = load_with({parsed("agents[2].leader=true")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "agents has 2 entries");
+  assert_scenario_error(load, kFile, 0, 0, "agents has 2 entries");
   load = load_with({parsed("time.duration_s.x=1")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "time.duration_s is a value, not a table");
+  assert_scenario_error(load, kFile, 0, 0, "time.duration_s is a value, not a table");
   load = load_with({parsed("time..duration_s=1")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "expected a key name");
+  assert_scenario_error(load, kFile, 0, 0, "expected a key name");
   load = load_with({parsed("agents[x].leader=true")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "an index is written [0]");
+  assert_scenario_error(load, kFile, 0, 0, "an index is written [0]");
   load = load_with({parsed("time.duration_s=[1.0,")});
-  assert_scenario_error(load, "override-test.toml", 0, 0, "the value is not TOML");
+  assert_scenario_error(load, kFile, 0, 0, "the value is not TOML");
   // An untouched key's error keeps its line.
   load = load_with({parsed("world.cell_m=-1")});
   assert_true(!load.scenario.has_value());
@@ -159,7 +131,7 @@ void the_kept_text_reads_back_to_the_same_scenario(void** /*state*/) {
   const auto with = load_with({parsed("time.duration_s=3.25"), parsed("agents[0].adf.sigma_m=4.5")});
   assert_scenario_valid(with);
   const std::string& text = with.scenario->source_text;
-  assert_true(text.rfind("# Written by dfsim: override-test.toml with --set time.duration_s=3.25", 0) == 0);
+  assert_true(text.rfind(std::string("# Written by dfsim: ") + kFile + " with --set time.duration_s=3.25", 0) == 0);
   const auto again = dfcov::sim::load_scenario_text(text, "again.toml");
   assert_scenario_valid(again);
   assert_true(again.scenario->duration_s == 3.25);
@@ -169,7 +141,11 @@ void the_kept_text_reads_back_to_the_same_scenario(void** /*state*/) {
   // Without overrides the kept text is the file itself, comments and all.
   const auto plain = load_with({});
   assert_scenario_valid(plain);
-  assert_string_equal(plain.scenario->source_text.c_str(), kScenario);
+  std::ifstream in(kFile, std::ios::binary);
+  std::ostringstream file;
+  file << in.rdbuf();
+  assert_true(file.str().size() > 100);
+  assert_string_equal(plain.scenario->source_text.c_str(), file.str().c_str());
 }
 
 }  // namespace

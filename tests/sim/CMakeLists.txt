@@ -17,5 +17,6 @@ foreach(t test_deployment_scenarios test_discrete_safety test_run_outputs test_e
 endforeach()
 # dfsim sweep as a user runs it: the program itself, a 2 × 2 sweep, and a misspelt key.
 dfcov_add_test(NAME test_sweep SOURCES test_sweep.cpp LIBS dfcov_sim LABELS sim)
-target_compile_definitions(test_sweep PRIVATE DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>")
+target_compile_definitions(test_sweep PRIVATE DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
+  DFCOV_TWO_AGENTS_SCENARIO="${PROJECT_SOURCE_DIR}/tests/scenario_format/data/two_agents.toml")
 add_dependencies(test_sweep dfsim)

@@ -16,11 +16,12 @@
 #include "scenario/file_text.hpp"
 #include "sim_test_support.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+#include "obstacle_layouts.hpp"
 
 namespace {
 
-using dfcov::Vec2;
 using dfcov::test::Rng;
+using dfcov::test::random_layout;
 
 int campaign_runs() {
   const char* text = std::getenv("DFCOV_OBSTACLE_CAMPAIGN_RUNS");
@@ -40,62 +41,6 @@ std::string read_base() {
     std::abort();
   }
   return *text;
-}
-
-// Replaces the [[obstacles]] entries and the agents' starts of the base scenario.
-std::string random_layout(const std::string& base, Rng& rng, double duration_s) {
-  std::string s = base;
-  const std::size_t first = s.find("[[obstacles]]");
-  const std::size_t output = s.find("[output]");
-  std::ostringstream obstacles;
-  obstacles.precision(10);
-  obstacles << "[obstacles_defaults]\nspeed_bound_mps = 0.5\n\n";
-  for (int k = 0; k < 4; ++k) {
-    const double x = rng.uniform(15.0, 85.0);
-    const double y = rng.uniform(15.0, 85.0);
-    if (rng.chance(0.5)) {
-      obstacles << "[[obstacles]]\nkind = \"circle\"\ncenter_m = [" << x << ", " << y << "]\nradius_m = "
-                << rng.uniform(1.0, 6.0) << "\n\n";
-    } else {
-      obstacles << "[[obstacles]]\nkind = \"rectangle\"\nmin_m = [" << x << ", " << y << "]\nmax_m = ["
-                << x + rng.uniform(1.0, 12.0) << ", " << y + rng.uniform(1.0, 6.0) << "]\nangle_deg = "
-                << rng.uniform(0.0, 90.0) << "\n\n";
-    }
-  }
-  for (int k = 0; k < 2; ++k) {
-    const double heading = rng.angle();
-    const double speed = rng.uniform(0.1, 0.5);
-    obstacles << "[[obstacles]]\nkind = \"circle\"\ncenter_m = [" << rng.uniform(20.0, 80.0) << ", "
-              << rng.uniform(20.0, 80.0) << "]\nradius_m = " << rng.uniform(1.0, 3.0) << "\nvelocity_mps = ["
-              << speed * std::cos(heading) << ", " << speed * std::sin(heading) << "]\n\n";
-  }
-  s = s.substr(0, first) + obstacles.str() + s.substr(output);
-  // Random starts at least 3 m apart (the loader refuses those too near an obstacle): replace
-  // each `start = [...]` in turn.
-  std::vector<Vec2> starts;
-  std::size_t at = 0;
-  while ((at = s.find("start = [", at)) != std::string::npos) {
-    const std::size_t end = s.find(']', at);
-    Vec2 q;
-    bool apart = false;
-    while (!apart) {
-      q = Vec2(rng.uniform(3.0, 97.0), rng.uniform(3.0, 97.0));
-      apart = true;
-      for (const Vec2& other : starts) apart = apart && (q - other).norm() >= 3.0;
-    }
-    starts.push_back(q);
-    std::ostringstream start;
-    start.precision(10);
-    start << "start = [" << q.x() << ", " << q.y() << ", " << rng.angle() << "]";
-    s.replace(at, end + 1 - at, start.str());
-    at += start.str().size();
-  }
-  // No map pictures: they would have to fall within the shorter run.
-  const std::size_t maps = s.find("task_map_times_s = ");
-  s.replace(maps, s.find('\n', maps) - maps, "task_map_times_s = []");
-  const std::size_t duration = s.find("duration_s = ");
-  s.replace(duration, s.find('\n', duration) - duration, "duration_s = " + std::to_string(duration_s));
-  return s;
 }
 
 void no_run_ever_touches_an_obstacle_or_a_neighbour(void** /*state*/) {

@@ -19,38 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kScenario = R"(name = "sweep-test"
-
-[world]
-origin_m = [0.0, 0.0]
-size_m = [30.0, 30.0]
-cell_m = 1.0
-
-[time]
-duration_s = 4.0
-period_s = 0.05
-log_every_steps = 10
-
-[task]
-kind = "effective"
-required_coverage = 2.0
-
-[defaults]
-gains = { coverage = 1.0, collision = 1.0 }
-limits = { max_speed_mps = 2.0, max_turn_radps = 2.0 }
-
-[[agents]]
-id = 1
-dynamics = "single_integrator"
-start = [8.0, 8.0, 0.0]
-adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
-
-[[agents]]
-id = 2
-dynamics = "single_integrator"
-start = [22.0, 22.0, 0.0]
-adf = { kind = "gaussian", amplitude = 3.0, sigma_m = 3.0 }
-)";
 
 std::string scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("dfcov-sweep-" + std::to_string(::getpid()) + "-" + name);
@@ -89,8 +57,7 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
 
 void a_two_by_two_sweep_runs_every_combination(void** /*state*/) {
   const std::string dir = scratch("grid");
-  const std::string scenario = dir + "/sweep.toml";
-  std::ofstream(scenario) << kScenario;
+  const std::string scenario = DFCOV_TWO_AGENTS_SCENARIO;
   const std::string out = dir + "/out";
   const int rc = run_command(std::string(DFCOV_DFSIM_PATH) + " sweep " + scenario +
                              " --set time.duration_s=2,3 --set defaults.limits.max_speed_mps=0.5,2.0 --jobs 2 --out " + out +
@@ -137,8 +104,7 @@ void a_two_by_two_sweep_runs_every_combination(void** /*state*/) {
 
 void an_unknown_key_runs_nothing(void** /*state*/) {
   const std::string dir = scratch("unknown");
-  const std::string scenario = dir + "/sweep.toml";
-  std::ofstream(scenario) << kScenario;
+  const std::string scenario = DFCOV_TWO_AGENTS_SCENARIO;
   const std::string out = dir + "/out";
   const int rc = run_command(std::string(DFCOV_DFSIM_PATH) + " sweep " + scenario +
                              " --set time.duration_z=2,3 --out " + out + " > /dev/null 2> " + dir + "/stderr.txt");

@@ -175,9 +175,9 @@ Status AxisDriver::set_velocity(double velocity_revps) {
   return Status::ok;
 }
 
-Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
+Status AxisDriver::accept_frame(std::uint8_t node_id, double rx_time_s) {
   if (!configured_) return Status::not_configured;
-  if (message.node_id != config_.node_id) {
+  if (node_id != config_.node_id) {
     ++counters_.rejected;
     return Status::unknown_id;
   }
@@ -185,6 +185,11 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
     ++counters_.rejected;
     return Status::not_finite;
   }
+  return Status::ok;
+}
+
+Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
+  if (const Status s = accept_frame(message.node_id, rx_time_s); !is_ok(s)) return s;
   switch (message.command) {
     case can::CommandId::heartbeat:
       on_heartbeat(message, rx_time_s);
@@ -236,15 +241,7 @@ void AxisDriver::on_heartbeat(const can::Message& message, double rx_time_s) {
 }
 
 Status AxisDriver::on_sdo(const SdoMessage& message, double rx_time_s) {
-  if (!configured_) return Status::not_configured;
-  if (message.node_id != config_.node_id) {
-    ++counters_.rejected;
-    return Status::unknown_id;
-  }
-  if (!std::isfinite(rx_time_s)) {
-    ++counters_.rejected;
-    return Status::not_finite;
-  }
+  if (const Status s = accept_frame(message.node_id, rx_time_s); !is_ok(s)) return s;
   if (!message.reply) {
     ++counters_.ignored;
     return Status::ok;

@@ -143,6 +143,8 @@ class AxisDriver {
   std::uint32_t recoveries_within_window(double now_s) const;
   void cancel_recovery();
   Status send_watchdog_config(FrameOutbox& outbox);
+  // Whether a received frame is ours and usable at all (configured, our node, a finite time).
+  Status accept_frame(std::uint8_t node_id, double rx_time_s);
   void on_heartbeat(const can::Message& message, double rx_time_s);
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
