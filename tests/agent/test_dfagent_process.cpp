@@ -5,7 +5,9 @@
 // agent (id 99, no descriptor) are dropped and counted (AgentStatus.rejected_samples and the
 // exit line); the motion-capture fix of step 1 is taken as the pose; a second Mission with a
 // higher mission_id (effective coverage) is applied without a restart, which makes the agent
-// start broadcasting coverage samples; SIGTERM ends it with exit status 0.
+// start broadcasting coverage samples; a fix stamped far in the future does not block the
+// true fix after it, and a SimClock that jumps far ahead is ignored (lockstep goes on);
+// SIGTERM ends it with exit status 0.
 #include <unistd.h>
 
 #include <chrono>
@@ -41,6 +43,10 @@ constexpr std::uint64_t kNanStep = 20;
 constexpr std::uint64_t kUnknownFirstStep = 30;
 constexpr std::uint64_t kUnknownLastStep = 34;
 constexpr std::uint64_t kSecondMissionStep = 60;
+// Hostile single samples that must not switch an input off for good: a fix stamped far in
+// the future just before a true one, and a SimClock that jumps far ahead of the world's.
+constexpr std::uint64_t kFutureFixStep = 40;
+constexpr std::uint64_t kJumpingClockStep = 45;
 
 // What the simulator has seen of agent 1.
 struct Seen {
@@ -150,16 +156,33 @@ void dfagent_runs_lockstep(void** /*state*/) {
     if (k >= kUnknownFirstStep && k <= kUnknownLastStep) {
       assert_int_equal(static_cast<int>(stranger->publish(peer_pose(99, t_s))), 0);
     }
-    if (k == 1) {
+    if (k == 1 || k == kFutureFixStep + 1) {
       dfcov_msg_MocapPose fix{};
       fix.agent_id = 1;
       fix.time_s = t_s;
-      fix.x_m = 2.0;
-      fix.y_m = 2.5;
+      fix.x_m = k == 1 ? 2.0 : 7.0;
+      fix.y_m = k == 1 ? 2.5 : 8.0;
       assert_int_equal(static_cast<int>(sim->publish(fix)), 0);
     }
+    if (k == kFutureFixStep) {
+      dfcov_msg_MocapPose future{};
+      future.agent_id = 1;
+      future.time_s = t_s + 1000.0;
+      future.x_m = 50.0;
+      future.y_m = 50.0;
+      assert_int_equal(static_cast<int>(sim->publish(future)), 0);
+    }
+    if (k == kJumpingClockStep) {
+      dfcov_msg_SimClock jump{};
+      jump.step = 1'000'000'000'000ULL;
+      jump.time_s = static_cast<double>(jump.step) * kPeriod_s;
+      jump.period_s = kPeriod_s;
+      assert_int_equal(static_cast<int>(sim->publish(jump)), 0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));  // taken (and ignored) before the true one
+    }
     // Give the best-effort pose and fix their head start over the reliable clock (loopback).
-    std::this_thread::sleep_for(std::chrono::milliseconds(k == kNanStep || k == 1 || k == kUnknownFirstStep ? 30 : 3));
+    std::this_thread::sleep_for(std::chrono::milliseconds(
+        k == kNanStep || k == 1 || k == kUnknownFirstStep || k == kFutureFixStep || k == kFutureFixStep + 1 ? 30 : 3));
     dfcov_msg_SimClock clock{};
     clock.step = k;
     clock.time_s = t_s;
@@ -203,6 +226,15 @@ void dfagent_runs_lockstep(void** /*state*/) {
   if (first.time_s < 1.5 * kPeriod_s) {
     assert_true(std::fabs(first.x_m - 2.0) < 1e-9 && std::fabs(first.y_m - 2.5) < 1e-9);
   }
+  // The true fix after the future one was taken: the pose of that step is where it says.
+  bool after_future_fix = false;
+  for (const dfcov_msg_AgentPose& p : seen.poses) {
+    if (std::fabs(p.time_s - (kFutureFixStep + 1) * kPeriod_s) > 1e-9) continue;
+    after_future_fix = std::fabs(p.x_m - 7.0) < 1e-9 && std::fabs(p.y_m - 8.0) < 1e-9;
+  }
+  assert_true(after_future_fix);
+  assert_true(counter_in(output, "future") >= 1);
+  assert_true(counter_in(output, "clock_ignored") >= 1);  // the jumping clock: ignored, lockstep went on
   // Mission 1 (uniform deployment): coverage mode all along, away from the map's corner.
   const dfcov_msg_AgentPose* before_second = &first;
   bool mode_changed_after_second = false;

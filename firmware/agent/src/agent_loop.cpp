@@ -92,7 +92,8 @@ void AgentLoop::publish(const T& message) {
 bool AgentLoop::poll_lockstep() {
   if (!set_up_ || shut_down_) return false;
   take_missions();
-  take_mocap();
+  // Before the clock is read the next tick can only be the next step's.
+  take_mocap(last_t_s_ + settings_.period_s);
   if (!joined_) {
     if (!has_mission_) return false;
     publish(descriptor_msg(settings_.robot));
@@ -106,8 +107,17 @@ bool AgentLoop::poll_lockstep() {
   }
   // Newer: a later step, or (connectivity) a later consensus round of the step ticked last.
   const std::int32_t rounds = consensus_rounds(settings_.robot.connectivity);
-  const auto newer = [rounds](const dfcov_msg_SimClock& c, std::uint64_t step, std::uint8_t round) {
-    if (c.step != step) return c.step > step;
+  // The world waits for every StepDone before the next step, so a step never skips: a clock
+  // that jumps ahead (or whose time is not step · period) is not the world's, and taking it
+  // would make every true clock after it look old and stop lockstep for good.
+  const double period_s = settings_.period_s;
+  const auto newer = [rounds, period_s](const dfcov_msg_SimClock& c, std::uint64_t step, std::uint8_t round) {
+    const double expected_s = static_cast<double>(c.step) * c.period_s;
+    if (!(std::fabs(c.period_s - period_s) <= 1e-9 * period_s) ||
+        !(std::fabs(c.time_s - expected_s) <= 1e-6 * (1.0 + expected_s))) {
+      return false;
+    }
+    if (c.step != step) return c.step == step + 1;
     return step > 0 && c.round > round && c.round < rounds;
   };
   dfcov_msg_SimClock clock{};
@@ -138,7 +148,7 @@ bool AgentLoop::poll_lockstep() {
   counters_.last_step = latest.step;
   last_round_ = 0;
   // The step's MocapPose was delivered before its clock, possibly after the take above.
-  take_mocap();
+  take_mocap(latest.time_s);
   tick(latest.time_s, latest.step, true);
   return true;
 }
@@ -157,7 +167,7 @@ void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
   const bool control_due = monotonic_calls_++ % rounds == 0;
   const double t_s = monotonic_time_s(now_s);
   take_missions();
-  take_mocap();
+  take_mocap(t_s + settings_.period_s);
   if (!control_due) {
     if (connectivity_on()) {
       consensus_round(t_s);

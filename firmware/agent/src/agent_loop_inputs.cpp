@@ -78,12 +78,19 @@ bool AgentLoop::apply_mission(const DecodedMission& m) {
   return true;
 }
 
-void AgentLoop::take_mocap() {
+void AgentLoop::take_mocap(double latest_s) {
   dfcov_msg_MocapPose m{};
   while (link_.take(m)) {
     if (m.agent_id != settings_.agent_id) continue;  // the link filters already; be sure
     if (!all_finite(m)) {
       verdicts_.count(Verdict::not_finite);
+      continue;
+    }
+    // A fix from the future would never be used (sense_pose wants this tick's) and, kept as
+    // the newest, would make every true fix after it look stale: one bad sample would switch
+    // motion capture off for good.
+    if (m.time_s > latest_s + kStampSlack_s) {
+      verdicts_.count(Verdict::future);
       continue;
     }
     if (fix_fresh_ && m.time_s <= fix_time_s_) {

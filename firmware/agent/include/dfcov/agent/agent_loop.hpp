@@ -99,7 +99,9 @@ class AgentLoop {
   void take_missions();
   void take_density_tiles();
   bool apply_mission(const DecodedMission& mission);
-  void take_mocap();
+  // Motion-capture fixes stamped up to latest_s (the time of the next tick); later ones are
+  // refused as from the future.
+  void take_mocap(double latest_s);
   Pose sense_pose(double t_s);
   void take_neighbours(double now_s);
   void take_coverage(double now_s);
