@@ -56,7 +56,7 @@ void a_pose_needs_a_descriptor_first(void** /*state*/) {
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
   ASSERT_VERDICT(Verdict::unknown_id, t.add_pose(pose(2, 1.0, 3.0), 1.0));
   assert_int_equal(t.neighbours(1.0).size(), 0);
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   assert_int_equal(t.neighbours(1.0).size(), 0);  // known, but nowhere yet
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 3.0), 1.0));
   const auto n = t.neighbours(1.0);
@@ -70,8 +70,8 @@ void a_pose_needs_a_descriptor_first(void** /*state*/) {
 void own_id_and_non_finite_are_rejected(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
-  ASSERT_VERDICT(Verdict::own_id, t.add_descriptor(descriptor(1)));
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::own_id, t.add_descriptor(descriptor(1), 0.0));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   ASSERT_VERDICT(Verdict::own_id, t.add_pose(pose(1, 1.0, 0.0), 1.0));
   ASSERT_VERDICT(Verdict::not_finite, t.add_pose(pose(2, 1.0, kNan), 1.0));
   ASSERT_VERDICT(Verdict::not_finite, t.add_pose(pose(2, kNan, 0.0), 1.0));
@@ -81,19 +81,19 @@ void own_id_and_non_finite_are_rejected(void** /*state*/) {
   assert_int_equal(t.neighbours(1.0).size(), 0);  // nothing bad got in
   NeighbourDescriptor d = descriptor(3);
   d.adf.sigma_x_m = kNan;
-  ASSERT_VERDICT(Verdict::not_finite, t.add_descriptor(d));
+  ASSERT_VERDICT(Verdict::not_finite, t.add_descriptor(d, 0.0));
   d.adf.sigma_x_m = -1.0;
-  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d));
+  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d, 0.0));
   d = descriptor(3);
   d.dynamics = static_cast<dfcov::ctrl::DynamicsKind>(7);
-  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d));
+  ASSERT_VERDICT(Verdict::bad_params, t.add_descriptor(d, 0.0));
   assert_null(t.descriptor(3));
 }
 
 void time_only_moves_forward_and_stays_plausible(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 5.0, 1.0), 5.0));
   ASSERT_VERDICT(Verdict::stale, t.add_pose(pose(2, 5.0, 2.0), 5.0));   // duplicate
   ASSERT_VERDICT(Verdict::stale, t.add_pose(pose(2, 4.95, 2.0), 5.0));  // out of order
@@ -107,7 +107,7 @@ void time_only_moves_forward_and_stays_plausible(void** /*state*/) {
 void a_silent_neighbour_stops_covering_then_is_forgotten(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 4.0), 1.0));
   assert_true(t.neighbours(2.0)[0].covering);         // 1 s: still within the timeout
   auto n = t.neighbours(2.01);
@@ -125,8 +125,8 @@ void the_comms_range_filters_neighbours_and_their_messages(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params(5.0))), 0);
   t.set_own_pose(Pose{0.0, 0.0, 0.0});
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(3)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(3), 0.0));
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 3.0, 4.0), 1.0));   // 5 m: in range
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(3, 1.0, 3.0, 4.01), 1.0));  // just beyond
   const auto n = t.neighbours(1.0);
@@ -145,7 +145,7 @@ void sample_and_claim_streams_have_their_own_order(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
   ASSERT_VERDICT(Verdict::unknown_id, t.admit_sample(2, 1.0, 1.0));
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2)));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   ASSERT_VERDICT(Verdict::own_id, t.admit_sample(1, 1.0, 1.0));
   ASSERT_VERDICT(Verdict::accepted, t.admit_sample(2, 1.0, 1.0));
   ASSERT_VERDICT(Verdict::stale, t.admit_sample(2, 1.0, 1.0));
@@ -163,15 +163,47 @@ void the_table_has_a_fixed_capacity(void** /*state*/) {
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
   for (std::size_t i = 0; i < kNeighbourCapacity; ++i) {
     const auto id = static_cast<std::uint16_t>(10 + i);
-    ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(id)));
+    ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(id), 0.0));
     ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(id, 1.0, static_cast<double>(i)), 1.0));
   }
-  ASSERT_VERDICT(Verdict::table_full, t.add_descriptor(descriptor(500)));
-  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(10)));  // an update still fits
+  ASSERT_VERDICT(Verdict::table_full, t.add_descriptor(descriptor(500), 0.0));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(10), 0.0));  // an update still fits
   assert_int_equal(t.neighbours(1.0).size(), kNeighbourCapacity);
   TableParams bad = params();
   bad.forget_after_s = 0.5;  // shorter than the timeout
   assert_int_not_equal(static_cast<int>(t.configure(bad)), 0);
+}
+
+// A flood of descriptors from agents that never speak fills the table; once they have been
+// silent for forget_after_s, real newcomers take their slots, the silent longest first, and
+// an agent that keeps sending poses is never pushed out.
+void silent_agents_give_their_slots_to_newcomers(void** /*state*/) {
+  NeighbourTable t;
+  const TableParams p = params();
+  assert_int_equal(static_cast<int>(t.configure(p)), 0);
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));  // real, speaks all along
+  for (std::size_t i = 1; i < kNeighbourCapacity; ++i) {
+    ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(static_cast<std::uint16_t>(100 + i)), 0.1 * i));
+  }
+  const double forget_s = p.forget_after_s;
+  // Just before the first fake has been silent for forget_after_s: still full.
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, forget_s + 0.05, 0.0), forget_s + 0.05));
+  ASSERT_VERDICT(Verdict::table_full, t.add_descriptor(descriptor(7), forget_s + 0.05));
+  assert_int_equal(t.evictions(), 0);
+  // After it: the newcomer takes the slot of the fake that came first (101), then the next.
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, forget_s + 0.15, 0.0), forget_s + 0.15));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(7), forget_s + 0.15));
+  assert_null(t.descriptor(101));
+  assert_non_null(t.descriptor(102));
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(8), forget_s + 0.25));
+  assert_null(t.descriptor(102));
+  assert_int_equal(t.evictions(), 2);
+  // The speaking agent and the newcomers stay; the table is still at capacity.
+  assert_non_null(t.descriptor(2));
+  assert_non_null(t.descriptor(7));
+  assert_non_null(t.descriptor(8));
+  assert_int_equal(t.known(), kNeighbourCapacity);
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(7, forget_s + 0.3, 1.0), forget_s + 0.3));
 }
 
 void counters_sum_rejections_but_not_range_drops(void** /*state*/) {
@@ -197,6 +229,7 @@ int main() {
       cmocka_unit_test(the_comms_range_filters_neighbours_and_their_messages),
       cmocka_unit_test(sample_and_claim_streams_have_their_own_order),
       cmocka_unit_test(the_table_has_a_fixed_capacity),
+      cmocka_unit_test(silent_agents_give_their_slots_to_newcomers),
       cmocka_unit_test(counters_sum_rejections_but_not_range_drops),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

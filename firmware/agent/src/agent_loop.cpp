@@ -21,6 +21,11 @@ namespace {
 // (0.1 s): while it waits for the first step, that is a repeat every ~0.4 s.
 constexpr std::uint64_t kReadyRepeatPolls = 4;
 
+// How often a ticking agent repeats its descriptor: often enough that a neighbour whose table
+// was full of silent agents knows us within a second of one being forgotten; rare enough to
+// cost nothing (one small reliable sample per second).
+constexpr double kDescriptorRepeat_s = 1.0;
+
 drive::BaseGeometry geometry_of(const CanSettings& can) {
   drive::BaseGeometry g;
   g.kind = can.base == BaseKindSetting::mecanum ? drive::BaseKind::mecanum : drive::BaseKind::differential;
@@ -268,6 +273,12 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   if (mission_fault_) tick_faults_ |= kFaultMissionRejected;
   // (f) tell, StepDone last; all of it in one round of the I/O thread
   link_.hold_wakes();
+  // Our descriptor again now and then: a neighbour whose full table refused it at first takes
+  // it once a silent entry has been forgotten (NeighbourTable::add_descriptor).
+  if (t_s - last_descriptor_s_ >= kDescriptorRepeat_s) {
+    publish(descriptor_msg(settings_.robot));
+    last_descriptor_s_ = t_s;
+  }
   tell(t_s, report);
   if (lockstep) {
     dfcov_msg_StepDone done{};

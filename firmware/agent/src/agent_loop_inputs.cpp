@@ -146,7 +146,7 @@ void AgentLoop::take_scans(double now_s) {
 
 void AgentLoop::take_neighbours(double now_s) {
   dfcov_msg_AgentDescriptor descriptor{};
-  while (link_.take(descriptor)) verdicts_.count(table_.add_descriptor(from_msg(descriptor)));
+  while (link_.take(descriptor)) verdicts_.count(table_.add_descriptor(from_msg(descriptor), now_s));
   dfcov_msg_AgentPose pose{};
   while (link_.take(pose)) verdicts_.count(table_.add_pose(from_msg(pose), now_s));
 }

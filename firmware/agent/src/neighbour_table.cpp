@@ -58,7 +58,7 @@ const NeighbourDescriptor* NeighbourTable::descriptor(std::uint16_t id) const {
   return e == nullptr ? nullptr : &e->descriptor;
 }
 
-Verdict NeighbourTable::add_descriptor(const NeighbourDescriptor& d) {
+Verdict NeighbourTable::add_descriptor(const NeighbourDescriptor& d, double now_s) {
   if (d.id == params_.own_id) return Verdict::own_id;
   if (!finite_adf(d.adf) || !std::isfinite(d.max_speed_mps) || !std::isfinite(d.max_turn_radps) ||
       !std::isfinite(d.collision_radius_m) || !std::isfinite(d.comms_radius_m)) {
@@ -77,7 +77,25 @@ Verdict NeighbourTable::add_descriptor(const NeighbourDescriptor& d) {
   }
   Entry entry;
   entry.descriptor = d;
-  return is_ok(entries_.push_back(entry)) ? Verdict::accepted : Verdict::table_full;
+  entry.added_s = now_s;
+  if (is_ok(entries_.push_back(entry))) return Verdict::accepted;
+  // Full: the slot of the agent silent longest goes to the newcomer, if that one has been
+  // silent for forget_after_s (it is no longer given to the controller anyway). So descriptors
+  // of agents that never speak cannot keep real neighbours out for good; a forgotten agent that
+  // speaks again comes back with its next descriptor (every agent repeats its own).
+  Entry* oldest = nullptr;
+  double oldest_heard_s = now_s - params_.forget_after_s;
+  for (Entry& e : entries_) {
+    const double heard_s = e.has_pose ? e.pose.time_s : e.added_s;
+    if (heard_s < oldest_heard_s) {
+      oldest_heard_s = heard_s;
+      oldest = &e;
+    }
+  }
+  if (oldest == nullptr) return Verdict::table_full;
+  *oldest = entry;
+  ++evictions_;
+  return Verdict::accepted;
 }
 
 Verdict NeighbourTable::add_pose(const NeighbourPose& p, double now_s) {

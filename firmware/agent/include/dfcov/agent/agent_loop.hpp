@@ -151,6 +151,7 @@ class AgentLoop {
   std::uint32_t faults_ = 0;
   std::uint32_t tick_faults_ = 0;
   double last_t_s_ = 0.0;
+  double last_descriptor_s_ = 0.0;  // when our descriptor last went out from a tick
 
   // Monotonic time base: the latest SimClock and when it was taken.
   bool has_clock_ = false;

@@ -11,7 +11,8 @@
 //    (future) or older than neighbour_timeout_s (too_old) is rejected;
 //  - not heard for neighbour_timeout_s: covering = false, still avoided at its last pose;
 //    not heard for forget_after_s (10 × timeout by default): not given to the controller at all
-//    (the descriptor is kept, so it is used again when it speaks again);
+//    (the descriptor is kept, so it is used again when it speaks again) until a new agent needs
+//    its slot in a full table;
 //  - range_m > 0: an agent farther than range_m from our pose is not given to the controller,
 //    and its samples, tiles and claims are dropped (out_of_range).
 #include <cstdint>
@@ -59,7 +60,9 @@ class NeighbourTable {
   Status configure(const TableParams& params);
   const TableParams& params() const { return params_; }
 
-  Verdict add_descriptor(const NeighbourDescriptor& descriptor);
+  // Known from now_s on. A full table gives the slot of an agent silent for forget_after_s
+  // (no pose since, or since its descriptor) to the newcomer; without one: table_full.
+  Verdict add_descriptor(const NeighbourDescriptor& descriptor, double now_s);
   Verdict add_pose(const NeighbourPose& pose, double now_s);
   // The gate of a sample/tile/claim from `id` stamped time_s. `last_time_s`, when given,
   // is that stream's per-id last accepted time (samples and claims): not newer is stale and
@@ -74,6 +77,7 @@ class NeighbourTable {
   Span<const ctrl::NeighbourState> neighbours(double now_s);
 
   std::size_t known() const { return entries_.size(); }
+  std::uint64_t evictions() const { return evictions_; }
   // Null when the id is not known.
   const NeighbourDescriptor* descriptor(std::uint16_t id) const;
   void clear();
@@ -87,6 +91,7 @@ class NeighbourTable {
     double last_sample_s = 0.0;
     bool has_claim = false;
     double last_claim_s = 0.0;
+    double added_s = 0.0;  // when its descriptor arrived
   };
   Entry* find(std::uint16_t id);
   const Entry* find(std::uint16_t id) const;
@@ -96,6 +101,7 @@ class NeighbourTable {
   Pose own_pose_{};
   FixedVector<Entry, kNeighbourCapacity> entries_{};
   FixedVector<ctrl::NeighbourState, kNeighbourCapacity> states_{};
+  std::uint64_t evictions_ = 0;
 };
 
 }  // namespace dfcov::agent
