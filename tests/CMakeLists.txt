@@ -45,7 +45,7 @@ if(DFCOV_BUILD_HOST_SIM)
 endif()
 
 # Every program answers --version with its name, the version and the commit it was built from.
-foreach(program dfsim dfagent dfdrives dfbase)
+foreach(program dfsim dfagent dfdrives dfbase dfestop)
   if(TARGET ${program})
     add_test(NAME ${program}_version COMMAND ${program} --version)
     set_tests_properties(${program}_version PROPERTIES

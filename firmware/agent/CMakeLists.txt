@@ -30,3 +30,8 @@ find_package(CLI11 REQUIRED)
 add_executable(dfagent src/dfagent_main.cpp)
 target_link_libraries(dfagent PRIVATE dfcov_agent_loop dfcov_agent_file dfcov_runtime CLI11::CLI11 dfcov_version)
 dfcov_warnings(dfagent)
+
+# The operator's e-stop over DDS (one robot or all); it needs only the link.
+add_executable(dfestop src/dfestop_main.cpp)
+target_link_libraries(dfestop PRIVATE dfcov_dds_link dfcov_agent_core CLI11::CLI11 dfcov_version)  # core: fault_bits.hpp
+dfcov_warnings(dfestop)

@@ -35,6 +35,10 @@ if(TARGET dfcov_agent_core)
   dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
   target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")
   add_dependencies(test_dfagent_process dfagent)
+  dfcov_add_agent_dds_test(NAME test_dfagent_estop SOURCES test_dfagent_estop.cpp LIBS dfcov_dds_link dfcov_agent_core)
+  target_compile_definitions(test_dfagent_estop PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>"
+                                                        DFESTOP_PATH="$<TARGET_FILE:dfestop>")
+  add_dependencies(test_dfagent_estop dfagent dfestop)
 endif()
 
 # With drives: dfagent over vcan (scripts/run-with-vcan.sh) against the emulated drives (dfdrives).

@@ -83,6 +83,16 @@ class ChildProcess {
     forget_child(pid_);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
+  // True once the child has ended (then `status` as wait() gives it); never blocks.
+  bool exited(int& status) {
+    if (reaped_) return true;
+    int raw = 0;
+    if (waitpid(pid_, &raw, WNOHANG) != pid_) return false;
+    reaped_ = true;
+    forget_child(pid_);
+    status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    return true;
+  }
   std::string output() const {
     std::ifstream in(output_path_);
     std::stringstream s;

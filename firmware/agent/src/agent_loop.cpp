@@ -214,6 +214,12 @@ void AgentLoop::act(const ctrl::Command& command, double t_s) {
     (void)base_.start(t_s);
     base_started_ = true;
   }
+  // The drives e-stop on the edge, ahead of any queued set-point, and are brought up again
+  // only once the operator has released every EStop that applies to us.
+  if (estopped() != base_estopped_) {
+    (void)(estopped() ? base_.estop(t_s) : base_.clear_errors_and_restart(t_s));
+    base_estopped_ = estopped();
+  }
   if (command.dynamics == ctrl::DynamicsKind::unicycle) {
     (void)base_.command_unicycle(command.forward_mps, command.turn_radps);
   } else {
@@ -264,7 +270,16 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     report.mode = mode_;
     take_coverage(t_s);
   }
-  // (e) the base: a controller that cannot move it still ticks; the fault is reported
+  // (e) the base: a controller that cannot move it still ticks; the fault is reported. An
+  // operator's EStop overrides everything the controller wants.
+  take_estops();
+  if (estopped()) {
+    command = ctrl::Command::stop(settings_.robot.dynamics);
+    mode_ = ctrl::Mode::stopped;
+    report.mode = mode_;
+    tick_faults_ |= kFaultEStop;
+    ++counters_.estop_ticks;
+  }
   act(command, t_s);
   if (!settings_.can.ideal() && !base_.health().ok) {
     tick_faults_ |= kFaultBaseUnhealthy;

@@ -144,6 +144,17 @@ void AgentLoop::take_scans(double now_s) {
   }
 }
 
+void AgentLoop::take_estops() {
+  dfcov_msg_EStop e{};
+  while (link_.take(e)) {
+    if (e.target_id == settings_.agent_id) {
+      estop_own_ = e.engaged;
+    } else if (e.target_id == dfcov_msg_kEStopEveryRobot) {
+      estop_every_ = e.engaged;
+    }
+  }
+}
+
 void AgentLoop::take_neighbours(double now_s) {
   dfcov_msg_AgentDescriptor descriptor{};
   while (link_.take(descriptor)) verdicts_.count(table_.add_descriptor(from_msg(descriptor), now_s));

@@ -16,7 +16,7 @@ constexpr dds_attach_t kGuardTag = 1;
 // and consensus states before the clock (round) they belong to, the clock and StepDone last
 // (see dds_link.hpp).
 constexpr std::array<Topic, kTopicCount> kRoundOrder = {
-    Topic::density_tile,   Topic::mission,         Topic::agent_descriptor, Topic::agent_pose,
+    Topic::estop,          Topic::density_tile,    Topic::mission,          Topic::agent_descriptor, Topic::agent_pose,
     Topic::agent_status,   Topic::coverage_sample, Topic::coverage_tile,    Topic::waypoint_claim,
     Topic::connectivity_state, Topic::mocap_pose,  Topic::proximity_scan,   Topic::sim_clock,
     Topic::step_done};

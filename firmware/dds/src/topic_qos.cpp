@@ -28,6 +28,7 @@ QosChoice choice_for(Topic topic) {
     case Topic::mocap_pose: return {false, false, 1};
     case Topic::proximity_scan: return {false, false, 1};
     case Topic::connectivity_state: return {false, false, 1};  // latest round wins
+    case Topic::estop: return {true, true, 1};  // a robot that (re)starts must see an engaged one
   }
   return {true, false, 1};
 }

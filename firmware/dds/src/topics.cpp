@@ -17,6 +17,7 @@ const char* topic_name(Topic topic) {
     case Topic::mocap_pose: return "dfcov/MocapPose";
     case Topic::proximity_scan: return "dfcov/ProximityScan";
     case Topic::connectivity_state: return "dfcov/ConnectivityState";
+    case Topic::estop: return "dfcov/EStop";
   }
   return "dfcov/unknown";
 }

@@ -48,6 +48,7 @@ struct LoopCounters {
   // travel different paths, docs/processes.md); in monotonic mode, timers that drift apart.
   std::uint64_t consensus_states_late = 0;
   std::uint64_t scans_used = 0;           // proximity scans the controller took in
+  std::uint64_t estop_ticks = 0;          // ticks spent stopped by an operator's EStop
 };
 
 // The period of dfagent's timer in monotonic mode: the control period divided into its
@@ -106,6 +107,9 @@ class AgentLoop {
   void take_neighbours(double now_s);
   void take_coverage(double now_s);
   void take_scans(double now_s);
+  // The operator's EStops for this robot or for every robot (latched until released).
+  void take_estops();
+  bool estopped() const { return estop_own_ || estop_every_; }
   bool connectivity_on() const { return has_mission_ && settings_.robot.connectivity.enabled; }
   void take_connectivity(double round_time_s);
   void consensus_round(double round_time_s);
@@ -136,6 +140,9 @@ class AgentLoop {
   std::uint32_t current_mission_id_ = 0;
   bool time_varying_ = false;
   bool mission_fault_ = false;
+  bool estop_own_ = false;      // the latest EStop for our id says engaged
+  bool estop_every_ = false;    // the latest EStop for every robot says engaged
+  bool base_estopped_ = false;  // the drives were told to e-stop and not restarted since
 
   RoundHoldback holdback_{};
   std::uint8_t last_round_ = 0;         // lockstep: the last SimClock round run of last_step

@@ -12,6 +12,7 @@ enum FaultBit : std::uint32_t {
   kFaultCanTransmit = 1u << 4,       // the bus refused frames in this tick
   kFaultDdsPublish = 1u << 5,        // a publish of this tick failed
   kFaultLoopOverrun = 1u << 6,       // monotonic clock: this tick started after its deadline
+  kFaultEStop = 1u << 7,             // an operator's EStop holds the robot (docs/agent.md, "E-stop")
 };
 
 }  // namespace dfcov::agent

@@ -127,7 +127,7 @@ class DdsLink {
       detail::Channel<dfcov_msg_StepDone>, detail::Channel<dfcov_msg_Mission>,
       detail::Channel<dfcov_msg_DensityTile>, detail::Channel<dfcov_msg_SimClock>,
       detail::Channel<dfcov_msg_MocapPose>, detail::Channel<dfcov_msg_ProximityScan>,
-      detail::Channel<dfcov_msg_ConnectivityState>>;
+      detail::Channel<dfcov_msg_ConnectivityState>, detail::Channel<dfcov_msg_EStop>>;
 
   template <typename T>
   detail::Channel<T>& channel() {

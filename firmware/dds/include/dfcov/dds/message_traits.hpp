@@ -46,6 +46,7 @@ DFCOV_DDS_MESSAGE(dfcov_msg_SimClock, sim_clock, any, step, 1, 4)
 DFCOV_DDS_MESSAGE(dfcov_msg_MocapPose, mocap_pose, sensor, agent_id, 8, 4)
 DFCOV_DDS_MESSAGE(dfcov_msg_ProximityScan, proximity_scan, sensor, agent_id, 8, 4)
 DFCOV_DDS_MESSAGE(dfcov_msg_ConnectivityState, connectivity_state, own, source_id, 1, 64)
+DFCOV_DDS_MESSAGE(dfcov_msg_EStop, estop, any, target_id, 4, 8)
 
 #undef DFCOV_DDS_MESSAGE
 

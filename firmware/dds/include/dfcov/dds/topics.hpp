@@ -20,8 +20,9 @@ enum class Topic : std::uint8_t {
   mocap_pose,
   proximity_scan,
   connectivity_state,
+  estop,
 };
-inline constexpr std::size_t kTopicCount = 13;
+inline constexpr std::size_t kTopicCount = 14;
 
 using TopicMask = std::uint32_t;
 constexpr TopicMask topic_bit(Topic topic) { return TopicMask{1} << static_cast<unsigned>(topic); }
@@ -39,7 +40,7 @@ inline constexpr TopicMask kAgentPublishes =
 inline constexpr TopicMask kAgentSubscribes =
     topic_mask(Topic::agent_pose, Topic::agent_descriptor, Topic::coverage_sample, Topic::coverage_tile,
                Topic::waypoint_claim, Topic::mission, Topic::density_tile, Topic::sim_clock,
-               Topic::mocap_pose, Topic::proximity_scan, Topic::connectivity_state);
+               Topic::mocap_pose, Topic::proximity_scan, Topic::connectivity_state, Topic::estop);
 
 // DDS topic name ("dfcov/AgentPose", ...); never null.
 const char* topic_name(Topic topic);
