@@ -8,7 +8,7 @@ add_library(dfcov_agent_core STATIC
   src/round_holdback.cpp
 )
 target_include_directories(dfcov_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dfcov_agent_core PUBLIC dfcov_controller dfcov_common)
+target_link_libraries(dfcov_agent_core PUBLIC dfcov_controller dfcov_common dfcov_drive)  # drive: AxisConfig defaults in the settings
 dfcov_restricted(dfcov_agent_core)
 
 # Needs dfcov.h (the generated DDS types); ordinary C++.

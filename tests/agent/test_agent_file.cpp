@@ -38,6 +38,11 @@ half_wheelbase_m = 0.16
 half_track_m = 0.17
 max_wheel_revps = 12.0
 heartbeat_timeout_s = 0.4
+watchdog = "trust"
+drive_watchdog_timeout_s = 0.3
+watchdog_timeout_endpoint = 300
+enable_watchdog_endpoint = 301
+recovery_max_attempts = 0
 
 [robot]
 dynamics = "single_integrator"
@@ -101,6 +106,11 @@ void every_key_is_read(void** /*state*/) {
   assert_close(s.can.half_track_m, 0.17, 0.0, 0.0);
   assert_close(s.can.max_wheel_revps, 12.0, 0.0, 0.0);
   assert_close(s.can.heartbeat_timeout_s, 0.4, 0.0, 0.0);
+  assert_int_equal(static_cast<int>(s.can.watchdog), static_cast<int>(dfcov::drive::WatchdogPolicy::trust_drive_config));
+  assert_close(s.can.drive_watchdog_timeout_s, 0.3, 0.0, 0.0);
+  assert_int_equal(s.can.watchdog_timeout_endpoint, 300);
+  assert_int_equal(s.can.enable_watchdog_endpoint, 301);
+  assert_int_equal(s.can.recovery_max_attempts, 0);
   assert_int_equal(static_cast<int>(s.robot.dynamics), static_cast<int>(ctrl::DynamicsKind::single_integrator));
   assert_int_equal(static_cast<int>(s.robot.steering), static_cast<int>(ctrl::Steering::direct));
   assert_close(s.robot.look_ahead_m, 0.6, 0.0, 0.0);
@@ -167,6 +177,9 @@ void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
   expect_error("agent_id = -4\n", "agent.toml:1:", "'agent_id' must be in 0..65535");
   expect_error("agent_id = 1\n[can]\ninterface = \"vcan0\"\nnodes = [1, 2, 3]\n", "agent.toml:4:", "needs 2 node ids");
   expect_error("agent_id = 1\n[can]\nnodes = [1, 64]\n", "agent.toml:3:", "0..63");
+  expect_error("agent_id = 1\n[can]\nwatchdog = \"off\"\n", "agent.toml:3:", "'can.watchdog' must be one of");
+  expect_error("agent_id = 1\n[can]\nrecovery_max_attempts = 9\n", "agent.toml:3:", "must be in 0..8");
+  expect_error("agent_id = 1\n[can]\ndrive_watchdog_timeout_s = 0\n", "agent.toml:3:", "must be > 0");
   expect_error("agent_id = 1\n[comms]\ntiles_per_tick = 1.5\n", "agent.toml:3:", "must be an integer");
   expect_error("agent_id = 1\n[loop]\nclock = \n", "agent.toml:3:", "");  // a TOML syntax error
   expect_error("[loop]\n", "agent.toml", "'agent_id' is required");
@@ -337,6 +350,10 @@ void defaults_need_only_an_id(void** /*state*/) {
   assert_int_equal(s.agent_id, 5);
   assert_int_equal(static_cast<int>(s.clock), static_cast<int>(ClockKind::lockstep));
   assert_true(s.can.ideal());
+  // The drive settings nobody wrote are the driver's own defaults: verify the watchdog, recover.
+  assert_int_equal(static_cast<int>(s.can.watchdog), static_cast<int>(dfcov::drive::WatchdogPolicy::require_verified));
+  assert_int_equal(s.can.recovery_max_attempts, dfcov::drive::AxisConfig{}.recovery_max_attempts);
+  assert_true(s.can.recovery_max_attempts > 0);
   assert_string_equal(
       dfcov::agent::load_agent_file("/nonexistent/agent.toml", {}, s).c_str(), "/nonexistent/agent.toml: cannot be read\n");
 }

@@ -19,7 +19,9 @@ using detail::Reader;
 void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   if (can == nullptr) return;
   r.check_keys(*can, "can", {"interface", "base", "nodes", "wheel_radius_m", "track_width_m", "half_wheelbase_m",
-                             "half_track_m", "max_wheel_revps", "heartbeat_timeout_s"});
+                             "half_track_m", "max_wheel_revps", "heartbeat_timeout_s", "watchdog",
+                             "drive_watchdog_timeout_s", "watchdog_timeout_endpoint", "enable_watchdog_endpoint",
+                             "recovery_max_attempts"});
   if (const toml::node* n = r.node_of(can, "interface")) {
     const auto* s = n->as_string();
     if (s == nullptr) {
@@ -59,6 +61,20 @@ void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   r.number(can, "can", "half_track_m", Bound::positive, out.half_track_m);
   r.number(can, "can", "max_wheel_revps", Bound::positive, out.max_wheel_revps);
   r.number(can, "can", "heartbeat_timeout_s", Bound::positive, out.heartbeat_timeout_s);
+  // The order of the choices is that of drive::WatchdogPolicy.
+  const int watchdog = r.choice(can, "can", "watchdog", {"verify", "trust"});
+  if (watchdog >= 0) out.watchdog = static_cast<drive::WatchdogPolicy>(watchdog);
+  r.number(can, "can", "drive_watchdog_timeout_s", Bound::positive, out.drive_watchdog_timeout_s);
+  std::int64_t value = 0;
+  if (r.integer(can, "can", "watchdog_timeout_endpoint", 0, 65535, value)) {
+    out.watchdog_timeout_endpoint = static_cast<std::uint16_t>(value);
+  }
+  if (r.integer(can, "can", "enable_watchdog_endpoint", 0, 65535, value)) {
+    out.enable_watchdog_endpoint = static_cast<std::uint16_t>(value);
+  }
+  if (r.integer(can, "can", "recovery_max_attempts", 0, drive::kMaxRecoveryAttempts, value)) {
+    out.recovery_max_attempts = static_cast<std::uint32_t>(value);
+  }
 }
 
 void read_robot(Reader& r, const toml::table* robot, AgentSettings& out) {

@@ -60,6 +60,11 @@ Status AgentLoop::setup(const AgentSettings& settings) {
       axes[i].node_id = settings.can.nodes[i];
       axes[i].max_speed_revps = settings.can.max_wheel_revps;
       axes[i].heartbeat_timeout_s = settings.can.heartbeat_timeout_s;
+      axes[i].watchdog_policy = settings.can.watchdog;
+      axes[i].drive_watchdog_timeout_s = settings.can.drive_watchdog_timeout_s;
+      axes[i].watchdog_timeout_endpoint = settings.can.watchdog_timeout_endpoint;
+      axes[i].enable_watchdog_endpoint = settings.can.enable_watchdog_endpoint;
+      axes[i].recovery_max_attempts = settings.can.recovery_max_attempts;
     }
     s = base_.configure(geometry_of(settings.can), Span<const drive::AxisConfig>(axes, settings.can.nodes.size()));
     if (!is_ok(s)) return s;

@@ -7,6 +7,7 @@
 #include "dfcov/common/fixed_vector.hpp"
 #include "dfcov/common/geometry.hpp"
 #include "dfcov/controller/agent_controller.hpp"
+#include "dfcov/drive/axis_config.hpp"
 
 namespace dfcov::agent {
 
@@ -30,6 +31,13 @@ struct CanSettings {
   double half_track_m = 0.15;
   double max_wheel_revps = 20.0;
   double heartbeat_timeout_s = 0.35;
+  // The drives' own watchdog and the recovery from faults (docs/motor-drives.md); the defaults
+  // are drive::AxisConfig's.
+  drive::WatchdogPolicy watchdog = drive::AxisConfig{}.watchdog_policy;
+  double drive_watchdog_timeout_s = drive::AxisConfig{}.drive_watchdog_timeout_s;
+  std::uint16_t watchdog_timeout_endpoint = drive::AxisConfig{}.watchdog_timeout_endpoint;
+  std::uint16_t enable_watchdog_endpoint = drive::AxisConfig{}.enable_watchdog_endpoint;
+  std::uint32_t recovery_max_attempts = drive::AxisConfig{}.recovery_max_attempts;
 
   bool ideal() const { return interface_name[0] == '\0'; }
 };
