@@ -102,12 +102,12 @@ Status encode(const Message& m, Frame& frame) {
 
 Status decode(const Frame& frame, Message& m) {
   if (frame.id > 0x7FF) return Status::out_of_range;  // not a standard 11-bit id
-  const auto command_id = static_cast<std::uint8_t>(frame.id & 0x1F);
+  const std::uint8_t command_id = command_of(frame);
   if (!is_known_command(command_id)) return Status::unknown_id;
   const auto command = static_cast<CommandId>(command_id);
   if (frame.length != payload_length(command)) return Status::invalid_argument;
   Message out;
-  out.node_id = static_cast<std::uint8_t>(frame.id >> 5);
+  out.node_id = static_cast<std::uint8_t>(node_of(frame));
   out.command = command;
   switch (command) {
     case CommandId::heartbeat:

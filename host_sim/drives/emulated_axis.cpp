@@ -44,7 +44,7 @@ Status EmulatedAxis::configure(const EmulatedAxisConfig& config) {
 }
 
 bool EmulatedAxis::addresses(const can::Frame& frame) const {
-  return configured_ && frame.id <= 0x7FF && (frame.id >> 5) == config_.node_id;
+  return configured_ && frame.id <= 0x7FF && can::node_of(frame) == config_.node_id;
 }
 
 AxisCounters EmulatedAxis::counters() const {

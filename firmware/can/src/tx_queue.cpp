@@ -3,22 +3,15 @@
 namespace dfcov::can_bus {
 
 namespace {
-// CAN Simple ids are node_id << 5 | command.
-constexpr std::uint32_t kCommandMask = 0x1F;
-std::uint32_t command_of(const can::Frame& frame) { return frame.id & kCommandMask; }
-std::uint32_t node_of(const can::Frame& frame) { return frame.id >> 5; }
-bool is_set_point(const can::Frame& frame) {
-  const std::uint32_t c = command_of(frame);
-  return c == static_cast<std::uint32_t>(can::CommandId::set_input_vel) ||
-         c == static_cast<std::uint32_t>(can::CommandId::set_input_torque);
-}
+using can::command_of;
+using can::is_set_point;
+using can::node_of;
 // Endpoint accesses (RxSdo) share one id per node but are different requests: the watchdog's
 // timeout write, its enable write and their reads must all arrive, in order. Only a newer access
 // of the same kind to the same endpoint (opcode and endpoint id, bytes 0..2) supersedes one.
-constexpr std::uint32_t kCommandRxSdo = 0x04;
 bool same_intent(const can::Frame& queued, const can::Frame& frame) {
   if (queued.id != frame.id) return false;
-  if (command_of(frame) != kCommandRxSdo) return true;
+  if (command_of(frame) != can::kCommandRxSdo) return true;
   return queued.data[0] == frame.data[0] && queued.data[1] == frame.data[1] && queued.data[2] == frame.data[2];
 }
 }  // namespace
@@ -48,7 +41,7 @@ void TxQueue::push_estop(const can::Frame& frame) {
 }
 
 void TxQueue::push(const can::Frame& frame) {
-  if (command_of(frame) == static_cast<std::uint32_t>(can::CommandId::estop)) {
+  if (command_of(frame) == static_cast<std::uint8_t>(can::CommandId::estop)) {
     push_estop(frame);
     return;
   }

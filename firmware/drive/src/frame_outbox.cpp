@@ -2,19 +2,6 @@
 
 namespace dfcov::drive {
 
-namespace {
-
-constexpr std::uint32_t kCommandMask = 0x1F;
-
-bool is_setpoint(const can::Frame& frame) {
-  const std::uint32_t command = frame.id & kCommandMask;
-  return command == static_cast<std::uint32_t>(can::CommandId::set_input_vel) ||
-         command == static_cast<std::uint32_t>(can::CommandId::set_input_torque);
-}
-
-std::uint32_t node_of(const can::Frame& frame) { return frame.id >> 5; }
-
-}  // namespace
 
 Status FrameOutbox::push(const can::Frame& frame) {
   if (size_ == kOutboxCapacity) {
@@ -36,7 +23,7 @@ Status FrameOutbox::push_urgent(const can::Frame& frame) {
   // The ordinary set-points of this node are obsolete: remove them, keeping the rest in order.
   std::size_t kept = urgent_;
   for (std::size_t i = urgent_; i < size_; ++i) {
-    if (is_setpoint(frames_[i]) && node_of(frames_[i]) == node_of(frame)) {
+    if (can::is_set_point(frames_[i]) && can::node_of(frames_[i]) == can::node_of(frame)) {
       ++superseded_;
       continue;
     }
@@ -47,7 +34,7 @@ Status FrameOutbox::push_urgent(const can::Frame& frame) {
     // Make room by displacing the newest ordinary set-point.
     std::size_t victim = size_;
     for (std::size_t i = size_; i > urgent_; --i) {
-      if (is_setpoint(frames_[i - 1])) {
+      if (can::is_set_point(frames_[i - 1])) {
         victim = i - 1;
         break;
       }

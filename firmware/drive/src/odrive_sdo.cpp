@@ -6,22 +6,20 @@ namespace dfcov::drive {
 
 namespace {
 
-constexpr std::uint32_t kCommandMask = 0x1F;
 constexpr std::uint32_t kMaxStandardId = 0x7FF;
 
 }  // namespace
 
 bool is_sdo_frame(const can::Frame& frame) {
   if (frame.id > kMaxStandardId) return false;
-  const std::uint32_t command = frame.id & kCommandMask;
-  return command == kCommandRxSdo || command == kCommandTxSdo;
+  return can::command_of(frame) == can::kCommandRxSdo || can::command_of(frame) == can::kCommandTxSdo;
 }
 
 Status encode_sdo(const SdoMessage& m, can::Frame& frame) {
   if (m.node_id > can::kMaxNodeId) return Status::out_of_range;
   if (!m.reply && m.opcode != SdoOpcode::read && m.opcode != SdoOpcode::write) return Status::invalid_argument;
   frame = can::Frame{};
-  frame.id = (static_cast<std::uint32_t>(m.node_id) << 5) | (m.reply ? kCommandTxSdo : kCommandRxSdo);
+  frame.id = can::frame_id(m.node_id, m.reply ? can::kCommandTxSdo : can::kCommandRxSdo);
   frame.length = kSdoPayloadLength;
   frame.data[0] = m.reply ? 0 : static_cast<std::uint8_t>(m.opcode);
   frame.data[1] = static_cast<std::uint8_t>(m.endpoint_id & 0xFF);
@@ -34,8 +32,8 @@ Status decode_sdo(const can::Frame& frame, SdoMessage& m) {
   if (frame.id > kMaxStandardId) return Status::out_of_range;
   if (!is_sdo_frame(frame) || frame.length != kSdoPayloadLength) return Status::invalid_argument;
   SdoMessage out;
-  out.node_id = static_cast<std::uint8_t>(frame.id >> 5);
-  out.reply = (frame.id & kCommandMask) == kCommandTxSdo;
+  out.node_id = static_cast<std::uint8_t>(can::node_of(frame));
+  out.reply = can::command_of(frame) == can::kCommandTxSdo;
   if (!out.reply) {
     if (frame.data[0] > static_cast<std::uint8_t>(SdoOpcode::write)) return Status::invalid_argument;
     out.opcode = static_cast<SdoOpcode>(frame.data[0]);

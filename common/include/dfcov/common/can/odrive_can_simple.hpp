@@ -63,8 +63,25 @@ struct Message {
   float input_torque_nm = 0.0f;
 };
 
+// Endpoint access (ODrive 0.6: RxSdo robot → drive, TxSdo drive → robot). Outside CommandId:
+// this codec does not decode them (the payload's meaning depends on the drive's firmware
+// release; firmware/drive/odrive_sdo.hpp does), but every layer that sorts frames by command
+// must know them.
+inline constexpr std::uint8_t kCommandRxSdo = 0x04;
+inline constexpr std::uint8_t kCommandTxSdo = 0x05;
+
+constexpr std::uint32_t frame_id(std::uint8_t node_id, std::uint8_t command_id) {
+  return (static_cast<std::uint32_t>(node_id) << 5) | command_id;
+}
 constexpr std::uint32_t frame_id(std::uint8_t node_id, CommandId command) {
-  return (static_cast<std::uint32_t>(node_id) << 5) | static_cast<std::uint32_t>(command);
+  return frame_id(node_id, static_cast<std::uint8_t>(command));
+}
+// The two halves of a frame id (node_id << 5 | command id).
+constexpr std::uint8_t command_of(const Frame& frame) { return static_cast<std::uint8_t>(frame.id & 0x1Fu); }
+constexpr std::uint32_t node_of(const Frame& frame) { return frame.id >> 5; }
+constexpr bool is_set_point(const Frame& frame) {
+  return command_of(frame) == static_cast<std::uint8_t>(CommandId::set_input_vel) ||
+         command_of(frame) == static_cast<std::uint8_t>(CommandId::set_input_torque);
 }
 
 // The payload length every command must have.

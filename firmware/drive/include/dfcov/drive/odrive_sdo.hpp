@@ -15,8 +15,6 @@
 
 namespace dfcov::drive {
 
-inline constexpr std::uint8_t kCommandRxSdo = 0x04;
-inline constexpr std::uint8_t kCommandTxSdo = 0x05;
 inline constexpr std::uint8_t kSdoPayloadLength = 8;
 
 // Endpoint ids of axis0.config.watchdog_timeout (float, s) and axis0.config.enable_watchdog
