@@ -1,7 +1,6 @@
 #include "processes/agent_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -116,13 +115,6 @@ std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, co
 
 std::string agent_file_path(const std::string& out_dir, std::uint16_t agent_id) {
   return out_dir + "/agents/agent_" + std::to_string(agent_id) + ".toml";
-}
-
-std::string write_agent_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) return "cannot write " + path;
-  out << text;
-  return out ? std::string() : "error while writing " + path;
 }
 
 }  // namespace dfcov::sim

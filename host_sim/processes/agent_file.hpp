@@ -25,8 +25,7 @@ double max_wheel_revps_for(const AgentSpec& agent);
 
 std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, const AgentFileOptions& options);
 
-// DIR/agents/agent_<id>.toml; empty on success, else what failed.
+// DIR/agents/agent_<id>.toml: where the agent file of that robot is written.
 std::string agent_file_path(const std::string& out_dir, std::uint16_t agent_id);
-std::string write_agent_file(const std::string& path, const std::string& text);
 
 }  // namespace dfcov::sim

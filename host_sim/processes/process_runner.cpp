@@ -21,6 +21,7 @@
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
 #include "processes/world_link.hpp"
+#include "scenario/file_text.hpp"
 #include "runner/step_recorder.hpp"
 #include "world/obstacle_world.hpp"
 #include "world/plant.hpp"
@@ -186,7 +187,7 @@ std::string World::prepare() {
     file.domain_id = domain;
     file.realtime = options_.realtime;
     const std::string path = agent_file_path(options_.out_dir, spec.config.id);
-    if (const std::string e = write_agent_file(path, agent_file_text(scenario_, spec, file)); !e.empty()) return e;
+    if (const std::string e = scenario_read::write_file_text(path, agent_file_text(scenario_, spec, file)); !e.empty()) return e;
 
     if (options_.ideal_actuation) {
       agent.ideal_pose = spec.start;

@@ -1,19 +1,11 @@
 #include "report/run_outputs.hpp"
 
+#include "scenario/file_text.hpp"
+
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 namespace dfcov::sim {
-
-namespace {
-std::string write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) return "cannot write " + path;
-  out << text;
-  return out ? std::string() : "error while writing " + path;
-}
-}  // namespace
 
 WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
                                  const std::string& out_dir) {
@@ -31,7 +23,7 @@ WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
   for (const auto& [path, failure] :
        {std::pair{metrics, write_metrics_csv(log, metrics)}, std::pair{agents, write_agents_csv(log, agents)},
         std::pair{summary, write_summary_json(scenario, log, summary)},
-        std::pair{scenario_copy, write_text_file(scenario_copy, scenario.source_text)}}) {
+        std::pair{scenario_copy, scenario_read::write_file_text(scenario_copy, scenario.source_text)}}) {
     if (!failure.empty()) {
       out.error = failure;
       return out;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <system_error>
 #include <filesystem>
+#include <fstream>
 
 namespace dfcov::sim::scenario_read {
 
@@ -31,6 +32,13 @@ std::optional<std::string> read_file_text(const std::string& path, std::string& 
     return std::nullopt;
   }
   return text;
+}
+
+std::string write_file_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return "cannot write " + path;
+  out << text;
+  return out ? std::string() : "error while writing " + path;
 }
 
 }  // namespace dfcov::sim::scenario_read

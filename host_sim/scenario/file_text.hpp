@@ -1,5 +1,5 @@
 #pragma once
-// Reading a whole text file, with the system's reason when that fails.
+// Reading and writing a whole text file, with the reason when that fails.
 #include <optional>
 #include <string>
 
@@ -7,5 +7,9 @@ namespace dfcov::sim::scenario_read {
 
 // The file's bytes, or nullopt with `reason` set ("No such file or directory").
 std::optional<std::string> read_file_text(const std::string& path, std::string& reason);
+
+// Writes `text` as the whole file (bytes as given). Empty on success, else a message that names
+// the file.
+std::string write_file_text(const std::string& path, const std::string& text);
 
 }  // namespace dfcov::sim::scenario_read
