@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output/plot.hpp"
+#include "report/csv_text.hpp"
 
 namespace dfcov::sim {
 
@@ -39,23 +40,6 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::s
       out[name] = node->get<bool>() ? 1.0 : 0.0;
     }
   }
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + '"';
-}
-
-std::string number_text(double v) {
-  if (std::isnan(v)) return "";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
 }
 
 std::optional<double> as_number(const std::string& toml_text) {
@@ -113,7 +97,7 @@ std::string write_sweep_csv(const SweepPlan& plan, const std::vector<int>& statu
     out << csv_field(folder.substr(folder.find_last_of('/') + 1));
     for (const ScenarioOverride& o : plan.runs[k].overrides) out << ',' << csv_field(o.value);
     out << ',' << (k < status.size() ? status[k] : -1);
-    for (const double v : table.figures[k]) out << ',' << number_text(v);
+    for (const double v : table.figures[k]) out << ',' << csv_cell(v);
     out << '\n';
   }
   return out ? std::string() : "error while writing " + path;
