@@ -100,8 +100,7 @@ std::string apply_override(toml::table& root, const ScenarioOverride& o) {
     toml::node* node = table->get(step.name);
     if (step.index) {
       toml::array* array = node != nullptr ? node->as_array() : nullptr;
-      if (array == nullptr) return "--set " + o.key + ": '" + step_name(*steps, k - (k > 0 ? 1 : 0)) +
-                                   "' has no array '" + step.name + "' to index";
+      if (array == nullptr) return "--set " + o.key + ": '" + step.name + "' is not an array to index";
       if (*step.index >= array->size()) {
         return "--set " + o.key + ": " + step.name + " has " + std::to_string(array->size()) +
                " entries (indices from 0)";

@@ -73,6 +73,8 @@ void errors_name_the_override(void** /*state*/) {
   // Paths that cannot be placed.
   load = load_with({parsed("agents[2].leader=true")});
   assert_scenario_error(load, kFile, 0, 0, "agents has 2 entries");
+  load = load_with({parsed("world[0].cell_m=1")});
+  assert_scenario_error(load, kFile, 0, 0, "'world' is not an array to index");
   load = load_with({parsed("time.duration_s.x=1")});
   assert_scenario_error(load, kFile, 0, 0, "time.duration_s is a value, not a table");
   load = load_with({parsed("time..duration_s=1")});
