@@ -21,8 +21,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# The Python binding of the in-process simulator (pybind11, python/), for researchers: host
+# builds only. A Python module is a shared object, so every static library it links must be
+# position-independent; that is set here, before any target exists, and only for such builds
+# (cross builds, and the sanitizer and fuzz presets, which set DFCOV_BUILD_PYTHON OFF, keep
+# their code as it was). tests/unit/check_symbols.sh allows the one symbol PIC adds.
+option(DFCOV_BUILD_PYTHON "Build the Python module dfcov (needs pybind11-dev, python3-dev)" ON)
+set(DFCOV_PYTHON_MODULE OFF)
+if(DFCOV_BUILD_PYTHON AND DFCOV_BUILD_HOST_SIM AND NOT CMAKE_CROSSCOMPILING)
+  set(DFCOV_PYTHON_MODULE ON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+include(GNUInstallDirs)
 include(cmake/dfcov_flags.cmake)
 
 # dfcov/version.hpp: every program's --version and the outputs name the version and commit.
@@ -45,6 +58,13 @@ endif()
 if(DFCOV_BUILD_HOST_SIM)
   add_subdirectory(host_sim)
 endif()
+if(DFCOV_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
+
+# cmake --install: the programs, and the restricted libraries with their headers as a CMake
+# package (find_package(dfcov) gives dfcov::common, dfcov::controller, dfcov::drive).
+include(cmake/dfcov_install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -10,4 +10,6 @@ endif()
 # The agent process (dfagent): needs the DDS link.
 if(DFCOV_BUILD_DDS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(agent)
+  # dfmonitor, the operator's live view of a fleet on a DDS domain.
+  add_subdirectory(monitor)
 endif()

@@ -10,6 +10,25 @@ add_subdirectory(scenario)
 add_subdirectory(output)
 add_subdirectory(drives)
 
+# report.html's page text (report/page/) compiled into dfsim, regenerated whenever a page
+# file changes: dfsim reads nothing beside itself at run time.
+set(DFCOV_REPORT_PAGE_SOURCES)
+foreach(part html:kHtml css:kStyle js:kScript)
+  string(REPLACE ":" ";" part "${part}")
+  list(GET part 0 extension)
+  list(GET part 1 name)
+  set(input ${CMAKE_CURRENT_SOURCE_DIR}/report/page/page.${extension})
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/report_page_${extension}.cpp)
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DNAME=${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/report/embed_text.cmake
+    DEPENDS ${input} ${CMAKE_CURRENT_SOURCE_DIR}/report/embed_text.cmake
+    COMMENT "Embedding report/page/page.${extension}")
+  list(APPEND DFCOV_REPORT_PAGE_SOURCES ${output})
+endforeach()
+# A page file may be longer than the smallest string literal the standard promises (-Wpedantic).
+set_source_files_properties(${DFCOV_REPORT_PAGE_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+
 add_library(dfcov_sim STATIC
   world/ground_truth.cpp
   world/true_connectivity.cpp
@@ -26,6 +45,11 @@ add_library(dfcov_sim STATIC
   report/obstacle_overlay.cpp
   report/run_outputs.cpp
   report/run_comparison.cpp
+  report/html_report.cpp
+  report/html_report_data.cpp
+  report/grid_encoding.cpp
+  report/report_thinning.cpp
+  ${DFCOV_REPORT_PAGE_SOURCES}
   sweep/sweep_plan.cpp
   sweep/sweep_results.cpp
   sweep/sweep_runner.cpp

@@ -7,7 +7,8 @@ host_packages=(
   build-essential cmake ninja-build pkg-config git file binutils
   libeigen3-dev libcmocka-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libcairo2-dev nlohmann-json3-dev
-  python3-numpy valgrind
+  python3-numpy python3-dev pybind11-dev valgrind
+  chromium clang libclang-rt-14-dev
   cyclonedds-dev cyclonedds-tools
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
   user-mode-linux kmod can-utils iproute2

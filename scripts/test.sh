@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, then configures, builds and runs every test three ways:
-# natively (warnings as errors), under AddressSanitizer + UBSan, and cross-built for aarch64
-# under qemu-aarch64-static. Usage: scripts/test.sh [preset ...]  (default: host sanitize aarch64)
+# Installs what is missing, then configures, builds and runs every test: natively (warnings as
+# errors), under AddressSanitizer + UBSan, cross-built for aarch64 under qemu-aarch64-static,
+# the threaded code under ThreadSanitizer, and the fuzz targets under libFuzzer for a fixed
+# time each. Usage: scripts/test.sh [preset ...]  (default: host sanitize aarch64 tsan fuzz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
 
 presets=("$@")
-[ "${#presets[@]}" -gt 0 ] || presets=(host sanitize aarch64)
+[ "${#presets[@]}" -gt 0 ] || presets=(host sanitize aarch64 tsan fuzz)
 jobs=$(nproc)
 
 for preset in "${presets[@]}"; do

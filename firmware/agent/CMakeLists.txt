@@ -10,11 +10,13 @@ add_library(dfcov_agent_core STATIC
 )
 target_include_directories(dfcov_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dfcov_agent_core PUBLIC dfcov_controller dfcov_common dfcov_drive)  # drive: AxisConfig defaults in the settings
+# The settings hold runtime::RealtimeSettings: a header of plain values, no runtime code.
+target_include_directories(dfcov_agent_core PUBLIC ${PROJECT_SOURCE_DIR}/firmware/runtime/include)
 dfcov_restricted(dfcov_agent_core)
 
 # Needs dfcov.h (the generated DDS types); ordinary C++.
 add_library(dfcov_agent_io STATIC src/conversions.cpp src/connectivity_conversions.cpp src/scan_conversions.cpp
-                           src/mission_decoder.cpp)
+                           src/mission_decoder.cpp src/drive_status.cpp)
 target_link_libraries(dfcov_agent_io PUBLIC dfcov_agent_core dfcov_idl)
 dfcov_warnings(dfcov_agent_io)
 
@@ -25,7 +27,7 @@ dfcov_warnings(dfcov_agent_loop)
 find_package(tomlplusplus REQUIRED)
 add_library(dfcov_agent_file STATIC src/agent_file.cpp src/agent_file_connectivity.cpp src/agent_file_obstacles.cpp
                             src/agent_file_drift.cpp)
-target_link_libraries(dfcov_agent_file PUBLIC dfcov_agent_core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(dfcov_agent_file PUBLIC dfcov_agent_core PRIVATE tomlplusplus::tomlplusplus dfcov_edge_text)
 dfcov_warnings(dfcov_agent_file)
 
 find_package(CLI11 REQUIRED)

@@ -33,7 +33,8 @@ add_library(dfcov_controller STATIC
   src/connect/link_weight.cpp
   src/agent_controller.cpp
 )
-target_include_directories(dfcov_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dfcov_controller PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dfcov_controller PUBLIC dfcov_common)
 dfcov_restricted(dfcov_controller)
 # The window loops are sums over cells: the compiler may vectorise them only if it may reorder

@@ -11,6 +11,7 @@ add_library(dfcov_drive STATIC
   src/wheel_odometry.cpp
   src/robot_base.cpp
 )
-target_include_directories(dfcov_drive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dfcov_drive PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dfcov_drive PUBLIC dfcov_common)
 dfcov_restricted(dfcov_drive)

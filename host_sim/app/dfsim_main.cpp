@@ -180,6 +180,11 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
       std::cerr << "dfsim: " << e << '\n';
       return kExitRunFailed;
     }
+    // The report again, now that summary.json holds the robots' health.
+    if (const std::string e = dfcov::sim::write_html_report(scenario, result.log, out_dir); !e.empty()) {
+      std::cerr << "dfsim: " << e << '\n';
+      return kExitRunFailed;
+    }
     long peak_kb = 0;
     for (const auto& a : processes.agents) peak_kb = std::max(peak_kb, a.peak_rss_kb);
     std::printf("%s: dfagent peak RSS %ld kB (largest of %zu agents)\n", scenario.name.c_str(), peak_kb,

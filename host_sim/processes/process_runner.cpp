@@ -294,7 +294,11 @@ void World::take_agent_messages() {
     const auto it = index_of_.find(status.agent_id);
     if (it == index_of_.end()) continue;
     log_.controller_errors[it->second] = status.controller_errors;
-    agents_[it->second].outcome.scans_used = status.scans_used;
+    AgentOutcome& outcome = agents_[it->second].outcome;
+    outcome.scans_used = status.scans_used;
+    outcome.loop_overruns = status.loop_overruns;
+    outcome.rejected_samples = status.rejected_samples;
+    outcome.faults = status.faults;
   }
   dfcov_msg_ConnectivityState state{};
   while (link.take(state)) connectivity_.take(state);

@@ -67,7 +67,10 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                                     {"torque_mode", a.torque_mode},
                                     {"peak_wheel_torque_nm", a.peak_wheel_torque_nm},
                                     {"connectivity", connectivity_of(a)},
-                                    {"scans", {{"sent", a.scans_sent}, {"used", a.scans_used}}}};
+                                    {"scans", {{"sent", a.scans_sent}, {"used", a.scans_used}}},
+                                    {"loop_overruns", a.loop_overruns},
+                                    {"rejected_samples", a.rejected_samples},
+                                    {"faults", a.faults}};
     peak_rss_kb = std::max(peak_rss_kb, a.peak_rss_kb);
   }
   j["processes"] = {{"domain_id", result.domain_id},

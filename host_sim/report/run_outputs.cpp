@@ -1,5 +1,7 @@
 #include "report/run_outputs.hpp"
 
+#include "report/html_report.hpp"
+
 #include "scenario/file_text.hpp"
 
 #include <filesystem>
@@ -44,6 +46,14 @@ WrittenOutputs write_run_outputs(const Scenario& scenario, const RunLog& log,
   out.files.insert(out.files.end(), pictures.begin(), pictures.end());
   std::vector<std::string> connectivity_pictures = write_connectivity_pictures(scenario, log, out_dir, out.error);
   out.files.insert(out.files.end(), connectivity_pictures.begin(), connectivity_pictures.end());
+  // Last: the page embeds summary.json as written (process mode writes it again with the
+  // robots' health, then the page too: app/dfsim_main.cpp).
+  const std::string report = out_dir + "/report.html";
+  if (const std::string failure = write_html_report(scenario, log, out_dir); !failure.empty()) {
+    if (out.error.empty()) out.error = failure;
+  } else {
+    out.files.push_back(report);
+  }
   return out;
 }
 

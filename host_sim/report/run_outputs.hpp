@@ -1,6 +1,7 @@
 #pragma once
-// Writes a run's outputs into its folder: metrics.csv, agents.csv, summary.json and the PNG
-// pictures (SYSTEM.md, "Scenario files and outputs"). The same for every run mode.
+// Writes a run's outputs into its folder: metrics.csv, agents.csv, summary.json, the PNG
+// pictures, the grids as .npy and report.html (SYSTEM.md, "Scenario files and outputs"). The
+// same for every run mode.
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ std::string write_summary_json(const Scenario& scenario, const RunLog& log, cons
 // lambda2.png and distances.png, when the log has a graph; `error` as write_run_pictures.
 std::vector<std::string> write_connectivity_pictures(const Scenario& scenario, const RunLog& log,
                                                      const std::string& out_dir, std::string& error);
+// report.html (report/html_report.hpp), from the log and out_dir/summary.json, which must be
+// written first; process mode calls it again once summary.json holds the robots' health.
+std::string write_html_report(const Scenario& scenario, const RunLog& log, const std::string& out_dir);
 std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunLog& log,
                                             const std::string& out_dir, std::string& error);
 

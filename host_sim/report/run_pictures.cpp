@@ -7,17 +7,13 @@
 #include "output/plot.hpp"
 #include "report/obstacle_overlay.hpp"
 #include "report/run_outputs.hpp"
+#include "report/time_tag.hpp"
 
 namespace dfcov::sim {
 
 namespace {
 
-// File names sort by time; titles read naturally.
-std::string time_tag(double t_s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%07.2fs", t_s);
-  return text;
-}
+// Titles read naturally (file names: report/time_tag.hpp).
 std::string time_title(double t_s) {
   char text[32];
   std::snprintf(text, sizeof text, "t = %.1f s", t_s);
@@ -170,6 +166,11 @@ std::vector<std::string> write_run_pictures(const Scenario& scenario, const RunL
     for (const auto& [name, values] : {std::pair{"task_map_", &snap.desired}, std::pair{"ctdf_", &snap.coverage}}) {
       const std::string npy = out_dir + "/" + name + tag + ".npy";
       keep(npy, write_npy_grid(npy, *values, scenario.grid.rows, scenario.grid.cols));
+    }
+    // What each agent believed at the same instant (in-process coverage tasks only).
+    for (std::size_t i = 0; i < snap.estimates.size() && i < scenario.agents.size(); ++i) {
+      const std::string npy = out_dir + "/estimate_" + std::to_string(scenario.agents[i].config.id) + "_" + tag + ".npy";
+      keep(npy, write_npy_grid(npy, snap.estimates[i], scenario.grid.rows, scenario.grid.cols));
     }
   }
   return files;

@@ -64,6 +64,18 @@ std::string configure_agents(const Scenario& scenario, std::vector<SimAgent>& ag
   return {};
 }
 
+// Every agent's Î at a map snapshot. Only at the logged map times: a copy per agent of a map is
+// too much to keep at every step of a long run.
+void keep_estimates(const std::vector<SimAgent>& agents, MapSnapshot& snapshot) {
+  snapshot.estimates.clear();
+  for (const SimAgent& a : agents) {
+    const ctrl::CoverageEstimate& estimate = a.controller->estimate();
+    std::vector<double> values(estimate.grid().cell_count());
+    for (std::size_t cell = 0; cell < values.size(); ++cell) values[cell] = estimate.value(cell);
+    snapshot.estimates.push_back(std::move(values));
+  }
+}
+
 }  // namespace
 
 InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progress) {
@@ -151,6 +163,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
           log.agents[log.agents.size() - n + i].estimate_error = log.agents[log.agents.size() - 2 * n + i].estimate_error;
         }
       }
+      if (recorder.coverage_task() && recorder.mapped()) keep_estimates(agents, log.maps.back());
       break;
     }
 
@@ -232,6 +245,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         log.agents[first_row + i].estimate_error = error / required;
       }
     }
+    if (recorder.coverage_task() && recorder.mapped()) keep_estimates(agents, log.maps.back());
 
     // Act: a dead robot's stop command is no force either, so one with drift coasts to rest.
     for (std::size_t i = 0; i < agents.size(); ++i) act(agents[i], scenario.agents[i], commands[i], scenario.period_s);

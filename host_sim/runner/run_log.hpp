@@ -39,6 +39,9 @@ struct MapSnapshot {
   std::vector<double> desired;   // d* per cell
   std::vector<double> coverage;  // d per cell (true cTDF)
   std::vector<Pose> poses;       // one per agent, scenario order
+  // Each agent's own estimate Î of the coverage delivered so far, per cell, scenario order, at
+  // the same instant (in-process coverage tasks; empty where the run cannot see the estimates).
+  std::vector<std::vector<double>> estimates;
 };
 
 struct RunLog {

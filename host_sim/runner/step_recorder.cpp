@@ -56,6 +56,7 @@ void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueA
   const bool logged = step % scenario_.log_every_steps == 0 || step == total_steps_;
   const bool mapped = std::find(map_steps_.begin(), map_steps_.end(), step) != map_steps_.end();
   logged_ = logged;
+  mapped_ = mapped;
   if (!logged && !mapped && !reset_xi0_) return;
 
   covering_.clear();
@@ -88,7 +89,7 @@ void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueA
     }
   }
   if (mapped) {
-    MapSnapshot snap{t_s, truth_.desired_map(), truth_.coverage(), {}};
+    MapSnapshot snap{t_s, truth_.desired_map(), truth_.coverage(), {}, {}};
     for (const TrueAgentState& a : agents) snap.poses.push_back(a.pose);
     log_.maps.push_back(std::move(snap));
   }

@@ -39,6 +39,8 @@ class StepRecorder {
   bool coverage_task() const { return coverage_task_; }
   // Whether the last record() wrote log rows (their agent rows are the last agents.size()).
   bool logged() const { return logged_; }
+  // Whether the last record() took a map snapshot (it is then log.maps.back()).
+  bool mapped() const { return mapped_; }
   // The true I per cell (time-varying tasks; empty otherwise).
   std::vector<double> information_map() const { return truth_.information_map(); }
 
@@ -51,6 +53,7 @@ class StepRecorder {
   bool coverage_task_ = false;
   bool reset_xi0_ = true;
   bool logged_ = false;
+  bool mapped_ = false;
   double xi0_ = 0.0;
   std::vector<ctrl::CoverageSample> samples_;
   std::vector<ctrl::PlacedAdf> covering_;

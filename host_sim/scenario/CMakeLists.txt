@@ -45,5 +45,5 @@ target_include_directories(dfcov_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 # library is public: an AgentSpec holds the true plant's parameters, checked by its ranges.
 target_link_libraries(dfcov_sim_scenario
   PUBLIC dfcov_controller dfcov_sim_obstacles dfcov_sim_plant
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus dfcov_edge_text)
 dfcov_warnings(dfcov_sim_scenario)

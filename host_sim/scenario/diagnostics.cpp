@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "dfcov/edge/one_line.hpp"
+
 namespace dfcov::sim::scenario_read {
 
 void Diagnostics::error(Place where, std::string message) {
@@ -15,7 +17,7 @@ void Diagnostics::error_in(const std::string& file, Place where, Place anchor,
   e.error.file = file;
   e.error.line = where.line;
   e.error.column = where.column;
-  e.error.message = std::move(message);
+  e.error.message = edge::one_line(message);
   e.anchor = anchor;
   e.sequence = entries_.size();
   entries_.push_back(std::move(e));

@@ -10,6 +10,8 @@ if(TARGET dfcov_agent_core)
                  LIBS dfcov_agent_file LABELS unit agent)
   dfcov_add_test(NAME test_agent_mission_decoder SOURCES test_mission_decoder.cpp
                  LIBS dfcov_agent_io LABELS unit agent)
+  dfcov_add_test(NAME test_agent_wire_values SOURCES test_wire_values.cpp
+                 LIBS dfcov_agent_io LABELS unit agent)
   dfcov_add_test(NAME test_agent_connectivity_conversions SOURCES test_connectivity_conversions.cpp
                  LIBS dfcov_agent_io LABELS unit agent)
   dfcov_add_test(NAME test_agent_obstacle_conversions SOURCES test_obstacle_conversions.cpp
@@ -20,6 +22,8 @@ if(TARGET dfcov_agent_core)
                  LIBS dfcov_agent_file LABELS unit agent)
   dfcov_add_test(NAME test_agent_base_motion SOURCES test_agent_base_motion.cpp
                  LIBS dfcov_agent_core LABELS unit agent)
+  dfcov_add_test(NAME test_agent_drive_status SOURCES test_drive_status.cpp
+                 LIBS dfcov_agent_io LABELS unit agent)
 
   # dfcov_add_agent_dds_test(NAME name SOURCES ... [LIBS ...]): + the loopback configuration.
   function(dfcov_add_agent_dds_test)

@@ -99,6 +99,12 @@ struct Played {
   bool stuck = false;
 };
 
+// What the agent's side watches while the world plays (Played is read only after the join).
+struct PlayProgress {
+  std::atomic<std::uint64_t> steps{0};
+  std::atomic<bool> stuck{false};
+};
+
 // The peer: one estimator round with agent 1's newest state, then its own state out.
 class Peer {
  public:
@@ -136,7 +142,7 @@ bool has_state_at(const Played& played, double time_s) {
   return !played.agent_states.empty() && played.agent_states.back().time_s == time_s;
 }
 
-void play_lockstep(DdsLink& link, Played& played, std::atomic<bool>& stop) {
+void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::atomic<bool>& stop) {
   Peer peer;
   std::uint64_t last_done = 0;
   bool ready = false;
@@ -160,6 +166,7 @@ void play_lockstep(DdsLink& link, Played& played, std::atomic<bool>& stop) {
     (void)link.publish(dfcov_msg_SimClock{k, t_s, kPeriod_s, 0});
     if (!wait_taking(link, played, last_done, [&] { return last_done >= k && has_state_at(played, t_s); })) {
       played.stuck = true;
+      progress.stuck.store(true);
       return;
     }
     for (std::int32_t r = 1; r < kRounds; ++r) {
@@ -169,6 +176,7 @@ void play_lockstep(DdsLink& link, Played& played, std::atomic<bool>& stop) {
       (void)link.publish(dfcov_msg_SimClock{k, t_s, kPeriod_s, static_cast<std::uint8_t>(r)});
       if (!wait_taking(link, played, last_done, [&] { return has_state_at(played, round_s); })) {
         played.stuck = true;
+        progress.stuck.store(true);
         return;
       }
     }
@@ -182,6 +190,7 @@ void play_lockstep(DdsLink& link, Played& played, std::atomic<bool>& stop) {
     newest = played.agent_states.back();
     has_newest = true;
     played.steps = k;
+    progress.steps.store(k);
   }
   played.peer_lambda2 = peer.lambda2();
 }
@@ -201,14 +210,15 @@ LockstepRun run_lockstep() {
   auto link = world_link(domain);
   LockstepRun run;
   std::atomic<bool> stop{false};
-  std::thread world([&] { play_lockstep(*link, run.played, stop); });
+  PlayProgress progress;
+  std::thread world([&] { play_lockstep(*link, run.played, progress, stop); });
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (loop->counters().last_step < kSteps && !run.played.stuck && std::chrono::steady_clock::now() < give_up) {
+  while (loop->counters().last_step < kSteps && !progress.stuck.load() && std::chrono::steady_clock::now() < give_up) {
     (void)loop->serve_lockstep();
   }
   // The last rounds of the last step.
   const auto settle = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (run.played.steps < kSteps && !run.played.stuck && std::chrono::steady_clock::now() < settle) {
+  while (progress.steps.load() < kSteps && !progress.stuck.load() && std::chrono::steady_clock::now() < settle) {
     (void)loop->serve_lockstep();
   }
   stop.store(true);

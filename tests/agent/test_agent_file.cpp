@@ -2,6 +2,7 @@
 // AgentSettings; unknown keys, wrong types and bad values are errors naming FILE:LINE:COLUMN;
 // command-line overrides win over the file. [connectivity] and [obstacles] are written here from
 // the tables their readers walk (ctrl::kConnectivityRealFields, agent::kObstacleFields).
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -164,6 +165,19 @@ void expect_error(const std::string& text, const std::string& where, const std::
   assert_true(error.find(where) != std::string::npos);
   assert_true(error.find(what) != std::string::npos);
   assert_int_equal(s.agent_id, 999);  // nothing is half-loaded
+}
+
+// Found by fuzz_agent_text: the TOML parser's message quoted the newline it stopped at, and a
+// quoted key may hold one too, which split one problem over two lines.
+void every_problem_is_one_line_whatever_the_file_quotes(void** /*state*/) {
+  for (const char* text : {"agent_id = i\n", "agent_id = 1\n\"max\\nspeed\" = 2\n"}) {
+    AgentSettings s;
+    const std::string error = load(text, s);
+    std::printf("%s", error.c_str());
+    assert_int_equal(std::count(error.begin(), error.end(), '\n'), 1);
+    assert_true(error.rfind("agent.toml:", 0) == 0);
+    assert_true(error.find("\\n") != std::string::npos);  // the newline, written as an escape
+  }
 }
 
 void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
@@ -344,6 +358,23 @@ void obstacle_errors_name_the_key(void** /*state*/) {
   expect_error("agent_id = 1\n[obstacles]\ngain = \"high\"\n", "agent.toml:3:", "must be a number");
 }
 
+void the_loop_real_time_keys_are_read_and_checked(void** /*state*/) {
+  AgentSettings s;
+  assert_string_equal(load("agent_id = 1\n[loop]\nlock_memory = \"require\"\npriority = 80\ncpu = 1\n", s).c_str(), "");
+  assert_int_equal(static_cast<int>(s.realtime.memory_lock), static_cast<int>(dfcov::runtime::MemoryLock::require));
+  assert_int_equal(s.realtime.priority, 80);
+  assert_int_equal(s.realtime.cpu, 1);
+  AgentSettings defaults;
+  assert_string_equal(load("agent_id = 1\n", defaults).c_str(), "");
+  // A development machine by default: nothing locked, the normal scheduler, any CPU.
+  assert_int_equal(static_cast<int>(defaults.realtime.memory_lock), static_cast<int>(dfcov::runtime::MemoryLock::off));
+  assert_int_equal(defaults.realtime.priority, 0);
+  assert_int_equal(defaults.realtime.cpu, -1);
+  expect_error("agent_id = 1\n[loop]\npriority = 100\n", "agent.toml:3:", "'loop.priority' must be in 0..99");
+  expect_error("agent_id = 1\n[loop]\ncpu = -2\n", "agent.toml:3:", "'loop.cpu' must be in -1..1023");
+  expect_error("agent_id = 1\n[loop]\nlock_memory = true\n", "agent.toml:3:", "must be one of \"off\", \"try\", \"require\"");
+}
+
 void defaults_need_only_an_id(void** /*state*/) {
   AgentSettings s;
   assert_string_equal(load("agent_id = 5\n", s).c_str(), "");
@@ -365,6 +396,8 @@ int main() {
       cmocka_unit_test(every_key_is_read),
       cmocka_unit_test(overrides_win),
       cmocka_unit_test(unknown_keys_and_bad_values_are_errors_with_lines),
+      cmocka_unit_test(every_problem_is_one_line_whatever_the_file_quotes),
+      cmocka_unit_test(the_loop_real_time_keys_are_read_and_checked),
       cmocka_unit_test(every_connectivity_key_is_read),
       cmocka_unit_test(connectivity_errors_name_the_key),
       cmocka_unit_test(every_obstacle_key_is_read),

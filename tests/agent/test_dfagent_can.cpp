@@ -1,7 +1,8 @@
 // dfagent with a real CAN bus (vcan, through scripts/run-with-vcan.sh) against the emulated
 // drives (dfdrives), on its own monotonic timer: the base is brought up over CAN (the
-// base-unhealthy fault bit clears), the coverage command reaches the wheels and the encoder
-// odometry moves the agent's published pose, and SIGTERM ends it with exit 0 after the stop frames.
+// base-unhealthy fault bit clears, and AgentStatus tells both drives running), the coverage
+// command reaches the wheels and the encoder odometry moves the agent's published pose, and
+// SIGTERM ends it with exit 0 after the stop frames.
 #include <unistd.h>
 
 #include <chrono>
@@ -70,6 +71,7 @@ void dfagent_drives_its_wheels(void** /*state*/) {
   dfcov_msg_AgentStatus status{};
   dfcov_msg_AgentPose pose{};
   bool healthy = false;
+  dfcov_msg_AgentStatus healthy_status{};
   bool have_pose_when_healthy = false;
   dfcov_msg_AgentPose healthy_pose{};
   double moved_m = 0.0;
@@ -77,6 +79,7 @@ void dfagent_drives_its_wheels(void** /*state*/) {
     while (sim->take(status)) {
       if (status.agent_id == 1 && (status.faults & dfcov::agent::kFaultBaseUnhealthy) == 0 &&
           (status.faults & dfcov::agent::kFaultNoMission) == 0) {
+        if (!healthy) healthy_status = status;
         healthy = true;
       }
     }
@@ -104,6 +107,14 @@ void dfagent_drives_its_wheels(void** /*state*/) {
   std::remove((base + "_drives.log").c_str());
 
   assert_true(brought_up);
+  // The status tells each drive: both axes running, in wheel order, no error.
+  assert_int_equal(healthy_status.drive_count, 2);
+  for (std::uint8_t i = 0; i < 2; ++i) {
+    assert_int_equal(healthy_status.drives[i].node_id, i + 1);
+    assert_int_equal(healthy_status.drives[i].state, 2);  // AxisState::running
+    assert_int_equal(healthy_status.drives[i].fault_reason, 0);
+    assert_int_equal(healthy_status.drives[i].axis_error, 0);
+  }
   assert_true(moved);
   assert_int_equal(agent_status, 0);
   assert_true(output.find("interface=" + interface_name) != std::string::npos);

@@ -11,6 +11,8 @@ if(DFCOV_BUILD_DDS)
   endfunction()
 
   dfcov_add_dds_test(NAME test_dds_link SOURCES test_dds_link.cpp)
+  # The rules for two writers of one id, without DDS (header-only logic of the link).
+  dfcov_add_test(NAME test_writer_claims SOURCES test_writer_claims.cpp LIBS dfcov_dds_link LABELS unit)
 
   set(DFCOV_DDS_LOOP_ITERATIONS 5000 CACHE STRING
       "Loop iterations of test_dds_zero_allocation while the loop thread's heap use is counted")

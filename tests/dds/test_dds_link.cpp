@@ -5,13 +5,17 @@
 //  - a full inbox drops its oldest sample and counts it;
 //  - wait_arrival() wakes for a `wake_on` topic and not for others, and a SimClock in the
 //    inbox always has the MocapPose written before it there too (the link's round order);
-//  - a ProximityScan reaches only the agent it is about, "no return" (+inf) intact.
+//  - a ProximityScan reaches only the agent it is about, "no return" (+inf) intact;
+//  - a second writer of a held id (a twin robot, an impostor of our own id) is counted once,
+//    and a robot that restarts (new participant) takes its id over without a report.
 // Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <thread>
 
 #include "dds_test_support.hpp"
 #include "dfcov/dds/dds_link.hpp"
@@ -416,8 +420,65 @@ void a_scan_reaches_its_agent_with_no_return_intact(void** /*state*/) {
   world->stop();
 }
 
+// Publishes poses of `id` from `link` until `done()` or the wait limit; true when done.
+template <typename Done>
+bool publish_poses_until(DdsLink& link, std::uint16_t id, Done done) {
+  dfcov_msg_AgentPose pose{};
+  pose.agent_id = id;
+  return wait_until(done, [&] {
+    pose.time_s += 0.01;
+    (void)link.publish(pose);
+  });
+}
+
+// Drains the observer's pose inbox; true when a pose of `id` was in it.
+bool heard_pose_of(DdsLink& observer, std::uint16_t id) {
+  bool heard = false;
+  dfcov_msg_AgentPose got{};
+  while (observer.take(got)) heard = heard || got.agent_id == id;
+  return heard;
+}
+
+void two_writers_for_one_id_are_reported_and_a_restart_is_not(void** /*state*/) {
+  const auto poses = topic_mask(Topic::agent_pose);
+  auto observer = started_link(1, poses, poses);
+  auto real2 = started_link(2, poses, 0);
+  assert_true(publish_poses_until(*real2, 2, [&] { return heard_pose_of(*observer, 2); }));
+  assert_int_equal(observer->id_conflicts(), 0);
+
+  // A second robot configured with id 2, while the first is still there.
+  auto twin2 = started_link(2, poses, 0);
+  assert_true(publish_poses_until(*twin2, 2, [&] { return observer->id_conflicts() > 0; }));
+  assert_int_equal(observer->id_conflicts(), 1);
+  assert_int_equal(observer->last_conflict_id(), 2);
+  // The holder keeps speaking: nothing new.
+  assert_true(publish_poses_until(*real2, 2, [&] { return heard_pose_of(*observer, 2); }));
+  assert_int_equal(observer->id_conflicts(), 1);
+
+  // Someone publishing under the observer's own id.
+  auto impostor = started_link(1, poses, 0);
+  assert_true(publish_poses_until(*impostor, 1, [&] { return observer->id_conflicts() > 1; }));
+  assert_int_equal(observer->id_conflicts(), 2);
+  assert_int_equal(observer->last_conflict_id(), 1);
+
+  // A robot that stops and starts again comes back with a new writer: a take-over.
+  auto real3 = started_link(3, poses, 0);
+  assert_true(publish_poses_until(*real3, 3, [&] { return heard_pose_of(*observer, 3); }));
+  real3->stop();
+  real3.reset();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // its writer leaves the network
+  auto restarted3 = started_link(3, poses, 0);
+  assert_true(publish_poses_until(*restarted3, 3, [&] { return heard_pose_of(*observer, 3); }));
+  assert_int_equal(observer->id_conflicts(), 2);
+  assert_int_equal(observer->last_conflict_id(), 1);
+
+  for (auto* link : {restarted3.get(), impostor.get(), twin2.get(), real2.get(), observer.get()}) link->stop();
+}
+
 void mailbox_keeps_the_newest_in_order(void** /*state*/) {
   dfcov::dds::Mailbox<int, 3> box;
+  // A loop at a real-time priority never waits behind a preempted I/O thread.
+  assert_true(box.lock_inherits_priority());
   int out = 0;
   assert_false(box.pop(out));
   assert_false(box.push(1));
@@ -448,6 +509,7 @@ int main() {
       cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
       cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),
+      cmocka_unit_test(two_writers_for_one_id_are_reported_and_a_restart_is_not),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -2,8 +2,10 @@
 # Proves the restricted rules at link level: every symbol that the objects of the given static
 # libraries leave undefined must be either
 #   * defined (globally) by some object of the same libraries, or
-#   * on the WHITELIST below: libm functions and the three mem* functions the compiler itself
-#     emits for struct copies and fills.
+#   * on the WHITELIST below: libm functions, the three mem* functions the compiler itself
+#     emits for struct copies and fills, and _GLOBAL_OFFSET_TABLE_, which no library provides:
+#     the linker makes it in every link of position-independent code (host builds with the
+#     Python module compile everything -fPIC, see the top-level CMakeLists.txt).
 # Anything else (malloc/free, operator new/delete, exception and RTTI runtime, guard variables
 # of thread-safe statics, stdio, clocks, threads, abort, __assert_fail, __stack_chk_fail ...)
 # is an offender: the script lists them with the object that needs them and exits 1.
@@ -25,6 +27,7 @@ lround lroundf nearbyint nearbyintf nextafter nextafterf pow powf remainder rema
 rint rintf round roundf sin sinf sincos sincosf sinh sinhf sqrt sqrtf tan tanf tanh tanhf
 trunc truncf
 memcpy memmove memset
+_GLOBAL_OFFSET_TABLE_
 '
 
 allow_sanitizer=0

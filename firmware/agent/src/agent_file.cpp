@@ -227,10 +227,18 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   if (!has_id && root.get("agent_id") == nullptr && !overrides.agent_id) r.error_in_file("'agent_id' is required");
 
   const toml::table* loop = r.sub(root, "loop");
-  if (loop != nullptr) r.check_keys(*loop, "loop", {"clock", "period_s"});
+  if (loop != nullptr) r.check_keys(*loop, "loop", {"clock", "period_s", "lock_memory", "priority", "cpu"});
   const int clock = r.choice(loop, "loop", "clock", {"lockstep", "monotonic"});
   if (clock >= 0) s.clock = static_cast<ClockKind>(clock);
   r.number(loop, "loop", "period_s", Bound::positive, s.period_s);
+  const int lock = r.choice(loop, "loop", "lock_memory", {"off", "try", "require"});
+  if (lock >= 0) s.realtime.memory_lock = static_cast<runtime::MemoryLock>(lock);
+  std::int64_t priority = s.realtime.priority;
+  if (r.integer(loop, "loop", "priority", 0, runtime::kMaxFifoPriority, priority)) {
+    s.realtime.priority = static_cast<std::int32_t>(priority);
+  }
+  std::int64_t cpu = s.realtime.cpu;
+  if (r.integer(loop, "loop", "cpu", -1, 1023, cpu)) s.realtime.cpu = static_cast<std::int32_t>(cpu);
 
   const toml::table* dds = r.sub(root, "dds");
   if (dds != nullptr) r.check_keys(*dds, "dds", {"domain_id"});

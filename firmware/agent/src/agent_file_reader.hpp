@@ -10,6 +10,8 @@
 
 #include <toml++/toml.h>
 
+#include "dfcov/edge/one_line.hpp"
+
 namespace dfcov::agent::detail {
 
 enum class Bound { any, positive, non_negative };
@@ -27,10 +29,10 @@ class Reader {
 
   void error_at(const toml::source_region& where, const std::string& message) {
     std::ostringstream line;
-    line << source_ << ':' << where.begin.line << ':' << where.begin.column << ": " << message;
+    line << source_ << ':' << where.begin.line << ':' << where.begin.column << ": " << edge::one_line(message);
     errors_.push_back(line.str());
   }
-  void error_in_file(const std::string& message) { errors_.push_back(source_ + ": " + message); }
+  void error_in_file(const std::string& message) { errors_.push_back(source_ + ": " + edge::one_line(message)); }
   std::string joined() const {
     std::string all;
     for (const std::string& e : errors_) all += e + '\n';

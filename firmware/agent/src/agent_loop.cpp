@@ -4,6 +4,7 @@
 
 #include "dfcov/agent/base_motion.hpp"
 #include "dfcov/agent/consensus_rounds.hpp"
+#include "dfcov/agent/drive_status.hpp"
 #include "dfcov/agent/fault_bits.hpp"
 #include "dfcov/controller/decide/motion_model.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
@@ -328,6 +329,7 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     ++counters_.base_unhealthy_ticks;
   }
   if (mission_fault_) tick_faults_ |= kFaultMissionRejected;
+  if (link_.id_conflicts() > 0) tick_faults_ |= kFaultIdConflict;
   // (f) tell, StepDone last; all of it in one round of the I/O thread
   link_.hold_wakes();
   // Our descriptor again now and then: a neighbour whose full table refused it at first takes
@@ -382,6 +384,8 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.rejected_samples = verdicts_.rejected();
   status.controller_errors = static_cast<std::uint32_t>(counters_.controller_errors);
   status.scans_used = static_cast<std::uint32_t>(counters_.scans_used);
+  // Each drive's state and error, for an operator's monitor; none under ideal actuation.
+  if (!settings_.can.ideal()) fill_drive_status(base_, status);
   publish(status);
 }
 

@@ -4,6 +4,7 @@
 
 #include "dfcov/agent/agent_loop.hpp"
 #include "dfcov/agent/base_motion.hpp"
+#include "dfcov/agent/conversions.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
 
 namespace dfcov::agent {
@@ -164,9 +165,9 @@ void AgentLoop::take_estops() {
   dfcov_msg_EStop e{};
   while (link_.take(e)) {
     if (e.target_id == settings_.agent_id) {
-      estop_own_ = e.engaged;
+      estop_own_ = wire_bool(e.engaged);
     } else if (e.target_id == dfcov_msg_kEStopEveryRobot) {
-      estop_every_ = e.engaged;
+      estop_every_ = wire_bool(e.engaged);
     }
   }
 }

@@ -122,7 +122,7 @@ ctrl::WaypointClaim from_msg(const dfcov_msg_WaypointClaim& m) {
   c.time_s = m.time_s;
   c.x_m = m.x_m;
   c.y_m = m.y_m;
-  c.active = m.active;
+  c.active = wire_bool(m.active);
   return c;
 }
 

@@ -17,6 +17,7 @@
 #include "dfcov/agent/agent_file.hpp"
 #include "dfcov/agent/agent_loop.hpp"
 #include "dfcov/runtime/monotonic_clock.hpp"
+#include "dfcov/runtime/realtime_setup.hpp"
 #include "dfcov/runtime/periodic_timer.hpp"
 
 namespace {
@@ -50,6 +51,8 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
   std::printf(" velocity_unknown_ticks=%llu wrench_refusals=%llu", static_cast<unsigned long long>(c.velocity_unknown_ticks),
               static_cast<unsigned long long>(c.wrench_refusals));
   std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
+  std::printf(" id_conflicts=%llu last_conflict_id=%u", static_cast<unsigned long long>(loop.link().id_conflicts()),
+              loop.link().last_conflict_id());
   for (std::size_t i = 1; i < dfcov::agent::kVerdictCount; ++i) {
     const auto verdict = static_cast<Verdict>(i);
     std::printf(" %s=%u", dfcov::agent::verdict_name(verdict), v.of(verdict));
@@ -88,6 +91,14 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
+  // Before setup: the DDS threads it starts inherit the locking rule, and no other thread runs.
+  const runtime::RealtimeReport realtime = runtime::apply_realtime(settings.realtime);
+  if (!realtime.problems.empty()) {
+    std::fprintf(stderr, "dfagent %u: %s: %s\n", settings.agent_id, realtime.refused ? "refusing to run" : "warning",
+                 realtime.problems.c_str());
+  }
+  if (realtime.refused) return 4;
+
   const Status s = g_loop.setup(settings);
   const char* interface_name = settings.can.ideal() ? "(ideal)" : settings.can.interface_name.data();
   if (!is_ok(s)) {
@@ -95,9 +106,9 @@ int main(int argc, char** argv) {
                  status_name(s), g_loop.link().last_dds_error(), interface_name);
     return 3;
   }
-  std::printf("dfagent %u: clock=%s period_s=%g domain=%u interface=%s\n", settings.agent_id,
+  std::printf("dfagent %u: clock=%s period_s=%g domain=%u interface=%s %s\n", settings.agent_id,
               settings.clock == agent::ClockKind::lockstep ? "lockstep" : "monotonic", settings.period_s,
-              settings.domain_id, interface_name);
+              settings.domain_id, interface_name, runtime::describe(settings.realtime, realtime).c_str());
 
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {

@@ -65,6 +65,21 @@ const detail::ChannelBase& DdsLink::channel(Topic topic) const { return *table_[
 
 TopicCounters DdsLink::counters(Topic topic) const { return channel(topic).counters(); }
 
+std::uint64_t DdsLink::id_conflicts() const {
+  std::uint64_t n = 0;
+  for (std::size_t t = 0; t < kTopicCount; ++t) n += counters(static_cast<Topic>(t)).id_conflicts;
+  return n;
+}
+
+std::uint32_t DdsLink::last_conflict_id() const {
+  std::uint32_t id = 0;
+  for (std::size_t t = 0; t < kTopicCount; ++t) {
+    const TopicCounters c = counters(static_cast<Topic>(t));
+    if (c.id_conflicts > 0) id = c.last_conflict_id;
+  }
+  return id;
+}
+
 Status DdsLink::start(const LinkConfig& config) {
   if (running() || (config.publishes == 0 && config.subscribes == 0)) return Status::invalid_argument;
   config_ = config;

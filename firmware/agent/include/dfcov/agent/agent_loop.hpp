@@ -99,6 +99,7 @@ class AgentLoop {
   bool has_mission() const { return has_mission_; }
   std::uint32_t mission_id() const { return current_mission_id_; }
   dds::DdsLink& link() { return link_; }
+  const dds::DdsLink& link() const { return link_; }
   const can_bus::DriveBusLink* bus() const { return settings_.can.ideal() ? nullptr : &bus_; }
 
  private:

@@ -8,6 +8,7 @@
 #include "dfcov/common/geometry.hpp"
 #include "dfcov/controller/agent_controller.hpp"
 #include "dfcov/drive/axis_config.hpp"
+#include "dfcov/runtime/realtime_settings.hpp"
 
 namespace dfcov::agent {
 
@@ -61,6 +62,8 @@ struct AgentSettings {
   std::uint16_t agent_id = 0;
   ClockKind clock = ClockKind::lockstep;
   double period_s = 0.05;
+  // Memory locking, SCHED_FIFO priority and CPU of the loop ([loop] lock_memory, priority, cpu).
+  runtime::RealtimeSettings realtime{};
   std::uint32_t domain_id = 0;
   CanSettings can{};
   // id, period, adf, dynamics, steering, limits, radii, guard share, switching; gains stay at

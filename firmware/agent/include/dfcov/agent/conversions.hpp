@@ -1,6 +1,8 @@
 #pragma once
 // dfcov_msg_* (idl/dfcov.idl) ↔ the controller's and the neighbour table's plain structs.
 // Bytes are copied as they are; meaning (finite, in range) is checked by whoever uses them.
+#include <cstring>
+
 #include "dfcov.h"
 #include "dfcov/agent/neighbour_table.hpp"
 #include "dfcov/controller/agent_controller.hpp"
@@ -26,6 +28,15 @@ ctrl::WaypointClaim from_msg(const dfcov_msg_WaypointClaim& m);
 dfcov_msg_WaypointClaim to_msg(const ctrl::WaypointClaim& c);
 
 Pose from_msg(const dfcov_msg_MocapPose& m);
+
+// An IDL boolean as it arrived: any byte but 0 is true. Reading a bool whose byte is neither 0
+// nor 1 is undefined behaviour, and nothing promises the wire holds only those two (found by
+// fuzz_dds_samples).
+inline bool wire_bool(const bool& value) {
+  unsigned char byte = 0;
+  std::memcpy(&byte, &value, 1);
+  return byte != 0;
+}
 
 // True when every double of the message is finite.
 bool all_finite(const dfcov_msg_CoverageSample& m);

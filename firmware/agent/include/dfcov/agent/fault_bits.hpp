@@ -16,6 +16,30 @@ enum FaultBit : std::uint32_t {
   // A robot with mass whose wheel speeds are not all fresh: its velocity is unknown, so the
   // base is held still (docs/agent.md, "Robots with mass").
   kFaultVelocityUnknown = 1u << 8,
+  // Another participant publishes under an agent id that a writer still on the network holds
+  // (ours or a neighbour's): two robots share an id, or someone impersonates one. Set from the
+  // first one found on (docs/agent.md, "Input checks").
+  kFaultIdConflict = 1u << 9,
+};
+
+// The name of each bit, for logs and the operator's monitor (dfmonitor): one table, beside the
+// bits, so a new bit cannot be added without its name.
+struct FaultBitName {
+  std::uint32_t bit;
+  const char* name;
+};
+
+inline constexpr FaultBitName kFaultBitNames[] = {
+    {kFaultBaseUnhealthy, "base_unhealthy"},
+    {kFaultNoMission, "no_mission"},
+    {kFaultControllerError, "controller_error"},
+    {kFaultMissionRejected, "mission_rejected"},
+    {kFaultCanTransmit, "can_transmit"},
+    {kFaultDdsPublish, "dds_publish"},
+    {kFaultLoopOverrun, "loop_overrun"},
+    {kFaultEStop, "estop"},
+    {kFaultVelocityUnknown, "velocity_unknown"},
+    {kFaultIdConflict, "id_conflict"},
 };
 
 }  // namespace dfcov::agent

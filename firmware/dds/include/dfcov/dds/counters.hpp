@@ -15,6 +15,10 @@ struct TopicCounters {
   std::uint64_t rejected = 0;            // a count beyond its array: not delivered
   std::uint64_t ignored = 0;             // sensor data about another agent
   std::uint64_t deadline_missed = 0;     // a peer's instance went silent past kLivenessDeadline_s
+  // Writers found speaking for an agent id that another writer still on the network holds
+  // (detail/writer_claims.hpp), and the last such id.
+  std::uint64_t id_conflicts = 0;
+  std::uint32_t last_conflict_id = 0;
 };
 
 namespace detail {
@@ -31,6 +35,8 @@ struct AtomicTopicCounters {
   std::atomic<std::uint64_t> rejected{0};
   std::atomic<std::uint64_t> ignored{0};
   std::atomic<std::uint64_t> deadline_missed{0};
+  std::atomic<std::uint64_t> id_conflicts{0};
+  std::atomic<std::uint32_t> last_conflict_id{0};
 
   static void add(std::atomic<std::uint64_t>& counter, std::uint64_t n) {
     counter.store(counter.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
@@ -47,6 +53,8 @@ struct AtomicTopicCounters {
     c.rejected = rejected.load(std::memory_order_relaxed);
     c.ignored = ignored.load(std::memory_order_relaxed);
     c.deadline_missed = deadline_missed.load(std::memory_order_relaxed);
+    c.id_conflicts = id_conflicts.load(std::memory_order_relaxed);
+    c.last_conflict_id = last_conflict_id.load(std::memory_order_relaxed);
     return c;
   }
 };

@@ -115,6 +115,10 @@ class DdsLink {
   bool wait_arrival(std::uint64_t seen, std::int64_t timeout_ns);
 
   TopicCounters counters(Topic topic) const;
+  // Over every topic: writers found speaking for an agent id another writer holds
+  // (detail/writer_claims.hpp), and the id of the last one found (0 before any).
+  std::uint64_t id_conflicts() const;
+  std::uint32_t last_conflict_id() const;
   std::int32_t last_dds_error() const { return last_dds_error_.load(std::memory_order_relaxed); }
   std::uint64_t io_wakeups() const { return io_wakeups_.load(std::memory_order_relaxed); }
   const LinkConfig& config() const { return config_; }

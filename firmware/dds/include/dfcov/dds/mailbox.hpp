@@ -3,13 +3,15 @@
 // oldest item is dropped to make room (the newest state matters most), and the caller counts
 // it. With capacity 1 it is a latest-value-wins slot.
 //
-// Locking: a std::mutex held for one copy of one item (≤ ~1 KiB) and nothing else; neither side
-// waits on a condition. Its uncontended path is one atomic operation and never enters the
+// Locking: a priority-inheriting mutex (pi_mutex.hpp) held for one copy of one item (≤ ~1 KiB)
+// and nothing else; neither side waits on a condition. Its uncontended path is one atomic operation and never enters the
 // kernel; contended, the loop waits at most for the other side's single copy. No allocation:
 // the storage is a member array.
 #include <array>
 #include <cstddef>
 #include <mutex>
+
+#include "dfcov/dds/pi_mutex.hpp"
 
 namespace dfcov::dds {
 
@@ -22,7 +24,7 @@ class Mailbox {
 
   // Appends a copy; true when the oldest item had to be dropped for it.
   bool push(const T& item) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<PiMutex> lock(mutex_);
     bool dropped = false;
     if (count_ == N) {
       oldest_ = (oldest_ + 1) % N;
@@ -36,7 +38,7 @@ class Mailbox {
 
   // Moves the oldest item out; false when empty.
   bool pop(T& out) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<PiMutex> lock(mutex_);
     if (count_ == 0) return false;
     out = slots_[oldest_];
     oldest_ = (oldest_ + 1) % N;
@@ -45,12 +47,13 @@ class Mailbox {
   }
 
   std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<PiMutex> lock(mutex_);
     return count_;
   }
+  bool lock_inherits_priority() const { return mutex_.inherits_priority(); }
 
  private:
-  mutable std::mutex mutex_;
+  mutable PiMutex mutex_;
   std::array<T, N> slots_{};
   std::size_t oldest_ = 0;
   std::size_t count_ = 0;

@@ -11,6 +11,7 @@
 #include "dfcov/dds/counters.hpp"
 #include "dfcov/dds/mailbox.hpp"
 #include "dfcov/dds/message_traits.hpp"
+#include "dfcov/dds/detail/writer_claims.hpp"
 
 namespace dfcov::dds::detail {
 
@@ -94,6 +95,12 @@ class Channel final : public ChannelBase {
         rc = dds_register_instance(writer_, &own_instance_, &key);
       }
     }
+    claims_.clear();
+    if (rc == DDS_RETCODE_OK && setup.publish && Traits::kAddressing == Addressing::own) {
+      dds_instance_handle_t own_writer = 0;
+      rc = dds_get_instance_handle(writer_, &own_writer);
+      if (rc == DDS_RETCODE_OK) claims_.hold_own(setup.agent_id, own_writer);
+    }
     if (rc == DDS_RETCODE_OK && setup.subscribe) {
       reader_ = dds_create_reader(setup.participant, topic_, qos, nullptr);
       if (reader_ < 0) rc = reader_;
@@ -115,7 +122,7 @@ class Channel final : public ChannelBase {
       if (n <= 0) break;
       for (dds_return_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        if (infos_[k].valid_data && deliver(take_buffer_[k])) delivered = true;
+        if (infos_[k].valid_data && deliver(take_buffer_[k], infos_[k])) delivered = true;
       }
       if (static_cast<std::size_t>(n) < kTakeBatch) break;
     }
@@ -138,7 +145,7 @@ class Channel final : public ChannelBase {
   bool deliver_staged() override {
     bool delivered = false;
     for (std::size_t k = 0; k < staged_; ++k) {
-      if (infos_[k].valid_data && deliver(take_buffer_[k])) delivered = true;
+      if (infos_[k].valid_data && deliver(take_buffer_[k], infos_[k])) delivered = true;
     }
     staged_ = 0;
     return delivered;
@@ -182,7 +189,8 @@ class Channel final : public ChannelBase {
     }
   }
 
-  bool deliver(const T& sample) {
+  bool deliver(const T& sample, const dds_sample_info_t& info) {
+    if (Traits::kAddressing == Addressing::own) note_writer(Traits::id(sample), info.publication_handle);
     if (Traits::kAddressing == Addressing::sensor && setup_.own_sensor_data_only &&
         Traits::id(sample) != setup_.agent_id) {
       AtomicTopicCounters::add(counters_.ignored, 1);
@@ -197,7 +205,22 @@ class Channel final : public ChannelBase {
     return true;
   }
 
+  // Delivered all the same: the loop's gates judge the content; this only reports who speaks.
+  void note_writer(std::uint32_t id, dds_instance_handle_t writer) {
+    const ClaimVerdict v = claims_.offer(id, writer, [this](dds_instance_handle_t holder) {
+      dds_builtintopic_endpoint_t* holder_data = dds_get_matched_publication_data(reader_, holder);
+      if (holder_data == nullptr) return false;
+      dds_builtintopic_free_endpoint(holder_data);
+      return true;
+    });
+    if (v.new_conflict) {
+      AtomicTopicCounters::add(counters_.id_conflicts, 1);
+      counters_.last_conflict_id.store(id, std::memory_order_relaxed);
+    }
+  }
+
   ChannelSetup setup_{};
+  WriterClaims claims_;
   dds_entity_t topic_ = 0;
   dds_entity_t writer_ = 0;
   dds_entity_t reader_ = 0;
