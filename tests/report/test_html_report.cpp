@@ -13,13 +13,15 @@
 // difference may be up to 1e-5 (5e-6 from rounding plus the CSV's own).
 #include <cairo.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
+#include <string>
 
 #include "report_test_support.hpp"
 #include "dfcov_test.hpp"  // last
@@ -70,16 +72,56 @@ Run& the_run() {
   return run;
 }
 
+// The first reference in `html` to something outside the file: a src= or href= or url( whose
+// value starts with http:, https: or //, an @import, a <link> or a <script src=>. Empty if
+// none. (A hand-written scan: GCC 12 warns inside <regex> under the sanitizer flags.)
+std::string remote_reference(const std::string& html) {
+  std::string text(html.size(), ' ');
+  std::transform(html.begin(), html.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto skip_space = [&](std::size_t at) {
+    while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+    return at;
+  };
+  const auto remote_value_at = [&](std::size_t at) {
+    at = skip_space(at);
+    if (at < text.size() && (text[at] == '"' || text[at] == '\'')) at = skip_space(at + 1);
+    for (const char* scheme : {"http:", "https:", "//"}) {
+      if (text.compare(at, std::strlen(scheme), scheme) == 0) return true;
+    }
+    return false;
+  };
+  for (const char* attribute : {"src", "href"}) {
+    for (std::size_t at = text.find(attribute); at != std::string::npos; at = text.find(attribute, at + 1)) {
+      const std::size_t eq = skip_space(at + std::strlen(attribute));
+      if (eq < text.size() && text[eq] == '=' && remote_value_at(eq + 1)) return html.substr(at, 60);
+    }
+  }
+  for (std::size_t at = text.find("url("); at != std::string::npos; at = text.find("url(", at + 1)) {
+    if (remote_value_at(at + 4)) return html.substr(at, 60);
+  }
+  for (const char* tag : {"@import", "<link"}) {
+    const std::size_t at = text.find(tag);
+    if (at != std::string::npos) return html.substr(at, 60);
+  }
+  for (std::size_t at = text.find("<script"); at != std::string::npos; at = text.find("<script", at + 1)) {
+    const std::string opening = text.substr(at, text.find('>', at) - at);
+    for (std::size_t src = opening.find("src"); src != std::string::npos; src = opening.find("src", src + 1)) {
+      const std::size_t eq = src + 3;
+      std::size_t k = eq;
+      while (k < opening.size() && std::isspace(static_cast<unsigned char>(opening[k]))) ++k;
+      if (k < opening.size() && opening[k] == '=') return html.substr(at, 60);
+    }
+  }
+  return {};
+}
+
 void the_report_is_one_page_that_fetches_nothing(void** /*state*/) {
   const Run& run = the_run();
   const std::string html = dfcov::test::read_file(run.html);
   assert_true(html.rfind("<!DOCTYPE html>", 0) == 0);
   // Anything that would load from elsewhere: a link, a script or image source, a CSS import or url().
-  const std::regex remote(R"((src|href)\s*=\s*["']?\s*(https?:|//)|url\(\s*["']?\s*(https?:|//)|@import|<link\b)",
-                          std::regex::icase);
-  std::smatch hit;
-  if (std::regex_search(html, hit, remote)) fail_msg("report.html loads from elsewhere: ...%s...", hit.str().c_str());
-  assert_true(std::regex_search(html, std::regex(R"(<script\b[^>]*\bsrc\s*=)", std::regex::icase)) == false);
+  const std::string where = remote_reference(html);
+  if (!where.empty()) fail_msg("report.html loads from elsewhere: ...%s...", where.c_str());
   // The data is embedded once, as JSON.
   assert_non_null(std::strstr(html.c_str(), "<script type=\"application/json\" id=\"report-data\">"));
   assert_true(fs::file_size(run.html) < 1000000);
