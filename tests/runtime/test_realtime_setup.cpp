@@ -20,12 +20,14 @@ using dfcov::runtime::MemoryLock;
 using dfcov::runtime::RealtimeReport;
 using dfcov::runtime::RealtimeSettings;
 
-// AddressSanitizer reserves terabytes of shadow memory; locking every current mapping would try
-// to make it resident. The locking cases are for uninstrumented builds.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUnderAddressSanitizer = true;
+// AddressSanitizer reserves terabytes of shadow memory, and qemu's user-mode emulator (the
+// cross presets' test runner) reserves the guest's whole address space: locking every current
+// mapping would try to make all of it resident (under qemu the test spun for minutes). The
+// locking cases are for native, uninstrumented builds.
+#if defined(__SANITIZE_ADDRESS__) || defined(DFCOV_TEST_UNDER_EMULATOR)
+constexpr bool kLockingCannotBeTested = true;
 #else
-constexpr bool kUnderAddressSanitizer = false;
+constexpr bool kLockingCannotBeTested = false;
 #endif
 
 // VmLck of this process in kB (/proc/self/status).
@@ -58,7 +60,7 @@ void off_locks_nothing_and_asks_for_nothing(void** /*state*/) {
 }
 
 void a_lock_that_is_allowed_locks_the_static_storage(void** /*state*/) {
-  if (kUnderAddressSanitizer) skip();
+  if (kLockingCannotBeTested) skip();
   const int code = in_child([] {
     // Allow it where we may: unprivileged, the default limit (8 MiB on Debian) may be too small.
     // (CAP_IPC_LOCK ignores the limit; without either, locking is not ours to test: skip.)
@@ -86,7 +88,7 @@ void a_lock_that_is_allowed_locks_the_static_storage(void** /*state*/) {
 }
 
 void a_required_lock_that_is_refused_stops_the_process(void** /*state*/) {
-  if (kUnderAddressSanitizer) skip();
+  if (kLockingCannotBeTested) skip();
   const int code = in_child([] {
     // Drop the privilege that ignores the limit, then forbid locking.
     if (geteuid() == 0 && setuid(65534) != 0) return 77;
