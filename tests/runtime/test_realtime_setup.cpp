@@ -20,11 +20,9 @@ using dfcov::runtime::MemoryLock;
 using dfcov::runtime::RealtimeReport;
 using dfcov::runtime::RealtimeSettings;
 
-// AddressSanitizer reserves terabytes of shadow memory, and qemu's user-mode emulator (the
-// cross presets' test runner) reserves the guest's whole address space: locking every current
-// mapping would try to make all of it resident (under qemu the test spun for minutes). The
-// locking cases are for native, uninstrumented builds.
-#if defined(__SANITIZE_ADDRESS__) || defined(DFCOV_TEST_UNDER_EMULATOR)
+// AddressSanitizer reserves terabytes of shadow memory; locking every current mapping would try
+// to make it resident. The locking cases are for uninstrumented builds.
+#if defined(__SANITIZE_ADDRESS__)
 constexpr bool kLockingCannotBeTested = true;
 #else
 constexpr bool kLockingCannotBeTested = false;
