@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <limits>
 
+#include "dfcov/controller/task/penalty_kernel.hpp"
+
 namespace dfcov::sim {
 
 GroundTruth::GroundTruth(const GridSpec& grid, const ctrl::Mission& mission,
                          const std::vector<float>& raster, double safety_m)
     : grid_(grid), cost_(mission.cost), safety_m_(safety_m),
-      task_(std::make_unique<ctrl::TaskField>()), coverage_(grid.cell_count(), 0.0) {
+      task_(std::make_unique<ctrl::TaskField>()), coverage_(grid.cell_count(), 0.0),
+      desired_row_(static_cast<std::size_t>(grid.cols), 0.0) {
   // The scenario loader has validated all of this; a failure here is a programming error.
   (void)task_->configure(grid);
   (void)task_->set_task(mission.task);
@@ -44,21 +47,28 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
   std::size_t met = 0;
   std::size_t reachable = 0;
   std::size_t met_reachable = 0;
-  for (std::int32_t row = 0; row < grid_.rows; ++row) {
-    for (std::int32_t col = 0; col < grid_.cols; ++col) {
-      const std::size_t cell = grid_.index(col, row);
-      const double desired = task_->desired(cell, grid_.cell_centre(col, row));
-      const double cost = ctrl::cell_cost(cost_, desired, coverage_[cell]).cost;
-      m.xi += cost;
-      // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
-      const bool cell_met = information_ ? desired == 0.0 : cost == 0.0;
-      if (cell_met) ++met;
-      if (!reachable_.empty() && !reachable_[cell]) continue;
-      ++reachable;
-      m.xi_reachable += cost;
-      if (cell_met) ++met_reachable;
+  // A row at a time with the controller's own penalty kernels (the same f, bit for bit, as
+  // cell_cost), since this pass covers the whole map at every metrics sample.
+  ctrl::dispatch_penalty(cost_, [&](const auto& penalty) {
+    for (std::int32_t row = 0; row < grid_.rows; ++row) {
+      task_->desired_row(row, 0, grid_.cols, desired_row_.data());
+      const std::size_t first = grid_.index(0, row);
+      for (std::int32_t col = 0; col < grid_.cols; ++col) {
+        const std::size_t cell = first + static_cast<std::size_t>(col);
+        const double desired = desired_row_[static_cast<std::size_t>(col)];
+        const double cost = penalty.cost(desired, coverage_[cell]);
+        m.xi += cost;
+        // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
+        const bool cell_met = information_ ? desired == 0.0 : cost == 0.0;
+        if (cell_met) ++met;
+        if (!reachable_.empty() && !reachable_[cell]) continue;
+        ++reachable;
+        m.xi_reachable += cost;
+        if (cell_met) ++met_reachable;
+      }
     }
-  }
+    return 0;
+  });
   m.xi *= grid_.cell_area_m2();
   m.xi_reachable *= grid_.cell_area_m2();
   m.covered_fraction = static_cast<double>(met) / static_cast<double>(grid_.cell_count());

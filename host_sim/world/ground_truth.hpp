@@ -55,6 +55,7 @@ class GroundTruth {
   std::unique_ptr<ctrl::TaskField> task_;  // large: kept off the stack
   std::unique_ptr<ctrl::CoverageEstimate> information_;  // the true I, fed with every sample
   std::vector<double> coverage_;
+  std::vector<double> desired_row_;  // d* of one map row, reused by every update
   std::vector<bool> reachable_;
 };
 

@@ -126,6 +126,19 @@ void AdfRaster::values_and_factors(std::int32_t row, double* out, RowFactors fac
   evaluate_row<true>(row, out, factors);
 }
 
+void AdfRaster::add_row(std::int32_t row, double gain, double* out) const {
+  const std::int32_t n = width();
+  if (!direct_ && adf_.params.kind == AdfKind::gaussian && quad_b_ == 0.0) {
+    // The separable case straight into the buffer, with no row in between.
+    const double gy = gy_[static_cast<std::size_t>(row - cells_.row_begin)];
+    for (std::int32_t i = 0; i < n; ++i) out[i] += gain * (gy * gx_[static_cast<std::size_t>(i)]);
+    return;
+  }
+  std::array<double, kMaxWindowSideCells> row_values;  // written before read
+  evaluate_row<false>(row, row_values.data(), RowFactors{});
+  for (std::int32_t i = 0; i < n; ++i) out[i] += gain * row_values[static_cast<std::size_t>(i)];
+}
+
 template <bool kFactors>
 void AdfRaster::evaluate_row(std::int32_t row, double* out, RowFactors factors) const {
   const double y = dy(row);
@@ -232,14 +245,8 @@ void AdfRaster::direct_row(double y, double* out, RowFactors factors) const {
 bool add_adf(const AdfRaster& raster, double gain, const CellBuffer& buffer) {
   if (!raster.fits()) return false;
   if (raster.empty()) return true;
-  std::array<double, kMaxWindowSideCells> row_values;  // written before read
   const CellWindow& w = raster.cells();
-  const std::int32_t n = raster.width();
-  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-    raster.values(row, row_values.data());
-    double* out = buffer.at(w.col_begin, row);
-    for (std::int32_t i = 0; i < n; ++i) out[i] += gain * row_values[static_cast<std::size_t>(i)];
-  }
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) raster.add_row(row, gain, buffer.at(w.col_begin, row));
   return true;
 }
 

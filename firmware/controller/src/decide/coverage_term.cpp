@@ -21,28 +21,27 @@ struct Moments {
 };
 
 struct RowBuffers {
-  std::array<double, kMaxWindowSideCells> value;  // written before read
   std::array<double, kMaxWindowSideCells> f1;  // written before read
   std::array<double, kMaxWindowSideCells> f2;  // written before read
 };
 
-// One row of the window: writes the own values into the work area, returns Σσf and adds the
+// One row of the window, whose own values v are already in the work area: returns Σσf and the
 // row's moments. kKind fixes which moments the ADF's gradient needs (gradient_from), so each
 // specialisation is one straight loop the compiler vectorises.
 struct RowSums {
   double xi = 0.0, r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
 };
 
-template <AdfKind kKind, typename Penalty>
+template <AdfKind kKind, bool kUnitWeights, typename Penalty>
 RowSums row_sums(const Penalty& penalty, std::int32_t n, const double* v, const double* f1, const double* f2,
-                 const double* dx, const double* desired, const double* weight, const double* others, double* own) {
+                 const double* dx, const double* desired, const double* weight, const double* others) {
   RowSums r;
   for (std::int32_t i = 0; i < n; ++i) {
-    own[i] = v[i];
     const double d = others[i] + v[i];
-    r.xi += weight[i] * penalty.cost(desired[i], d);
+    const double w = kUnitWeights ? 1.0 : weight[i];
+    r.xi += w * penalty.cost(desired[i], d);
     // The polynomial's gradient factor is its own row (f1); the Gaussians' is the value.
-    const double h = weight[i] * penalty.slope(desired[i], d) * (kKind == AdfKind::polynomial ? f1[i] : v[i]);
+    const double h = w * penalty.slope(desired[i], d) * (kKind == AdfKind::polynomial ? f1[i] : v[i]);
     r.r0 += h;
     r.rx += h * dx[i];
     if constexpr (kKind == AdfKind::gaussian) r.rxx += h * dx[i] * dx[i];
@@ -56,7 +55,7 @@ RowSums row_sums(const Penalty& penalty, std::int32_t n, const double* v, const 
   return r;
 }
 
-template <typename Penalty>
+template <bool kUnitWeights, typename Penalty>
 double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& raster, Moments& m) {
   RowBuffers rows;
   const CellWindow& w = raster.cells();
@@ -65,25 +64,25 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
   const AdfKind kind = raster.adf().params.kind;
   double xi = 0.0;
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-    double* v = rows.value.data();
     double* f1 = rows.f1.data();
     double* f2 = rows.f2.data();
-    raster.values_and_factors(row, v, RowFactors{f1, f2});
     const std::size_t at = work.offset(w.col_begin, row);
+    // The own values go straight into the work area, where the descent check reads them.
+    double* v = work.own_now() + at;
+    raster.values_and_factors(row, v, RowFactors{f1, f2});
     const double* desired = work.desired() + at;
     const double* weight = work.weight() + at;
     const double* others = work.others() + at;
-    double* own = work.own_now() + at;
     RowSums r;
     switch (kind) {
       case AdfKind::field_of_view:
-        r = row_sums<AdfKind::field_of_view>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        r = row_sums<AdfKind::field_of_view, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
       case AdfKind::polynomial:
-        r = row_sums<AdfKind::polynomial>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        r = row_sums<AdfKind::polynomial, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
       case AdfKind::gaussian:
-        r = row_sums<AdfKind::gaussian>(penalty, n, v, f1, f2, dx, desired, weight, others, own);
+        r = row_sums<AdfKind::gaussian, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
     }
     const double dy = raster.dy(row);
@@ -147,7 +146,10 @@ CoverageTerm coverage_term(WorkArea& work, const CostParams& cost, const Prepare
   term.neighbours_overlapping = work.neighbours_overlapping();
   const AdfRaster raster(own, work.grid(), work.block());
   Moments m;
-  const double xi = dispatch_penalty(cost, [&](const auto& penalty) { return window_pass(penalty, work, raster, m); });
+  const bool unit = work.unit_weights();
+  const double xi = dispatch_penalty(cost, [&](const auto& penalty) {
+    return unit ? window_pass<true>(penalty, work, raster, m) : window_pass<false>(penalty, work, raster, m);
+  });
   const double area = work.grid().cell_area_m2();
   term.cells = raster.cells().cell_count();
   term.xi_local = xi * area;

@@ -28,8 +28,8 @@ struct CellChange {
 };
 
 // kCharged: some covering neighbour can act in the work area (otherwise there is no cross term
-// and the neighbour bounds are not even built).
-template <bool kCharged, typename Penalty>
+// and the neighbour bounds are not even built). kUnitWeights: σ = 1 on every cell.
+template <bool kCharged, bool kUnitWeights, typename Penalty>
 CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRaster& next, const CellWindow& now_cells) {
   const CellWindow span = hull(now_cells, next.cells());
   const double* bound = kCharged ? work.neighbour_bound() : nullptr;
@@ -53,15 +53,17 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
       const double* b = bound + at;
       const double* count = work.neighbour_count() + at;
       for (std::int32_t i = 0; i < width; ++i) {
+        const double w = kUnitWeights ? 1.0 : weight[i];
         const double base = others[i];
         const double delta = std::fabs(nx[i] - now[i]);
-        own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
-        charge += weight[i] * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
+        own += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+        charge += w * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
       }
     } else {
       for (std::int32_t i = 0; i < width; ++i) {
+        const double w = kUnitWeights ? 1.0 : weight[i];
         const double base = others[i];
-        own += weight[i] * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+        own += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
       }
     }
   }
@@ -81,9 +83,14 @@ PotentialChange potential_change(WorkArea& work, const CostParams& cost, const A
   const CellWindow now_cells = AdfRaster(prepare_adf(own, now), grid, work.block()).cells();
   const AdfRaster next_raster(prepare_adf(own, next), grid, work.block());
   const bool charged = work.neighbours_in_reach() > 0;
+  const bool unit = work.unit_weights();
   const CellChange xi = dispatch_penalty(cost, [&](const auto& penalty) {
-    return charged ? coverage_change<true>(penalty, work, next_raster, now_cells)
-                   : coverage_change<false>(penalty, work, next_raster, now_cells);
+    if (charged) {
+      return unit ? coverage_change<true, true>(penalty, work, next_raster, now_cells)
+                  : coverage_change<true, false>(penalty, work, next_raster, now_cells);
+    }
+    return unit ? coverage_change<false, true>(penalty, work, next_raster, now_cells)
+                : coverage_change<false, false>(penalty, work, next_raster, now_cells);
   });
 
   // The barrier, pair by pair (docs/framework.md §9.2). After the step the pair is at least

@@ -43,67 +43,152 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
     block_ = CellWindow{};
     return s;
   }
-  neighbours_ = neighbours;
-  bound_ready_ = false;
+  if (neighbours.size() > kMaxNeighbours) return Status::capacity_exceeded;
   overlapping_ = 0;
+  bound_ready_ = false;
+  unit_weights_ = weights.empty();
   const std::int32_t n = stride();
   const std::size_t cells = block_.cell_count();
   for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
     const std::size_t at = offset(block_.col_begin, row);
     task.desired_row(row, block_.col_begin, n, desired_.data() + at);
-    if (weights.empty()) {
-      for (std::int32_t i = 0; i < n; ++i) weight_[at + static_cast<std::size_t>(i)] = 1.0;
-    } else {
+    if (!unit_weights_) {
       const float* w = weights.data() + grid_.index(block_.col_begin, row);
       for (std::int32_t i = 0; i < n; ++i) weight_[at + static_cast<std::size_t>(i)] = static_cast<double>(w[i]);
     }
   }
-  for (std::size_t i = 0; i < cells; ++i) {
-    others_[i] = 0.0;
-    own_now_[i] = 0.0;
+  // coverage_term writes the own ADF over its window; only the ring of the block around it
+  // must read as 0 (the trials' windows reach into it).
+  const CellWindow own_cells = clipped(grid_.window_of(adf_window(own.params, own.pose)), block_);
+  for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
+    double* out = own_now_.data() + offset(block_.col_begin, row);
+    const bool inside = !own_cells.empty() && row >= own_cells.row_begin && row < own_cells.row_end;
+    const std::int32_t skip_begin = inside ? own_cells.col_begin - block_.col_begin : n;
+    const std::int32_t skip_end = inside ? own_cells.col_end - block_.col_begin : n;
+    for (std::int32_t i = 0; i < skip_begin; ++i) out[i] = 0.0;
+    for (std::int32_t i = skip_end; i < n; ++i) out[i] = 0.0;
   }
   in_reach_ = 0;
   for (const CoveringNeighbour& n_j : neighbours) {
+    // Its truncated ADF changes only inside its window grown by its reach (cells may enter
+    // or leave the window there), by at most the Lipschitz bound plus the edge jump.
     const Box reach = grown(adf_window(n_j.adf.params, n_j.adf.pose), n_j.reach_m + grid_.cell_m);
-    if (!clipped(grid_.window_of(reach), block_).empty()) ++in_reach_;
+    const CellWindow w = clipped(grid_.window_of(reach), block_);
+    if (w.empty()) continue;
+    reach_cells_[in_reach_] = w;
+    reach_bound_[in_reach_] = adf_period_bound(n_j.adf.params, n_j.reach_m, n_j.turn_rad);
+    ++in_reach_;
   }
+  // The first overlapping neighbour is written, not added, so the block is cleared only
+  // around its window; the others are added in neighbour order.
   const CellBuffer others{others_.data(), block_};
   for (const CoveringNeighbour& n_j : neighbours) {
     const AdfRaster raster(prepare_adf(n_j.adf.params, n_j.adf.pose), grid_, block_);
     if (!raster.fits()) return Status::capacity_exceeded;
     if (raster.empty()) continue;
+    if (overlapping_ == 0) {
+      write_first(raster);
+    } else {
+      (void)add_adf(raster, 1.0, others);
+    }
     ++overlapping_;
-    (void)add_adf(raster, 1.0, others);
+  }
+  if (overlapping_ == 0) {
+    for (std::size_t i = 0; i < cells; ++i) others_[i] = 0.0;
   }
   return Status::ok;
 }
 
+void WorkArea::write_first(const AdfRaster& raster) {
+  const std::int32_t n = stride();
+  const CellWindow& w = raster.cells();
+  const std::int32_t lead = w.col_begin - block_.col_begin;
+  const std::int32_t tail = lead + raster.width();
+  for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
+    double* out = others_.data() + offset(block_.col_begin, row);
+    if (row < w.row_begin || row >= w.row_end) {
+      for (std::int32_t i = 0; i < n; ++i) out[i] = 0.0;
+      continue;
+    }
+    for (std::int32_t i = 0; i < lead; ++i) out[i] = 0.0;
+    raster.values(row, out + lead);
+    for (std::int32_t i = tail; i < n; ++i) out[i] = 0.0;
+  }
+}
+
 const double* WorkArea::neighbour_bound() {
   if (bound_ready_) return bound_.data();
-  const std::size_t cells = block_.cell_count();
-  for (std::size_t i = 0; i < cells; ++i) {
-    bound_[i] = 0.0;
-    count_[i] = 0.0;
-  }
-  for (const CoveringNeighbour& n_j : neighbours_) {
-    // Its truncated ADF changes only inside its window grown by its reach (cells may enter
-    // or leave the window there), by at most the Lipschitz bound plus the edge jump.
-    const Box window = grown(adf_window(n_j.adf.params, n_j.adf.pose), n_j.reach_m + grid_.cell_m);
-    const CellWindow w = clipped(grid_.window_of(window), block_);
-    if (w.empty()) continue;
-    const double b = adf_period_bound(n_j.adf.params, n_j.reach_m, n_j.turn_rad);
-    for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-      double* out = bound_.data() + offset(w.col_begin, row);
-      const std::int32_t width = w.col_end - w.col_begin;
-      double* count = count_.data() + offset(w.col_begin, row);
-      for (std::int32_t i = 0; i < width; ++i) {
-        out[i] += b;
-        count[i] += 1.0;
+  static_assert(kMaxNeighbours <= 64, "one bit per neighbour in a row's mask");
+  // Rows crossed by the same reach windows share their segments: only where the set of
+  // windows changes are they found again, so the cost is one write per cell whatever the
+  // number of neighbours.
+  std::array<BoundSegment, kMaxBoundSegments> segments;  // written before read
+  std::size_t n_segments = 0;
+  std::uint64_t last_mask = 0;
+  bool first = true;
+  for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
+    std::uint64_t mask = 0;
+    for (std::size_t j = 0; j < in_reach_; ++j) {
+      const CellWindow& w = reach_cells_[j];
+      if (row >= w.row_begin && row < w.row_end) mask |= std::uint64_t{1} << j;
+    }
+    if (first || mask != last_mask) {
+      n_segments = bound_segments(row, block_.col_begin, block_.col_end, segments.data());
+      last_mask = mask;
+      first = false;
+    }
+    const std::size_t at = offset(block_.col_begin, row);
+    for (std::size_t k = 0; k < n_segments; ++k) {
+      const BoundSegment& seg = segments[k];
+      double* bound = bound_.data() + at + static_cast<std::size_t>(seg.col_begin - block_.col_begin);
+      double* count = count_.data() + at + static_cast<std::size_t>(seg.col_begin - block_.col_begin);
+      const std::int32_t n = seg.col_end - seg.col_begin;
+      for (std::int32_t i = 0; i < n; ++i) {
+        bound[i] = seg.bound;
+        count[i] = seg.count;
       }
     }
   }
   bound_ready_ = true;
   return bound_.data();
+}
+
+std::size_t WorkArea::bound_segments(std::int32_t row, std::int32_t col_begin, std::int32_t col_end,
+                                     BoundSegment* out) const {
+  if (col_begin >= col_end) return 0;
+  // The cuts: the range's ends and every edge of a reach window crossing this row inside it.
+  std::array<std::int32_t, kMaxBoundSegments + 1> cuts;  // written before read
+  std::size_t n_cuts = 0;
+  cuts[n_cuts++] = col_begin;
+  for (std::size_t j = 0; j < in_reach_; ++j) {
+    const CellWindow& w = reach_cells_[j];
+    if (row < w.row_begin || row >= w.row_end) continue;
+    if (w.col_begin > col_begin && w.col_begin < col_end) cuts[n_cuts++] = w.col_begin;
+    if (w.col_end > col_begin && w.col_end < col_end) cuts[n_cuts++] = w.col_end;
+  }
+  cuts[n_cuts++] = col_end;
+  // Insertion sort: a few dozen cuts at most, mostly in order already.
+  for (std::size_t i = 2; i + 1 < n_cuts; ++i) {
+    const std::int32_t c = cuts[i];
+    std::size_t k = i;
+    for (; k > 1 && cuts[k - 1] > c; --k) cuts[k] = cuts[k - 1];
+    cuts[k] = c;
+  }
+  std::size_t n_out = 0;
+  for (std::size_t k = 0; k + 1 < n_cuts; ++k) {
+    const std::int32_t a = cuts[k];
+    if (a == cuts[k + 1]) continue;
+    BoundSegment seg{a, cuts[k + 1], 0.0, 0.0};
+    // No edge lies strictly inside the segment, so a window holds all of it or none.
+    for (std::size_t j = 0; j < in_reach_; ++j) {
+      const CellWindow& w = reach_cells_[j];
+      if (row < w.row_begin || row >= w.row_end || a < w.col_begin || a >= w.col_end) continue;
+      seg.bound += reach_bound_[j];
+      seg.count += 1.0;
+    }
+    out[n_out++] = seg;
+  }
+  return n_out;
 }
 
 }  // namespace dfcov::ctrl

@@ -56,6 +56,8 @@ class AdfRaster {
 
   // The values of row `row` (in cells()), for columns col_begin.. into out[0, width()).
   void values(std::int32_t row, double* out) const;
+  // out[i] += gain·(value i of row `row`), the same values as values() gives.
+  void add_row(std::int32_t row, double gain, double* out) const;
   // The same, with the gradient factors of the own ADF (see RowFactors).
   void values_and_factors(std::int32_t row, double* out, RowFactors factors) const;
 

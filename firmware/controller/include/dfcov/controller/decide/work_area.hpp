@@ -12,6 +12,7 @@
 #include "dfcov/common/status.hpp"
 #include "dfcov/controller/adf/adf.hpp"
 #include "dfcov/controller/adf/adf_raster.hpp"
+#include "dfcov/controller/capacity.hpp"
 
 #ifndef DFCOV_MAX_WORK_CELLS
 #define DFCOV_MAX_WORK_CELLS (DFCOV_MAX_WINDOW_SIDE_CELLS * DFCOV_MAX_WINDOW_SIDE_CELLS)
@@ -30,6 +31,17 @@ struct CoveringNeighbour {
   double turn_rad = 0.0;    // … its heading (ω_max·T)
 };
 
+// A stretch of one row of the work area over which the covering neighbours' bound is one
+// constant: `count` neighbours can change each of its cells, by at most `bound` together.
+struct BoundSegment {
+  std::int32_t col_begin = 0;
+  std::int32_t col_end = 0;
+  double bound = 0.0;
+  double count = 0.0;
+};
+// Each neighbour's window splits a row at most twice.
+inline constexpr std::size_t kMaxBoundSegments = 2 * kMaxNeighbours + 1;
+
 class WorkArea {
  public:
   // The block of cells for an ADF at `pose` that may move by reach_m: capacity_exceeded when
@@ -40,15 +52,22 @@ class WorkArea {
                           CellWindow& block);
 
   // Fills d*, σ (an empty span: 1) and Σ_j d_j of the covering neighbours over the block, and
-  // clears the own-ADF and neighbour-bound buffers.
+  // clears the own-ADF buffer.
   Status prepare(const TaskField& task, Span<const float> weights, const PlacedAdf& own, double reach_m,
                  Span<const CoveringNeighbour> neighbours);
 
   // Σ_j b_j(c): a bound on how much the covering neighbours can change each cell in one
-  // period (computed on first use in a tick; docs/framework.md §9.2).
+  // period (docs/framework.md §9.2); computed on first use in a tick.
   const double* neighbour_bound();
   // How many neighbours' b_j make up neighbour_bound() at each cell (after neighbour_bound()).
   const double* neighbour_count() const { return count_.data(); }
+  // The same bound over columns [col_begin, col_end) of `row`, as segments in column order
+  // that tile the range: it is constant between the edges of the neighbours' reach windows.
+  // Writes at most kMaxBoundSegments into `out`; returns how many. Each b_j is summed in
+  // neighbour order, as a per-cell sum would be.
+  std::size_t bound_segments(std::int32_t row, std::int32_t col_begin, std::int32_t col_end, BoundSegment* out) const;
+  // Whether σ is 1 on every cell (prepare had no weights): the kernels skip the products.
+  bool unit_weights() const { return unit_weights_; }
 
   const GridSpec& grid() const { return grid_; }
   const CellWindow& block() const { return block_; }
@@ -69,12 +88,19 @@ class WorkArea {
   const double* own_now() const { return own_now_.data(); }
 
  private:
+  // others_ = the raster's values over the block (0 outside its window).
+  void write_first(const AdfRaster& raster);
+
   GridSpec grid_{};
   CellWindow block_{};
   std::size_t overlapping_ = 0;
-  std::size_t in_reach_ = 0;
+  bool unit_weights_ = true;
   bool bound_ready_ = false;
-  Span<const CoveringNeighbour> neighbours_{};
+  // The covering neighbours that can act on the block: where (their window grown by their
+  // reach, clipped to the block) and by how much (b_j) in one period.
+  std::size_t in_reach_ = 0;
+  std::array<CellWindow, kMaxNeighbours> reach_cells_{};
+  std::array<double, kMaxNeighbours> reach_bound_{};
   std::array<double, kMaxWorkCells> desired_{};
   std::array<double, kMaxWorkCells> weight_{};
   std::array<double, kMaxWorkCells> others_{};
