@@ -4,6 +4,8 @@ add_library(dfcov_dds_link STATIC
   src/dds_link.cpp
   src/topic_qos.cpp
   src/topics.cpp
+  src/partitions.cpp
+  src/writer_partition.cpp
 )
 target_include_directories(dfcov_dds_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

@@ -17,5 +17,6 @@ find_package(CLI11 REQUIRED)
 add_executable(dfmonitor src/dfmonitor_main.cpp src/from_msg.cpp)
 target_link_libraries(dfmonitor PRIVATE dfcov_monitor_core dfcov_dds_link CLI11::CLI11 dfcov_version)
 # The default --config: the loopback file every launcher uses (idl/CMakeLists.txt).
-target_compile_definitions(dfmonitor PRIVATE DFCOV_MONITOR_DEFAULT_CONFIG="${DFCOV_CYCLONEDDS_CONFIG}")
+target_compile_definitions(dfmonitor PRIVATE DFCOV_MONITOR_DEFAULT_CONFIG="${DFCOV_CYCLONEDDS_CONFIG}"
+                                             DFCOV_MONITOR_SECURE_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-secure.xml")
 dfcov_warnings(dfmonitor)

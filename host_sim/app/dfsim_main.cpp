@@ -74,6 +74,8 @@ struct RunOptions {
   double join_timeout_s = 30.0;
   bool step_timeout_given = false;
   bool join_timeout_given = false;
+  std::string secure_pki_dir;  // --secure: DDS Security with this PKI (docs/security.md)
+  std::string secure_config;   // --secure-config: the template instead of the build's
 };
 
 constexpr double kUmlTimeoutStretch = 5.0;
@@ -108,6 +110,10 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
         [[maybe_unused]] const std::vector<std::string>& argv_tail) {
   dfcov::sim::Scenario scenario;
   if (!load_or_report(path, options.set_texts, scenario)) return kExitBadInput;
+  if (!options.secure_pki_dir.empty() && options.mode != "processes") {
+    std::cerr << "dfsim: --secure protects DDS, which only --mode processes uses\n";
+    return kExitBadInput;
+  }
   ModeResult result;
 #if DFCOV_SIM_HAS_PROCESSES
   dfcov::sim::ProcessResult processes;
@@ -142,6 +148,8 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
     p.ideal_actuation = ideal;
     p.domain_id = options.domain_id;
     p.realtime = options.realtime;
+    p.secure_pki_dir = options.secure_pki_dir;
+    p.secure_config = options.secure_config;
     p.step_timeout_s = options.step_timeout_given ? options.step_timeout_s : stretch * options.step_timeout_s;
     p.join_timeout_s = options.join_timeout_given ? options.join_timeout_s : stretch * options.join_timeout_s;
     ProgressLine line(scenario.name);
@@ -286,6 +294,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--realtime", options.realtime, "processes: wall-clock pace, agents on their own timers");
   run_cmd->add_option("--agent", options.agent_executable, "processes: the agent program (default: dfagent next to dfsim)");
   run_cmd->add_option("--domain-id", options.domain_id, "processes: DDS domain (default: from the pid)");
+  run_cmd->add_option("--secure", options.secure_pki_dir,
+                      "processes: DDS Security with this PKI folder (scripts/make-test-pki.sh, docs/security.md)");
+  run_cmd->add_option("--secure-config", options.secure_config,
+                      "processes, with --secure: Cyclone configuration template (default: config/cyclonedds-secure.xml)");
   run_cmd->add_option("--step-timeout-s", options.step_timeout_s, "processes: wall-clock limit for a StepDone");
   run_cmd->add_option("--join-timeout-s", options.join_timeout_s,
                       "processes: wall-clock limit for every agent to be ready");

@@ -8,6 +8,7 @@ add_library(dfcov_sim_processes STATIC
   mission_message.cpp
   process_runner.cpp
   process_summary.cpp
+  secure_setup.cpp
   robot_plant.cpp
   wheel_wrench.cpp
   world_link.cpp
@@ -17,5 +18,6 @@ target_link_libraries(dfcov_sim_processes
   PUBLIC dfcov_sim dfcov_sim_drives dfcov_sim_plant dfcov_socketcan dfcov_dds_link dfcov_agent_io
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(dfcov_sim_processes PRIVATE
-  DFCOV_SIM_CYCLONEDDS_URI="${DFCOV_CYCLONEDDS_URI}")
+  DFCOV_SIM_CYCLONEDDS_URI="${DFCOV_CYCLONEDDS_URI}"
+  DFCOV_SIM_SECURE_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-secure.xml")
 dfcov_warnings(dfcov_sim_processes)

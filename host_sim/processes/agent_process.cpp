@@ -13,8 +13,27 @@
 
 namespace dfcov::sim {
 
+namespace {
+
+// This environment with `extra` ("NAME=value") added or replacing entries of the same name;
+// built before fork, since the child may only make async-signal-safe calls.
+std::vector<std::string> child_environment(const std::vector<std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
+    const std::string entry(*e);
+    const std::string name = entry.substr(0, entry.find('='));
+    bool replaced = false;
+    for (const std::string& x : extra) replaced = replaced || x.substr(0, x.find('=')) == name;
+    if (!replaced) env.push_back(entry);
+  }
+  env.insert(env.end(), extra.begin(), extra.end());
+  return env;
+}
+
+}  // namespace
+
 std::string AgentProcess::start(const std::string& executable, const std::vector<std::string>& args,
-                                const std::string& log_path) {
+                                const std::string& log_path, const std::vector<std::string>& extra_env) {
   if (!reaped_) return "agent already running";
   if (access(executable.c_str(), X_OK) != 0) return "cannot execute " + executable + ": " + std::strerror(errno);
   const int log_fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -23,6 +42,10 @@ std::string AgentProcess::start(const std::string& executable, const std::vector
   argv.push_back(const_cast<char*>(executable.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const std::vector<std::string> env = child_environment(extra_env);
+  std::vector<char*> envp;
+  for (const std::string& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
@@ -37,7 +60,7 @@ std::string AgentProcess::start(const std::string& executable, const std::vector
     dup2(log_fd, STDERR_FILENO);
     const int null_fd = open("/dev/null", O_RDONLY);
     if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
-    execv(executable.c_str(), argv.data());
+    execve(executable.c_str(), argv.data(), envp.data());
     _exit(127);
   }
   close(log_fd);

@@ -15,8 +15,10 @@ class AgentProcess {
   AgentProcess(const AgentProcess&) = delete;
   AgentProcess& operator=(const AgentProcess&) = delete;
 
-  // Empty on success, else what failed.
-  std::string start(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path);
+  // Empty on success, else what failed. `extra_env` ("NAME=value") is added to (or replaces in)
+  // the environment the child inherits.
+  std::string start(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path,
+                    const std::vector<std::string>& extra_env = {});
   // True while the child has not exited (reaps it when it has).
   bool alive();
   // The child's peak resident set (VmHWM) in kB while it runs; 0 when it cannot be read.

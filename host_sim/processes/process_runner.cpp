@@ -20,6 +20,7 @@
 #include "processes/connectivity_watch.hpp"
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
+#include "processes/secure_setup.hpp"
 #include "processes/world_link.hpp"
 #include "scenario/file_text.hpp"
 #include "runner/step_recorder.hpp"
@@ -224,7 +225,9 @@ std::string World::prepare() {
 
     agent.process = std::make_unique<AgentProcess>();
     const std::string log_path = options_.out_dir + "/agents/agent_" + std::to_string(agent.id) + ".log";
-    if (const std::string e = agent.process->start(executable, {"--config", path}, log_path); !e.empty()) {
+    std::vector<std::string> env;
+    if (!options_.secure_pki_dir.empty()) env.push_back(agent_identity_env(agent.id));
+    if (const std::string e = agent.process->start(executable, {"--config", path}, log_path, env); !e.empty()) {
       return "agent " + std::to_string(agent.id) + ": " + e;
     }
     sensors_.emplace_back(spec.sensor, spec.config.id, obstacle_world_);
@@ -533,6 +536,8 @@ std::string World::run(const ProgressFn& progress) {
     if (progress) progress(t_s + period_s, scenario_.duration_s);
   }
 
+  result_.world_wrong_partition = link_.link().wrong_partition();
+  result_.world_id_conflicts = link_.link().id_conflicts();
   for (WorldAgent& a : agents_) {
     finish_agent(a);
     result_.agents.push_back(a.outcome);
@@ -583,7 +588,22 @@ ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& o
   ProcessResult result;
   result.ideal_actuation = options.ideal_actuation;
   InterruptGuard interrupts;
-  if (std::getenv("CYCLONEDDS_URI") == nullptr) setenv("CYCLONEDDS_URI", DFCOV_SIM_CYCLONEDDS_URI, 1);
+  result.secure = !options.secure_pki_dir.empty();
+  if (result.secure) {
+    std::vector<std::uint16_t> ids;
+    for (const AgentSpec& spec : scenario.agents) ids.push_back(spec.config.id);
+    std::string e = check_pki(options.secure_pki_dir, ids);
+    if (e.empty()) {
+      e = enter_secure_mode(options.secure_pki_dir,
+                            options.secure_config.empty() ? default_secure_config() : options.secure_config);
+    }
+    if (!e.empty()) {
+      result.error = e;
+      return result;
+    }
+  } else if (std::getenv("CYCLONEDDS_URI") == nullptr) {
+    setenv("CYCLONEDDS_URI", DFCOV_SIM_CYCLONEDDS_URI, 1);
+  }
   World world(scenario, options, result);
   result.error = world.run(progress);
   return result;

@@ -25,6 +25,11 @@ struct ProcessRunOptions {
   bool realtime = false;         // wall-clock pace, agents on their own timers
   double step_timeout_s = 2.0;   // wall-clock limit for a StepDone
   double join_timeout_s = 30.0;  // wall-clock limit for every agent's StepDone{0}
+  // DDS Security (docs/security.md): a folder made by scripts/make-test-pki.sh; empty: plain.
+  // The simulator and each dfagent then read `secure_config` (default: the build's
+  // config/cyclonedds-secure.xml) with their own identity.
+  std::string secure_pki_dir;
+  std::string secure_config;
 };
 
 // What became of each agent's process and drives, in scenario order.
@@ -67,6 +72,11 @@ struct ProcessResult {
   std::vector<AgentOutcome> agents;
   std::uint32_t domain_id = 0;
   bool ideal_actuation = false;  // ProcessRunOptions::ideal_actuation
+  bool secure = false;           // ran with DDS Security
+  // What the simulator's link dropped because a sample's id was not the one its writer's
+  // partition binds (firmware/dds partitions.hpp), and writers found speaking for a held id.
+  std::uint64_t world_wrong_partition = 0;
+  std::uint64_t world_id_conflicts = 0;
   std::string error;  // empty on success
 };
 

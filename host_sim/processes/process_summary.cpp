@@ -76,6 +76,9 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
   j["processes"] = {{"domain_id", result.domain_id},
                     {"actuation", result.ideal_actuation ? "ideal" : "drives"},
                     {"agent_peak_rss_kb_max", peak_rss_kb},
+                    {"secure", result.secure},
+                    {"world_link", {{"wrong_partition", result.world_wrong_partition},
+                                    {"id_conflicts", result.world_id_conflicts}}},
                     {"agents", agents}};
   std::ofstream out(summary_path);
   if (!out) return "cannot write " + summary_path;

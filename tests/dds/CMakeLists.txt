@@ -10,7 +10,11 @@ if(DFCOV_BUILD_DDS)
     set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV}" TIMEOUT 60)
   endfunction()
 
+  # Every test here also runs cross-built under qemu (aarch64 preset): the messages through the
+  # target's libddsc and the generated types, byte for byte, and the link's thread on the target.
   dfcov_add_dds_test(NAME test_dds_link SOURCES test_dds_link.cpp)
+  # A sample whose id is not the one its writer's partition binds is dropped (docs/security.md).
+  dfcov_add_dds_test(NAME test_dds_partition_binding SOURCES test_dds_partition_binding.cpp)
   # The rules for two writers of one id, without DDS (header-only logic of the link).
   dfcov_add_test(NAME test_writer_claims SOURCES test_writer_claims.cpp LIBS dfcov_dds_link LABELS unit)
 

@@ -53,6 +53,7 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
   std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
   std::printf(" id_conflicts=%llu last_conflict_id=%u", static_cast<unsigned long long>(loop.link().id_conflicts()),
               loop.link().last_conflict_id());
+  std::printf(" wrong_partition=%llu", static_cast<unsigned long long>(loop.link().wrong_partition()));
   for (std::size_t i = 1; i < dfcov::agent::kVerdictCount; ++i) {
     const auto verdict = static_cast<Verdict>(i);
     std::printf(" %s=%u", dfcov::agent::verdict_name(verdict), v.of(verdict));

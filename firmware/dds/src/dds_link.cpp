@@ -2,7 +2,10 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <utility>
+
+#include "dfcov/dds/partitions.hpp"
 
 namespace dfcov::dds {
 namespace {
@@ -71,6 +74,12 @@ std::uint64_t DdsLink::id_conflicts() const {
   return n;
 }
 
+std::uint64_t DdsLink::wrong_partition() const {
+  std::uint64_t n = 0;
+  for (std::size_t t = 0; t < kTopicCount; ++t) n += counters(static_cast<Topic>(t)).wrong_partition;
+  return n;
+}
+
 std::uint32_t DdsLink::last_conflict_id() const {
   std::uint32_t id = 0;
   for (std::size_t t = 0; t < kTopicCount; ++t) {
@@ -98,11 +107,14 @@ Status DdsLink::start(const LinkConfig& config) {
     if (guard_ < 0) rc = guard_;
   }
   if (rc == DDS_RETCODE_OK) rc = dds_waitset_attach(waitset_, guard_, kGuardTag);
+  if (rc == DDS_RETCODE_OK) rc = create_agent_groups(config);
   for (std::size_t i = 0; i < kTopicCount && rc == DDS_RETCODE_OK; ++i) {
     const auto topic = static_cast<Topic>(i);
     detail::ChannelSetup setup;
     setup.participant = participant_;
     setup.waitset = waitset_;
+    setup.agent_publisher = agent_publisher_;
+    setup.agent_subscriber = agent_subscriber_;
     setup.agent_id = config.agent_id;
     setup.publish = has_topic(config.publishes, topic);
     setup.subscribe = has_topic(config.subscribes, topic);
@@ -117,6 +129,21 @@ Status DdsLink::start(const LinkConfig& config) {
   running_.store(true, std::memory_order_release);
   io_thread_ = std::thread([this] { run_io(); });
   return Status::ok;
+}
+
+dds_return_t DdsLink::create_agent_groups(const LinkConfig& config) {
+  const std::string own = agent_partition(config.agent_id);
+  const char* own_names[] = {own.c_str()};
+  const char* every_names[] = {kAgentPartitionPattern};
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_partition(qos, 1, own_names);
+  agent_publisher_ = dds_create_publisher(participant_, qos, nullptr);
+  dds_qset_partition(qos, 1, every_names);
+  agent_subscriber_ = dds_create_subscriber(participant_, qos, nullptr);
+  dds_delete_qos(qos);
+  if (agent_publisher_ < 0) return agent_publisher_;
+  if (agent_subscriber_ < 0) return agent_subscriber_;
+  return DDS_RETCODE_OK;
 }
 
 void DdsLink::stop() {
@@ -137,6 +164,8 @@ void DdsLink::delete_entities() {
   participant_ = 0;
   waitset_ = 0;
   guard_ = 0;
+  agent_publisher_ = 0;
+  agent_subscriber_ = 0;
 }
 
 void DdsLink::wake_io() {

@@ -4,7 +4,7 @@
 // samples, faults, each drive's state and error, and how long ago it was last heard; a robot
 // heard from nothing for longer than --silent-after-s is marked SILENT. It writes nothing to
 // the domain.
-//   dfmonitor [--domain-id D] [--config FILE] [--refresh-s S] [--silent-after-s S] [--duration-s S] [--plain]
+//   dfmonitor [--domain-id D] [--config FILE] [--secure PKI_DIR [--identity NAME]] [--refresh-s S] [--silent-after-s S] [--duration-s S] [--plain]
 // Exit status: 0 at the end of --duration-s or after SIGINT/SIGTERM, 1 when the DDS domain
 // cannot be joined, 2 on a bad command line.
 #include <sys/ioctl.h>
@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
   double silent_after_s = 1.0;
   double duration_s = 0.0;
   bool plain = false;
+  std::string pki_dir;
+  std::string identity = "launcher";
   app.add_option("--domain-id", domain_id, "the fleet's DDS domain")->check(CLI::Range(0u, 232u));
   auto* config_option =
       app.add_option("--config", config_path,
@@ -94,6 +96,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--duration-s", duration_s, "stop after this long (0 = run until interrupted)")
       ->check(CLI::Range(0.0, 1e9));
+  auto* secure_option = app.add_option(
+      "--secure", pki_dir,
+      "DDS Security: the PKI folder (scripts/make-test-pki.sh); the configuration defaults to config/cyclonedds-secure.xml")
+                            ->check(CLI::ExistingDirectory);
+  app.add_option("--identity", identity, "with --secure: whose certificate and permissions (docs/security.md)");
   app.add_flag("--plain", plain, "no cursor control: one block of text per refresh (also when not on a terminal)");
   try {
     app.parse(argc, argv);
@@ -101,9 +108,16 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
 
+  // Secure: the secure template (unless --config names another) reads the PKI and identity
+  // from the environment (config/cyclonedds-secure.xml).
+  if (secure_option->count() > 0) {
+    if (config_option->count() == 0) config_path = DFCOV_MONITOR_SECURE_CONFIG;
+    (void)setenv("DFCOV_PKI_DIR", std::filesystem::absolute(pki_dir).string().c_str(), 1);
+    (void)setenv("DFCOV_IDENTITY", identity.c_str(), 1);
+  }
   // The same choice as dfsim's launcher: the caller's CYCLONEDDS_URI, else the loopback file;
-  // an explicit --config over both.
-  if (config_option->count() > 0 || std::getenv("CYCLONEDDS_URI") == nullptr) {
+  // an explicit --config (or --secure) over both.
+  if (config_option->count() > 0 || secure_option->count() > 0 || std::getenv("CYCLONEDDS_URI") == nullptr) {
     const std::string uri = "file://" + std::filesystem::absolute(config_path).string();
     (void)setenv("CYCLONEDDS_URI", uri.c_str(), 1);
   }

@@ -12,7 +12,10 @@ struct TopicCounters {
   std::uint64_t write_failed = 0;        // dds_write returned an error
   std::uint64_t received = 0;            // valid samples put into the inbox
   std::uint64_t inbox_dropped = 0;       // oldest inbox items dropped: the loop did not drain in time
-  std::uint64_t rejected = 0;            // a count beyond its array: not delivered
+  std::uint64_t rejected = 0;            // a count beyond its array, or wrong_partition: not delivered
+  // Of those rejected: an agent-keyed sample whose id is not the one its writer's partition
+  // binds (partitions.hpp), or from a writer the reader no longer knows.
+  std::uint64_t wrong_partition = 0;
   std::uint64_t ignored = 0;             // sensor data about another agent
   std::uint64_t deadline_missed = 0;     // a peer's instance went silent past kLivenessDeadline_s
   // Writers found speaking for an agent id that another writer still on the network holds
@@ -33,6 +36,7 @@ struct AtomicTopicCounters {
   std::atomic<std::uint64_t> received{0};
   std::atomic<std::uint64_t> inbox_dropped{0};
   std::atomic<std::uint64_t> rejected{0};
+  std::atomic<std::uint64_t> wrong_partition{0};
   std::atomic<std::uint64_t> ignored{0};
   std::atomic<std::uint64_t> deadline_missed{0};
   std::atomic<std::uint64_t> id_conflicts{0};
@@ -51,6 +55,7 @@ struct AtomicTopicCounters {
     c.received = received.load(std::memory_order_relaxed);
     c.inbox_dropped = inbox_dropped.load(std::memory_order_relaxed);
     c.rejected = rejected.load(std::memory_order_relaxed);
+    c.wrong_partition = wrong_partition.load(std::memory_order_relaxed);
     c.ignored = ignored.load(std::memory_order_relaxed);
     c.deadline_missed = deadline_missed.load(std::memory_order_relaxed);
     c.id_conflicts = id_conflicts.load(std::memory_order_relaxed);

@@ -119,6 +119,9 @@ class DdsLink {
   // (detail/writer_claims.hpp), and the id of the last one found (0 before any).
   std::uint64_t id_conflicts() const;
   std::uint32_t last_conflict_id() const;
+  // Over every topic: samples dropped because their id is not the one their writer's partition
+  // binds (TopicCounters::wrong_partition, partitions.hpp).
+  std::uint64_t wrong_partition() const;
   std::int32_t last_dds_error() const { return last_dds_error_.load(std::memory_order_relaxed); }
   std::uint64_t io_wakeups() const { return io_wakeups_.load(std::memory_order_relaxed); }
   const LinkConfig& config() const { return config_; }
@@ -149,6 +152,8 @@ class DdsLink {
   void wake_io();
   void run_io();
   void delete_entities();
+  // The publisher in the agent's own partition and the subscriber to every agent's.
+  dds_return_t create_agent_groups(const LinkConfig& config);
 
   LinkConfig config_{};
   Channels channels_;
@@ -156,6 +161,8 @@ class DdsLink {
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
   dds_entity_t guard_ = 0;
+  dds_entity_t agent_publisher_ = 0;
+  dds_entity_t agent_subscriber_ = 0;
   std::thread io_thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> stop_requested_{false};

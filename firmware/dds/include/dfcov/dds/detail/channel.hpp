@@ -12,6 +12,7 @@
 #include "dfcov/dds/mailbox.hpp"
 #include "dfcov/dds/message_traits.hpp"
 #include "dfcov/dds/detail/writer_claims.hpp"
+#include "dfcov/dds/detail/writer_partitions.hpp"
 
 namespace dfcov::dds::detail {
 
@@ -34,6 +35,11 @@ void set_own_id(T& /*message*/, std::uint16_t /*id*/) {}
 struct ChannelSetup {
   dds_entity_t participant = 0;
   dds_entity_t waitset = 0;
+  // Parents of the agent-keyed topics' writers and readers: a publisher in the agent's own
+  // partition and a subscriber to every agent's (partitions.hpp). Other topics hang off the
+  // participant (default partition).
+  dds_entity_t agent_publisher = 0;
+  dds_entity_t agent_subscriber = 0;
   std::uint16_t agent_id = 0;
   bool publish = false;
   bool subscribe = false;
@@ -86,8 +92,9 @@ class Channel final : public ChannelBase {
     dds_return_t rc = DDS_RETCODE_OK;
     topic_ = dds_create_topic(setup.participant, Traits::descriptor(), topic_name(Traits::kTopic), qos, nullptr);
     if (topic_ < 0) rc = topic_;
+    constexpr bool kAgentKeyed = Traits::kAddressing == Addressing::own;
     if (rc == DDS_RETCODE_OK && setup.publish) {
-      writer_ = dds_create_writer(setup.participant, topic_, qos, nullptr);
+      writer_ = dds_create_writer(kAgentKeyed ? setup.agent_publisher : setup.participant, topic_, qos, nullptr);
       if (writer_ < 0) rc = writer_;
       if (rc == DDS_RETCODE_OK && Traits::kAddressing == Addressing::own) {
         T key{};
@@ -96,13 +103,14 @@ class Channel final : public ChannelBase {
       }
     }
     claims_.clear();
+    partitions_.clear();
     if (rc == DDS_RETCODE_OK && setup.publish && Traits::kAddressing == Addressing::own) {
       dds_instance_handle_t own_writer = 0;
       rc = dds_get_instance_handle(writer_, &own_writer);
       if (rc == DDS_RETCODE_OK) claims_.hold_own(setup.agent_id, own_writer);
     }
     if (rc == DDS_RETCODE_OK && setup.subscribe) {
-      reader_ = dds_create_reader(setup.participant, topic_, qos, nullptr);
+      reader_ = dds_create_reader(kAgentKeyed ? setup.agent_subscriber : setup.participant, topic_, qos, nullptr);
       if (reader_ < 0) rc = reader_;
       if (rc == DDS_RETCODE_OK) {
         read_condition_ = dds_create_readcondition(reader_, DDS_ANY_STATE);
@@ -190,7 +198,16 @@ class Channel final : public ChannelBase {
   }
 
   bool deliver(const T& sample, const dds_sample_info_t& info) {
-    if (Traits::kAddressing == Addressing::own) note_writer(Traits::id(sample), info.publication_handle);
+    if (Traits::kAddressing == Addressing::own) {
+      // The id must be the one the writer's partition binds: with DDS Security only robot <id>
+      // may publish there, so this is what stops one robot speaking for another.
+      if (!bound_to_writer(Traits::id(sample), info.publication_handle)) {
+        AtomicTopicCounters::add(counters_.rejected, 1);
+        AtomicTopicCounters::add(counters_.wrong_partition, 1);
+        return false;
+      }
+      note_writer(Traits::id(sample), info.publication_handle);
+    }
     if (Traits::kAddressing == Addressing::sensor && setup_.own_sensor_data_only &&
         Traits::id(sample) != setup_.agent_id) {
       AtomicTopicCounters::add(counters_.ignored, 1);
@@ -203,6 +220,12 @@ class Channel final : public ChannelBase {
     if (inbox_.push(sample)) AtomicTopicCounters::add(counters_.inbox_dropped, 1);
     AtomicTopicCounters::add(counters_.received, 1);
     return true;
+  }
+
+  bool bound_to_writer(std::uint32_t id, dds_instance_handle_t writer) {
+    const WriterPartitions::Binding b = partitions_.binding_of(
+        writer, [this](dds_instance_handle_t w) { return look_up_writer_partition(reader_, w); });
+    return b.id.has_value() && *b.id == id;
   }
 
   // Delivered all the same: the loop's gates judge the content; this only reports who speaks.
@@ -221,6 +244,7 @@ class Channel final : public ChannelBase {
 
   ChannelSetup setup_{};
   WriterClaims claims_;
+  WriterPartitions partitions_;
   dds_entity_t topic_ = 0;
   dds_entity_t writer_ = 0;
   dds_entity_t reader_ = 0;
