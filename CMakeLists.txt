@@ -6,7 +6,8 @@ project(dfcov VERSION 0.1.0 LANGUAGES CXX)
 option(DFCOV_BUILD_HOST_SIM "Build the host simulator (dfsim) and its tests" ON)
 option(DFCOV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DFCOV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-# The Cyclone DDS link and its message types; the cross presets have no Cyclone for the target.
+# The Cyclone DDS link and its message types; the cross presets link the target's Cyclone from
+# Debian multiarch (docs/cross-build.md).
 option(DFCOV_BUILD_DDS "Build the DDS types (idl/) and the DDS link (firmware/dds)" ON)
 if(DFCOV_BUILD_DDS)
   enable_language(C)  # idlc generates C sources

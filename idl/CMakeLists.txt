@@ -4,6 +4,20 @@ find_package(CycloneDDS REQUIRED)
 # Visible to firmware/dds, tests/dds and whoever else links the link or the types.
 set_target_properties(CycloneDDS::ddsc PROPERTIES IMPORTED_GLOBAL TRUE)
 
+# Cross builds: find_package above read the target's package (/usr/lib/<triplet>/cmake), which
+# has no idlc; Cyclone's idlc_generate then runs the build machine's (find_program outside the
+# find root: /usr/bin/idlc, cyclonedds-tools). The C it writes is architecture-independent but
+# must match libddsc's version (the type descriptors' layout), so the two are compared here.
+if(CMAKE_CROSSCOMPILING)
+  find_program(_idlc_executable idlc NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  execute_process(COMMAND ${_idlc_executable} -v OUTPUT_VARIABLE _dfcov_idlc_version ERROR_QUIET
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT _dfcov_idlc_version MATCHES " ${CycloneDDS_VERSION}$")
+    message(FATAL_ERROR "${_idlc_executable} is '${_dfcov_idlc_version}', the target's Cyclone DDS is "
+                        "${CycloneDDS_VERSION}: install the same version of cyclonedds-tools and cyclonedds-dev:<arch>")
+  endif()
+endif()
+
 # `final` is 0.10.2's default too; saying it keeps the wire format fixed if a later idlc
 # changes its default to `appendable` (and silences its warning).
 idlc_generate(TARGET dfcov_idl_generated FILES ${CMAKE_CURRENT_SOURCE_DIR}/dfcov.idl

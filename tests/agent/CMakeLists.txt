@@ -40,13 +40,19 @@ if(TARGET dfcov_agent_core)
                            LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_agent_consensus_rounds SOURCES test_agent_consensus_rounds.cpp
                            LIBS dfcov_agent_loop)
-  dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
-  target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")
-  add_dependencies(test_dfagent_process dfagent)
-  dfcov_add_agent_dds_test(NAME test_dfagent_estop SOURCES test_dfagent_estop.cpp LIBS dfcov_dds_link dfcov_agent_core)
-  target_compile_definitions(test_dfagent_estop PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>"
-                                                        DFESTOP_PATH="$<TARGET_FILE:dfestop>")
-  add_dependencies(test_dfagent_estop dfagent dfestop)
+  # The loop tests above run in the cross build under qemu too (the loop and its DDS link on the
+  # target's libddsc). The process tests are native only: under qemu a test cannot start the
+  # aarch64 dfagent as its child (the kernel runs a foreign ELF only through binfmt_misc, which a
+  # build machine need not have set up); tests/hil runs the cross-built dfagent among native ones.
+  if(NOT CMAKE_CROSSCOMPILING)
+    dfcov_add_agent_dds_test(NAME test_dfagent_process SOURCES test_dfagent_process.cpp LIBS dfcov_dds_link)
+    target_compile_definitions(test_dfagent_process PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>")
+    add_dependencies(test_dfagent_process dfagent)
+    dfcov_add_agent_dds_test(NAME test_dfagent_estop SOURCES test_dfagent_estop.cpp LIBS dfcov_dds_link dfcov_agent_core)
+    target_compile_definitions(test_dfagent_estop PRIVATE DFAGENT_PATH="$<TARGET_FILE:dfagent>"
+                                                          DFESTOP_PATH="$<TARGET_FILE:dfestop>")
+    add_dependencies(test_dfagent_estop dfagent dfestop)
+  endif()
 endif()
 
 # With drives: dfagent over vcan (scripts/run-with-vcan.sh) against the emulated drives (dfdrives).
