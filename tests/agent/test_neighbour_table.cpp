@@ -55,7 +55,9 @@ void a_pose_needs_a_descriptor_first(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
   ASSERT_VERDICT(Verdict::unknown_id, t.add_pose(pose(2, 1.0, 3.0), 1.0));
-  assert_int_equal(t.neighbours(1.0).size(), 0);
+  // Not a neighbour yet, but a body to avoid (a_body_without_a_descriptor_is_still_avoided).
+  assert_int_equal(t.neighbours(1.0).size(), 1);
+  assert_false(t.neighbours(1.0)[0].covering);
   ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
   assert_int_equal(t.neighbours(1.0).size(), 0);  // known, but nowhere yet
   ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 1.0, 3.0), 1.0));
@@ -225,6 +227,66 @@ void counters_sum_rejections_but_not_range_drops(void** /*state*/) {
   assert_int_equal(c.of(Verdict::out_of_range), 1);
 }
 
+// A pose that arrives before its sender's descriptor (a lossy radio delays the descriptor by
+// seconds) is no coverage input, but the body is avoided: non-covering, with the table's
+// assumed limits, for timeout_s after its last pose; at most kStrangerCapacity of them, the one
+// heard least recently giving way; time only moves forward per id.
+void a_body_without_a_descriptor_is_still_avoided(void** /*state*/) {
+  TableParams p = params();
+  p.stranger_limits.max_speed_mps = 4.0;
+  p.stranger_limits.max_turn_radps = 3.0;
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(p)), 0);
+  ASSERT_VERDICT(Verdict::unknown_id, t.add_pose(pose(7, 1.00, 2.0, 1.0), 1.0));
+  auto n = t.neighbours(1.05);
+  assert_int_equal(n.size(), 1);
+  assert_int_equal(n[0].id, 7);
+  assert_false(n[0].covering);
+  assert_close(n[0].adf.pose.x_m, 2.0, 0.0, 0.0);
+  assert_close(n[0].adf.pose.y_m, 1.0, 0.0, 0.0);
+  assert_close(n[0].age_s, 0.05, 1e-12, 0.0);
+  assert_close(n[0].limits.max_speed_mps, 4.0, 0.0, 0.0);
+  assert_close(n[0].limits.max_turn_radps, 3.0, 0.0, 0.0);
+  // An older or repeated stamp does not move it; a newer one does.
+  (void)t.add_pose(pose(7, 0.90, 9.0), 1.0);
+  (void)t.add_pose(pose(7, 1.00, 9.0), 1.0);
+  assert_close(t.neighbours(1.05)[0].adf.pose.x_m, 2.0, 0.0, 0.0);
+  (void)t.add_pose(pose(7, 1.05, 2.5), 1.05);
+  assert_close(t.neighbours(1.05)[0].adf.pose.x_m, 2.5, 0.0, 0.0);
+  // Implausible stamps are not believed for safety either.
+  (void)t.add_pose(pose(8, 5.0, 1.0), 1.05);
+  (void)t.add_pose(pose(8, kNan, 1.0), 1.05);
+  assert_int_equal(t.strangers(), 1);
+  // Silent for longer than the timeout: no longer avoided.
+  assert_int_equal(t.neighbours(1.05 + p.timeout_s).size(), 1);
+  assert_int_equal(t.neighbours(1.06 + p.timeout_s).size(), 0);
+  // A full set of strangers: the one heard least recently gives way.
+  for (std::uint16_t id = 10; id < 10 + dfcov::agent::kStrangerCapacity; ++id) {
+    (void)t.add_pose(pose(id, 2.0 + 0.01 * id, 1.0), 2.2);
+  }
+  assert_int_equal(t.strangers(), dfcov::agent::kStrangerCapacity);
+  (void)t.add_pose(pose(30, 2.2, 1.0), 2.2);
+  assert_int_equal(t.strangers(), dfcov::agent::kStrangerCapacity);
+  bool has_30 = false;
+  bool has_7 = false;
+  for (const auto& s : t.neighbours(2.2)) {
+    has_30 = has_30 || s.id == 30;
+    has_7 = has_7 || s.id == 7;
+  }
+  assert_true(has_30);
+  assert_false(has_7);  // 7 (heard at 1.05) gave way
+  // Its descriptor makes it a neighbour like any other: the stranger entry goes.
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(30), 2.2));
+  assert_int_equal(t.strangers(), dfcov::agent::kStrangerCapacity - 1);
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(30, 2.25, 1.0), 2.25));
+  int as_neighbour = 0;
+  for (const auto& s : t.neighbours(2.25)) as_neighbour += s.id == 30 && s.covering ? 1 : 0;
+  assert_int_equal(as_neighbour, 1);
+  // Limits that bound nothing are refused at configure.
+  p.stranger_limits.max_speed_mps = 0.0;
+  assert_int_not_equal(static_cast<int>(t.configure(p)), 0);
+}
+
 }  // namespace
 
 int main() {
@@ -238,6 +300,7 @@ int main() {
       cmocka_unit_test(the_table_has_a_fixed_capacity),
       cmocka_unit_test(silent_agents_give_their_slots_to_newcomers),
       cmocka_unit_test(counters_sum_rejections_but_not_range_drops),
+      cmocka_unit_test(a_body_without_a_descriptor_is_still_avoided),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

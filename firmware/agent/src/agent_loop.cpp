@@ -51,6 +51,10 @@ Status AgentLoop::setup(const AgentSettings& settings) {
   params.timeout_s = settings.comms.neighbour_timeout_s;
   params.forget_after_s = 10.0 * settings.comms.neighbour_timeout_s;
   params.range_m = settings.comms.range_m;
+  // A body heard from before its descriptor: assumed twice as fast and agile as this agent
+  // (the team's limits are not known yet), which the guards turn into a wider berth.
+  params.stranger_limits.max_speed_mps = 2.0 * settings.robot.limits.max_speed_mps;
+  params.stranger_limits.max_turn_radps = 2.0 * settings.robot.limits.max_turn_radps;
   s = table_.configure(params);
   if (!is_ok(s)) return s;
   pose_ = settings.start;

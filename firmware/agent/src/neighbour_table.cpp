@@ -27,7 +27,7 @@ Status NeighbourTable::configure(const TableParams& params) {
   const bool ok = std::isfinite(params.period_s) && params.period_s > 0.0 && std::isfinite(params.timeout_s) &&
                   params.timeout_s > 0.0 && std::isfinite(params.forget_after_s) &&
                   params.forget_after_s >= params.timeout_s && std::isfinite(params.range_m) &&
-                  params.range_m >= 0.0;
+                  params.range_m >= 0.0 && is_ok(ctrl::validate(params.stranger_limits));
   if (!ok) return Status::invalid_argument;
   params_ = params;
   clear();
@@ -36,7 +36,33 @@ Status NeighbourTable::configure(const TableParams& params) {
 
 void NeighbourTable::clear() {
   entries_.clear();
+  strangers_.clear();
   states_.clear();
+}
+
+void NeighbourTable::note_stranger(const NeighbourPose& p, double now_s) {
+  if (check_stamp(params_, p.time_s, now_s) != Verdict::accepted) return;
+  NeighbourPose* slot = nullptr;
+  for (NeighbourPose& s : strangers_) {
+    if (s.id != p.id) continue;
+    if (p.time_s <= s.time_s) return;  // time only moves forward, as for known agents
+    slot = &s;
+  }
+  if (slot == nullptr && is_ok(strangers_.push_back(p))) return;
+  if (slot == nullptr) {
+    slot = strangers_.begin();
+    for (NeighbourPose& s : strangers_) slot = s.time_s < slot->time_s ? &s : slot;
+  }
+  *slot = p;
+}
+
+void NeighbourTable::forget_stranger(std::uint16_t id) {
+  for (std::size_t i = 0; i < strangers_.size(); ++i) {
+    if (strangers_[i].id != id) continue;
+    strangers_[i] = strangers_[strangers_.size() - 1];
+    strangers_.pop_back();
+    return;
+  }
 }
 
 NeighbourTable::Entry* NeighbourTable::find(std::uint16_t id) {
@@ -74,6 +100,7 @@ Verdict NeighbourTable::add_descriptor(const NeighbourDescriptor& d, double now_
       d.collision_radius_m < 0.0 || d.comms_radius_m < 0.0) {
     return Verdict::bad_params;
   }
+  forget_stranger(d.id);  // known from now on; its next pose makes it a neighbour
   if (Entry* e = find(d.id)) {
     e->descriptor = d;  // a restarted neighbour may bring other parameters
     return Verdict::accepted;
@@ -105,7 +132,10 @@ Verdict NeighbourTable::add_pose(const NeighbourPose& p, double now_s) {
   if (!std::isfinite(p.time_s) || !is_finite(p.pose)) return Verdict::not_finite;
   if (p.id == params_.own_id) return Verdict::own_id;
   Entry* e = find(p.id);
-  if (e == nullptr) return Verdict::unknown_id;
+  if (e == nullptr) {
+    note_stranger(p, now_s);
+    return Verdict::unknown_id;
+  }
   if (e->has_pose && p.time_s <= e->pose.time_s) return Verdict::stale;
   const Verdict stamp = check_stamp(params_, p.time_s, now_s);
   if (stamp != Verdict::accepted) return stamp;
@@ -114,10 +144,10 @@ Verdict NeighbourTable::add_pose(const NeighbourPose& p, double now_s) {
   return Verdict::accepted;
 }
 
-bool NeighbourTable::in_range(const Entry& e) const {
+bool NeighbourTable::in_range(const Pose& pose) const {
   if (params_.range_m <= 0.0) return true;
-  const double dx = e.pose.pose.x_m - own_pose_.x_m;
-  const double dy = e.pose.pose.y_m - own_pose_.y_m;
+  const double dx = pose.x_m - own_pose_.x_m;
+  const double dy = pose.y_m - own_pose_.y_m;
   return dx * dx + dy * dy <= params_.range_m * params_.range_m;
 }
 
@@ -129,7 +159,7 @@ Verdict NeighbourTable::admit(std::uint16_t id, double time_s, double now_s) con
   const Verdict stamp = check_stamp(params_, time_s, now_s);
   if (stamp != Verdict::accepted) return stamp;
   // Without a pose there is no position to judge the range by: the radio carried it, use it.
-  if (e->has_pose && !in_range(*e)) return Verdict::out_of_range;
+  if (e->has_pose && !in_range(e->pose.pose)) return Verdict::out_of_range;
   return Verdict::accepted;
 }
 
@@ -161,7 +191,7 @@ Span<const ctrl::NeighbourState> NeighbourTable::neighbours(double now_s) {
     if (!e.has_pose) continue;
     const double age_s = now_s - e.pose.time_s;
     if (age_s > params_.forget_after_s) continue;
-    if (!in_range(e)) continue;
+    if (!in_range(e.pose.pose)) continue;
     ctrl::NeighbourState s;
     s.id = e.descriptor.id;
     s.adf.params = e.descriptor.adf;
@@ -170,7 +200,18 @@ Span<const ctrl::NeighbourState> NeighbourTable::neighbours(double now_s) {
     // The guards widen the neighbour by how far it may have moved since its pose was taken.
     s.age_s = age_s > 0.0 ? age_s : 0.0;
     s.limits = ctrl::Limits{e.descriptor.max_speed_mps, e.descriptor.max_turn_radps};
-    (void)states_.push_back(s);  // same capacity as entries_: cannot fail
+    (void)states_.push_back(s);  // capacity of entries_ and strangers_ together: cannot fail
+  }
+  for (const NeighbourPose& p : strangers_) {
+    const double age_s = now_s - p.time_s;
+    if (age_s > params_.timeout_s || !in_range(p.pose)) continue;
+    ctrl::NeighbourState s;
+    s.id = p.id;
+    s.adf.pose = p.pose;  // default ADF parameters: it covers nothing
+    s.covering = false;
+    s.age_s = age_s > 0.0 ? age_s : 0.0;
+    s.limits = params_.stranger_limits;
+    (void)states_.push_back(s);
   }
   return states_.view();
 }

@@ -5,8 +5,11 @@
 //
 // Rules (docs/agent.md):
 //  - a descriptor makes an agent known; a pose of an agent not known yet is rejected
-//    (unknown_id): descriptors are reliable and transient-local, so the next pose after it
-//    arrives is used;
+//    (unknown_id) for everything but safety: descriptors are reliable and transient-local, so
+//    the next pose after it arrives is used, but until then (a lossy radio delays it by
+//    seconds) the body is still avoided, as a non-covering neighbour with the speed bound
+//    TableParams::stranger_limits, for timeout_s after its last pose (at most
+//    kStrangerCapacity such bodies; the one heard least recently gives way);
 //  - per id, time only moves forward (stale), and a stamp more than one period ahead of now
 //    (future) or older than neighbour_timeout_s (too_old) is rejected;
 //  - not heard for neighbour_timeout_s: covering = false, still avoided at its last pose;
@@ -26,6 +29,8 @@
 namespace dfcov::agent {
 
 inline constexpr std::size_t kNeighbourCapacity = ctrl::kMaxNeighbours;
+// Bodies heard from before their descriptor arrived (see the rules above).
+inline constexpr std::size_t kStrangerCapacity = 8;
 
 struct NeighbourDescriptor {
   std::uint16_t id = 0;
@@ -50,6 +55,9 @@ struct TableParams {
   double timeout_s = 1.0;
   double forget_after_s = 10.0;
   double range_m = 0.0;  // 0 = unlimited
+  // The limits assumed for a body whose descriptor has not arrived: the guards widen its pose
+  // by age·max_speed_mps. The launcher's choice is twice the agent's own (agent_loop.cpp).
+  ctrl::Limits stranger_limits{};
 };
 
 // Checks a message's stamp against now: future beyond one period, older than the timeout.
@@ -77,6 +85,8 @@ class NeighbourTable {
   Span<const ctrl::NeighbourState> neighbours(double now_s);
 
   std::size_t known() const { return entries_.size(); }
+  // Bodies avoided now without a descriptor.
+  std::size_t strangers() const { return strangers_.size(); }
   std::uint64_t evictions() const { return evictions_; }
   // Null when the id is not known.
   const NeighbourDescriptor* descriptor(std::uint16_t id) const;
@@ -95,12 +105,15 @@ class NeighbourTable {
   };
   Entry* find(std::uint16_t id);
   const Entry* find(std::uint16_t id) const;
-  bool in_range(const Entry& entry) const;
+  bool in_range(const Pose& pose) const;
+  void note_stranger(const NeighbourPose& pose, double now_s);
+  void forget_stranger(std::uint16_t id);
 
   TableParams params_{};
   Pose own_pose_{};
   FixedVector<Entry, kNeighbourCapacity> entries_{};
-  FixedVector<ctrl::NeighbourState, kNeighbourCapacity> states_{};
+  FixedVector<NeighbourPose, kStrangerCapacity> strangers_{};
+  FixedVector<ctrl::NeighbourState, kNeighbourCapacity + kStrangerCapacity> states_{};
   std::uint64_t evictions_ = 0;
 };
 
