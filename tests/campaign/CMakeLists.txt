@@ -12,10 +12,20 @@ target_link_libraries(safety_campaign PRIVATE dfcov_campaign)
 set_target_properties(safety_campaign PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 dfcov_warnings(safety_campaign)
 
+# The campaign tests run dfsim through the process tests' support (tests/processes).
+function(dfcov_campaign_uses_dfsim name)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/processes)
+  target_compile_definitions(${name} PRIVATE
+    DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
+    DFCOV_CAMPAIGN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    DFCOV_PROCESS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/processes/scenarios"
+    DFCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+endfunction()
+
 # A CI-sized safety campaign in-process: 8 crowded starts at full speed with radio delay and loss.
 dfcov_add_test(NAME test_safety_campaign SOURCES test_safety_campaign.cpp LIBS dfcov_campaign dfcov_common LABELS campaign sim)
 set_tests_properties(test_safety_campaign PROPERTIES TIMEOUT 300)
-target_compile_definitions(test_safety_campaign PRIVATE DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>")
+dfcov_campaign_uses_dfsim(test_safety_campaign)
 add_dependencies(test_safety_campaign dfsim)
 
 # Process mode with ideal actuation (no CAN, natively) under Cyclone's own 20 % transmit loss.
@@ -23,18 +33,13 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   dfcov_add_test(NAME test_dds_loss SOURCES test_dds_loss.cpp LIBS dfcov_campaign dfcov_common LABELS campaign processes)
   set_property(TEST test_dds_loss APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
   set_tests_properties(test_dds_loss PROPERTIES TIMEOUT 300)
-  target_compile_definitions(test_dds_loss PRIVATE
-    DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
-    DFCOV_CAMPAIGN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    DFCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  dfcov_campaign_uses_dfsim(test_dds_loss)
   add_dependencies(test_dds_loss dfsim dfagent)
   # Two crowded first-order starts of the safety campaign over the same lossy DDS.
   dfcov_add_test(NAME test_dds_loss_crowded SOURCES test_dds_loss_crowded.cpp LIBS dfcov_campaign dfcov_common
                  LABELS campaign processes)
   set_property(TEST test_dds_loss_crowded APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
   set_tests_properties(test_dds_loss_crowded PROPERTIES TIMEOUT 300)
-  target_compile_definitions(test_dds_loss_crowded PRIVATE
-    DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
-    DFCOV_CAMPAIGN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  dfcov_campaign_uses_dfsim(test_dds_loss_crowded)
   add_dependencies(test_dds_loss_crowded dfsim dfagent)
 endif()

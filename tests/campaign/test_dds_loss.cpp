@@ -15,7 +15,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "dfsim_child.hpp"
+#include "process_test_support.hpp"
 #include "run_figures.hpp"
 #include "dfcov_test.hpp"  // last
 
@@ -45,11 +45,6 @@ AgentEnd agent_end(const std::string& out_dir, const std::string& id) {
   return e;
 }
 
-nlohmann::json read_summary(const std::string& out_dir) {
-  std::ifstream in(out_dir + "/summary.json");
-  return nlohmann::json::parse(in, nullptr, false);
-}
-
 void use_config(const char* file) {
   const std::string uri = std::string("file://") + DFCOV_CAMPAIGN_DIR + "/" + file;
   assert_int_equal(setenv("CYCLONEDDS_URI", uri.c_str(), 1), 0);
@@ -58,10 +53,11 @@ void use_config(const char* file) {
 // Runs the small effective scenario in process mode, every step logged; checks what must hold
 // whatever the repair timing and returns the smallest share of ticks an agent spent on odometry.
 double run_lossy(const std::string& out, const std::vector<std::string>& extra, long expected_steps) {
-  std::vector<std::string> args = {"--mode", "processes", "--actuation", "ideal", "--set", "time.log_every_steps=1"};
+  std::vector<std::string> args = {"--actuation", "ideal", "--set", "time.log_every_steps=1"};
   args.insert(args.end(), extra.begin(), extra.end());
-  assert_int_equal(dfcov::campaign::run_dfsim(std::string(DFCOV_SCENARIO_DIR) + "/effective_coverage_small.toml", out, args), 0);
-  const nlohmann::json s = read_summary(out);
+  assert_int_equal(
+      dfcov::test::run_dfsim(dfcov::test::repo_scenario_path("effective_coverage_small.toml"), out, "processes", args), 0);
+  const nlohmann::json s = dfcov::test::read_summary(out);
   assert_false(s.is_discarded());
   double least_odometry_share = 1.0;
   for (const auto& [id, agent] : s["processes"]["agents"].items()) {
@@ -88,7 +84,7 @@ double run_lossy(const std::string& out, const std::vector<std::string>& extra, 
 
 void effective_coverage_completes_under_20_percent_loss(void** /*state*/) {
   use_config("cyclonedds-lossy-fast-repair.xml");
-  const std::string out = dfcov::campaign::fresh_dir("loss-fast");
+  const std::string out = dfcov::test::fresh_out_dir("loss-fast");
   const double odometry_share = run_lossy(out, {}, 320);
   const dfcov::campaign::RunFigures f = dfcov::campaign::read_run_figures(out);
   assert_true(f.completion_s > 0.0);  // ξ/ξ0 reached 0.01 ...
@@ -103,7 +99,7 @@ void effective_coverage_completes_under_20_percent_loss(void** /*state*/) {
 
 void lockstep_survives_loss_with_default_repair_timing(void** /*state*/) {
   use_config("cyclonedds-lossy.xml");
-  const std::string out = dfcov::campaign::fresh_dir("loss-default");
+  const std::string out = dfcov::test::fresh_out_dir("loss-default");
   const double odometry_share = run_lossy(out, {"--set", "time.duration_s=3.0", "--set", "output.task_map_times_s=[]"}, 60);
   assert_true(odometry_share > 0.05);
 }

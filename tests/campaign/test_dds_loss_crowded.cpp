@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "crowded_start.hpp"
-#include "dfsim_child.hpp"
+#include "process_test_support.hpp"
 #include "run_figures.hpp"
 #include "dfcov_test.hpp"  // last
 
@@ -22,7 +22,7 @@ constexpr int kStarts = 2;
 void crowded_starts_over_lossy_dds_never_come_within_r(void** /*state*/) {
   const std::string uri = std::string("file://") + DFCOV_CAMPAIGN_DIR + "/cyclonedds-lossy-fast-repair.xml";
   assert_int_equal(setenv("CYCLONEDDS_URI", uri.c_str(), 1), 0);
-  const std::string dir = dfcov::campaign::fresh_dir("safety-dds");
+  const std::string dir = dfcov::test::fresh_out_dir("safety-dds");
   assert_false(dir.empty());
   for (int i = 0; i < kStarts; ++i) {
     const dfcov::campaign::CrowdedStart s = dfcov::campaign::crowded_start(kSeed, i, dfcov::campaign::Team::first_order);
@@ -30,8 +30,8 @@ void crowded_starts_over_lossy_dds_never_come_within_r(void** /*state*/) {
     const std::string scenario = dir + "/" + s.name + ".toml";
     const std::string out = dir + "/" + s.name;
     std::ofstream(scenario) << s.toml;
-    assert_int_equal(dfcov::campaign::run_dfsim(scenario, out,
-                                                {"--mode", "processes", "--actuation", "ideal", "--set", "time.duration_s=10.0"}),
+    assert_int_equal(dfcov::test::run_dfsim(scenario, out, "processes",
+                                            {"--actuation", "ideal", "--set", "time.duration_s=10.0"}),
                      0);
     const dfcov::campaign::RunFigures f = dfcov::campaign::read_run_figures(out);
     if (!f.error.empty()) fail_msg("%s", f.error.c_str());

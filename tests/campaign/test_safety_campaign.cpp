@@ -6,7 +6,7 @@
 #include <set>
 
 #include "crowded_start.hpp"
-#include "dfsim_child.hpp"
+#include "process_test_support.hpp"
 #include "run_figures.hpp"
 #include "dfcov_test.hpp"  // last
 
@@ -55,7 +55,7 @@ void starts_are_crowded_mixed_and_reproducible(void** /*state*/) {
 }
 
 void crowded_fast_lossy_starts_never_come_within_r(void** /*state*/) {
-  const std::string dir = dfcov::campaign::fresh_dir("safety");
+  const std::string dir = dfcov::test::fresh_out_dir("safety");
   assert_false(dir.empty());
   const double r = dfcov::campaign::kSafetyM;
   double closest_m = INFINITY;
@@ -67,7 +67,7 @@ void crowded_fast_lossy_starts_never_come_within_r(void** /*state*/) {
     const std::string scenario = dir + "/" + s.name + ".toml";
     const std::string out = dir + "/" + s.name;
     std::ofstream(scenario) << s.toml;
-    assert_int_equal(dfcov::campaign::run_dfsim(scenario, out, {}), 0);
+    assert_int_equal(dfcov::test::run_dfsim(scenario, out, "in-process"), 0);
     const RunFigures f = dfcov::campaign::read_run_figures(out);
     if (!f.error.empty()) fail_msg("%s", f.error.c_str());
     std::printf("start %d: %2d agents (%d si, %d uni, %d with mass), %-9s delay %.3f s, loss %.3f: closest pair "

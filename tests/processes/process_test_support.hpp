@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,8 @@ inline std::string fresh_out_dir(const char* tag) {
 // Exit status.
 inline int run_dfsim(const std::string& scenario, const std::string& out_dir, const std::string& mode,
                      const std::vector<std::string>& extra = {}) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);  // the log goes there before dfsim makes it
   const std::string log = out_dir + "/dfsim.log";
   std::printf("dfsim %s %s -> %s\n", mode.c_str(), scenario.c_str(), out_dir.c_str());
   std::fflush(stdout);
