@@ -81,6 +81,13 @@ void write_obstacles(std::ostream& o, const ctrl::ObstacleParams& p) {
   for (const agent::ObstacleField& f : agent::kObstacleFields) o << f.key << " = " << agent::value_of(f, p) << "\n";
 }
 
+// Every agent waits until it has heard all the others before it moves (docs/agent.md, "Waiting
+// for the team"). In a team larger than one agent's neighbour table, for as many as fit.
+std::size_t others_to_wait_for(const Scenario& scenario) {
+  const std::size_t others = scenario.agents.empty() ? 0 : scenario.agents.size() - 1;
+  return std::min<std::size_t>(others, agent::kMaxWaitForNeighbours);
+}
+
 }  // namespace
 
 drive::BaseGeometry base_geometry_for(ctrl::DynamicsKind dynamics) {
@@ -155,7 +162,7 @@ std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, co
     << s.claim_exclusion_m << "\nclaim_timeout_s = " << s.claim_timeout_s << "\nidle_recheck_s = " << s.idle_recheck_s
     << "\n\n";
   o << "[comms]\nrange_m = " << scenario.comms.range_m << "\nneighbour_timeout_s = " << options.neighbour_timeout_s
-    << "\ntiles_per_tick = " << scenario.comms.tiles_per_tick << "\n\n";
+    << "\ntiles_per_tick = " << scenario.comms.tiles_per_tick << "\nwait_for_neighbours = " << others_to_wait_for(scenario) << "\n\n";
   write_connectivity(o, c.connectivity);
   o << "\n";
   write_obstacles(o, c.obstacles);

@@ -181,10 +181,6 @@ std::string World::prepare() {
              "of a robot with mass); use --actuation drives";
     }
   }
-  if (options_.ideal_actuation && options_.realtime) {
-    return "ideal actuation needs lockstep: the world integrates the command of each StepDone, and a real-time "
-           "agent sends none";
-  }
   if (const std::string e = link_.start(domain); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;

@@ -81,6 +81,7 @@ idle_recheck_s = 6.0
 range_m = 12.0
 neighbour_timeout_s = 2.0
 tiles_per_tick = 3
+wait_for_neighbours = 11
 )";
 
 std::string load(const std::string& text, AgentSettings& s, const SettingsOverrides& o = {}) {
@@ -141,6 +142,7 @@ void every_key_is_read(void** /*state*/) {
   assert_close(s.comms.range_m, 12.0, 0.0, 0.0);
   assert_close(s.comms.neighbour_timeout_s, 2.0, 0.0, 0.0);
   assert_int_equal(s.comms.tiles_per_tick, 3);
+  assert_int_equal(s.comms.wait_for_neighbours, 11);
 }
 
 void overrides_win(void** /*state*/) {
@@ -195,6 +197,7 @@ void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
   expect_error("agent_id = 1\n[can]\nrecovery_max_attempts = 9\n", "agent.toml:3:", "must be in 0..8");
   expect_error("agent_id = 1\n[can]\ndrive_watchdog_timeout_s = 0\n", "agent.toml:3:", "must be > 0");
   expect_error("agent_id = 1\n[comms]\ntiles_per_tick = 1.5\n", "agent.toml:3:", "must be an integer");
+  expect_error("agent_id = 1\n[comms]\nwait_for_neighbours = 33\n", "agent.toml:3:", "must be in 0..32");
   expect_error("agent_id = 1\n[loop]\nclock = \n", "agent.toml:3:", "");  // a TOML syntax error
   expect_error("[loop]\n", "agent.toml", "'agent_id' is required");
   // Rules across keys are the controller's: reported for the file as a whole.

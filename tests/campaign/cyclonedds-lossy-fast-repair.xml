@@ -21,6 +21,10 @@
       <Peers>
         <Peer address="127.0.0.1"/>
       </Peers>
+      <!-- A participant whose first announcement was lost is otherwise found only at the next
+           one, 8 s later (the lease, 10 s, less 2 s): agents wait for the whole team before
+           they move (docs/agent.md), so a lossy team announces itself every second. -->
+      <SPDPInterval>1 s</SPDPInterval>
     </Discovery>
     <Internal>
       <!-- Repair in milliseconds, not a tenth of a second: a lost reliable sample is only noticed

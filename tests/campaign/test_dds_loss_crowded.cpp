@@ -4,9 +4,13 @@
 // an old or lost neighbour pose in front of the safety guard. Over DDS it does: AgentPose is best
 // effort, so a lost pose leaves the guard working from an older one (its age widens the guard,
 // docs/framework.md §9.1). Two first-order crowded starts (ideal actuation refuses robots with
-// mass), 10 s each, every step logged: nobody dies and no pair comes within r.
+// mass), 10 s each, every step logged: nobody dies and no pair comes within r. Every agent
+// waits until it has heard all the others (comms.wait_for_neighbours, docs/agent.md): without
+// that, two robots whose DDS participants had not yet discovered each other drove through each
+// other (docs/safety-campaign.md), so each agent's log must end knowing the whole team.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "crowded_start.hpp"
@@ -17,6 +21,37 @@
 namespace {
 
 constexpr std::uint64_t kSeed = 2027;
+
+// The value of `key=` in the `dfagent N end:` line of an agent's log; -1 when absent.
+long end_line_value(const std::string& log_path, const std::string& key) {
+  std::ifstream in(log_path);
+  std::string line;
+  long value = -1;
+  while (std::getline(in, line)) {
+    if (line.find(" end: ") == std::string::npos) continue;
+    const std::size_t at = line.find(" " + key + "=");
+    if (at != std::string::npos) value = std::strtol(line.c_str() + at + key.size() + 2, nullptr, 10);
+  }
+  return value;
+}
+
+// How many agents' logs say they knew every other agent of the team at the end.
+int agents_knowing_the_team(const std::string& out, int agents) {
+  int knowing = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out + "/agents")) {
+    if (entry.path().extension() != ".log") continue;
+    const std::string path = entry.path().string();
+    const long known = end_line_value(path, "neighbours_known");
+    const long waited_for = end_line_value(path, "wait_for_neighbours");
+    if (known == agents - 1 && waited_for == agents - 1) {
+      ++knowing;
+    } else {
+      std::printf("%s: neighbours_known %ld, wait_for_neighbours %ld (team of %d)\n", path.c_str(), known, waited_for,
+                  agents);
+    }
+  }
+  return knowing;
+}
 constexpr int kStarts = 2;
 
 void crowded_starts_over_lossy_dds_never_come_within_r(void** /*state*/) {
@@ -47,6 +82,7 @@ void crowded_starts_over_lossy_dds_never_come_within_r(void** /*state*/) {
     }
     assert_int_equal(f.max_collisions, 0);
     assert_int_equal(f.controller_errors, 0);
+    assert_int_equal(agents_knowing_the_team(out, s.agents), s.agents);
   }
 }
 

@@ -83,6 +83,8 @@ void written_connectivity_is_read_back_unchanged(void** /*state*/) {
     assert_true(got.enabled);
     assert_int_equal(got.leader, spec.config.id == 1);
     assert_int_equal(got.team_size, 3);
+    // Every agent waits for the two others before it moves (docs/agent.md, "Waiting for the team").
+    assert_int_equal(settings.comms.wait_for_neighbours, 2);
     assert_int_equal(got.rounds_per_period, 6);
     for (const ctrl::ConnectivityRealField& f : ctrl::kConnectivityRealFields) {
       if (got.*f.member != want.*f.member) std::printf("%s: %.17g != %.17g\n", f.key, got.*f.member, want.*f.member);

@@ -9,7 +9,10 @@
 //  (d) the randomised obstacle campaign of tests/sim/test_obstacle_campaign.cpp in process mode:
 //      DFCOV_PROCESS_OBSTACLE_CAMPAIGN_RUNS layouts (3) of DFCOV_PROCESS_OBSTACLE_CAMPAIGN_DURATION_S
 //      (60 s), no agent within r_o, no pair
-//      within r (the recorded, larger campaign: docs/obstacles.md).
+//      within r (the recorded, larger campaign: docs/obstacles.md);
+//  (e) real time without drives (--realtime): every agent on its own timer, the world moving it
+//      by the latest StepDone's command: realtime_small deploys within ±0.10 of in-process (as
+//      the drive path's real-time test), nobody dies, no pair within r, the overruns counted.
 #include <cmath>
 #include <cstdlib>
 
@@ -51,6 +54,30 @@ void ideal_processes_cover_like_in_process(void** /*state*/) {
               xi_pr, cov_in, cov_pr, sp["real_time_factor"].get<double>());
   assert_true(std::fabs(xi_in - xi_pr) <= 0.05);
   assert_true(std::fabs(cov_in - cov_pr) <= 0.10);
+}
+
+void realtime_without_drives_deploys_like_in_process(void** /*state*/) {
+  const std::string scenario = dfcov::test::scenario_path("realtime_small.toml");
+  const std::string in_dir = dfcov::test::fresh_out_dir("ideal-rt-in");
+  const std::string rt_dir = dfcov::test::fresh_out_dir("ideal-rt");
+  assert_int_equal(dfcov::test::run_dfsim(scenario, in_dir, "in-process"), 0);
+  assert_int_equal(dfcov::test::run_dfsim(scenario, rt_dir, "processes", {"--actuation", "ideal", "--realtime"}), 0);
+  const nlohmann::json in = dfcov::test::read_summary(in_dir);
+  const nlohmann::json rt = dfcov::test::read_summary(rt_dir);
+  no_agent_died(rt);
+  assert_int_equal(rt["steps"].get<long>(), in["steps"].get<long>());
+  const double xi_in = in["final"]["xi_norm"].get<double>();
+  const double xi_rt = rt["final"]["xi_norm"].get<double>();
+  std::printf("final xi/xi0: in-process %.4f, real time without drives %.4f; real-time factor %.3f\n", xi_in, xi_rt,
+              rt["real_time_factor"].get<double>());
+  assert_true(xi_rt < 0.95);
+  assert_true(std::fabs(xi_rt - xi_in) <= 0.10);
+  assert_true(rt["run"]["min_pair_distance"].get<double>() >= 0.5);
+  assert_int_equal(rt["run"]["max_collisions"].get<long>(), 0);
+  for (const auto& [id, agent] : rt["processes"]["agents"].items()) {
+    assert_true(agent["loop_overruns"].is_number_integer());
+    assert_true(agent["steps_done"].get<long>() > 0);  // its StepDones carried the commands
+  }
 }
 
 void connectivity_holds_over_dds_for_the_whole_run(void** /*state*/) {
@@ -143,6 +170,7 @@ void a_random_obstacle_campaign_over_dds_never_collides(void** /*state*/) {
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(ideal_processes_cover_like_in_process),
+      cmocka_unit_test(realtime_without_drives_deploys_like_in_process),
       cmocka_unit_test(connectivity_holds_over_dds_for_the_whole_run),
       cmocka_unit_test(obstacles_are_never_reached_over_dds),
       cmocka_unit_test(a_random_obstacle_campaign_over_dds_never_collides),

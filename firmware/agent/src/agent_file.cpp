@@ -138,11 +138,15 @@ void read_switching(Reader& r, const toml::table* sw, ctrl::SwitchingParams& p) 
 
 void read_comms(Reader& r, const toml::table* comms, CommsSettings& c) {
   if (comms == nullptr) return;
-  r.check_keys(*comms, "comms", {"range_m", "neighbour_timeout_s", "tiles_per_tick"});
+  r.check_keys(*comms, "comms", {"range_m", "neighbour_timeout_s", "tiles_per_tick", "wait_for_neighbours"});
   r.number(comms, "comms", "range_m", Bound::non_negative, c.range_m);
   r.number(comms, "comms", "neighbour_timeout_s", Bound::positive, c.neighbour_timeout_s);
   std::int64_t tiles = 0;
   if (r.integer(comms, "comms", "tiles_per_tick", 0, kMaxTilesPerTick, tiles)) c.tiles_per_tick = static_cast<std::int32_t>(tiles);
+  std::int64_t wait = 0;
+  if (r.integer(comms, "comms", "wait_for_neighbours", 0, kMaxWaitForNeighbours, wait)) {
+    c.wait_for_neighbours = static_cast<std::uint16_t>(wait);
+  }
 }
 
 std::string explain(Status s) {

@@ -114,7 +114,14 @@ bool AgentLoop::poll_lockstep() {
   take_mocap(last_t_s_ + settings_.period_s);
   if (!joined_) {
     if (!has_mission_) return false;
-    publish(descriptor_msg(settings_.robot));
+    if (!descriptor_announced_) {
+      publish(descriptor_msg(settings_.robot));
+      descriptor_announced_ = true;
+    }
+    // Not ready until the whole team is heard: the world's join waits for us (and its timeout
+    // names us), so no step is run with a member invisible to our guard.
+    take_neighbours(last_t_s_);
+    if (!update_team_heard()) return false;
     dfcov_msg_StepDone ready{};
     ready.agent_id = settings_.agent_id;
     ready.step = 0;
@@ -169,6 +176,11 @@ bool AgentLoop::poll_lockstep() {
   take_mocap(latest.time_s);
   tick(latest.time_s, latest.step, true);
   return true;
+}
+
+bool AgentLoop::update_team_heard() {
+  if (!team_heard_) team_heard_ = table_.known() >= settings_.comms.wait_for_neighbours;
+  return team_heard_;
 }
 
 bool AgentLoop::serve_lockstep() {
@@ -318,6 +330,14 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     tick_faults_ |= kFaultVelocityUnknown;
     ++counters_.velocity_unknown_ticks;
   }
+  if (!update_team_heard()) {
+    hold = true;
+    command = ctrl::Command::stop(settings_.robot.dynamics);
+    mode_ = ctrl::Mode::stopped;
+    report.mode = mode_;
+    tick_faults_ |= kFaultTeamIncomplete;
+    ++counters_.team_wait_ticks;
+  }
   take_estops();
   if (estopped()) {
     hold = true;
@@ -343,10 +363,12 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
     last_descriptor_s_ = t_s;
   }
   tell(t_s, report);
-  if (lockstep) {
+  // Lockstep: the world waits for it. Monotonic without drives: it is how the simulator learns
+  // the command to move us by (the latest one, numbered by our ticks).
+  if (lockstep || settings_.can.ideal()) {
     dfcov_msg_StepDone done{};
     done.agent_id = settings_.agent_id;
-    done.step = step;
+    done.step = lockstep ? step : counters_.ticks;
     done.command_dynamics = static_cast<std::uint8_t>(command.dynamics);
     done.command_vx_mps = command.velocity_mps.x();
     done.command_vy_mps = command.velocity_mps.y();

@@ -48,6 +48,7 @@ Status validate(const AgentSettings& settings) {
   if (!std::isfinite(settings.comms.range_m) || settings.comms.range_m < 0.0) return Status::invalid_argument;
   if (!positive(settings.comms.neighbour_timeout_s)) return Status::invalid_argument;
   if (settings.comms.tiles_per_tick < 0 || settings.comms.tiles_per_tick > kMaxTilesPerTick) return Status::invalid_argument;
+  if (settings.comms.wait_for_neighbours > kMaxWaitForNeighbours) return Status::invalid_argument;
   if (!is_finite(settings.start)) return Status::not_finite;
   if (settings.robot.id != settings.agent_id || settings.robot.period_s != settings.period_s) {
     return Status::invalid_argument;

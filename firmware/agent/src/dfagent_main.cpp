@@ -54,6 +54,9 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
   std::printf(" id_conflicts=%llu last_conflict_id=%u", static_cast<unsigned long long>(loop.link().id_conflicts()),
               loop.link().last_conflict_id());
   std::printf(" wrong_partition=%llu", static_cast<unsigned long long>(loop.link().wrong_partition()));
+  std::printf(" neighbours_known=%zu wait_for_neighbours=%u team_wait_ticks=%llu", loop.neighbours_known(),
+              static_cast<unsigned>(loop.settings().comms.wait_for_neighbours),
+              static_cast<unsigned long long>(c.team_wait_ticks));
   for (std::size_t i = 1; i < dfcov::agent::kVerdictCount; ++i) {
     const auto verdict = static_cast<Verdict>(i);
     std::printf(" %s=%u", dfcov::agent::verdict_name(verdict), v.of(verdict));

@@ -53,6 +53,7 @@ struct LoopCounters {
   // commands the base refused.
   std::uint64_t velocity_unknown_ticks = 0;
   std::uint64_t wrench_refusals = 0;
+  std::uint64_t team_wait_ticks = 0;  // monotonic: ticks held still until the team was heard
 };
 
 // The period of dfagent's timer in monotonic mode: the control period divided into its
@@ -77,6 +78,10 @@ class AgentLoop {
   static constexpr std::int64_t kLockstepWait_ns = 100'000'000;
   bool serve_lockstep();
   bool joined() const { return joined_; }
+  // comms.wait_for_neighbours: whether that many others have been heard (latched: a member that falls
+  // silent later is the guard's business, not a reason to stop), and how many are known now.
+  bool team_heard() const { return team_heard_; }
+  std::size_t neighbours_known() const { return table_.known(); }
 
   // Monotonic, called once per timer period (monotonic_timer_period_s) at monotonic time now_s;
   // `overruns` is the timer's count so far. Every consensus_rounds()-th call is a control tick
@@ -130,10 +135,13 @@ class AgentLoop {
   void tell(double t_s, const ctrl::TickReport& report);
   template <typename T>
   void publish(const T& message);
+  bool update_team_heard();
 
   AgentSettings settings_{};
   bool set_up_ = false;
   bool joined_ = false;
+  bool descriptor_announced_ = false;  // lockstep: our descriptor went out with the mission
+  bool team_heard_ = false;
   bool shut_down_ = false;
   std::uint64_t ready_polls_ = 0;  // polls since StepDone{0} without a SimClock
 

@@ -51,11 +51,18 @@ struct CanSettings {
 // A tick's tiles leave in one I/O round of the DDS link, so they must fit its tile outbox
 // (dds::MessageTraits<dfcov_msg_CoverageTile>::kOutboxDepth; asserted in agent_loop.cpp).
 inline constexpr std::int32_t kMaxTilesPerTick = 16;
+// comms.wait_for_neighbours: every one waited for must fit in the neighbour table.
+inline constexpr std::uint16_t kMaxWaitForNeighbours = static_cast<std::uint16_t>(ctrl::kMaxNeighbours);
 
 struct CommsSettings {
   double range_m = 0.0;              // R_com; 0 = unlimited
   double neighbour_timeout_s = 1.0;  // not heard for this long: no longer covering
   std::int32_t tiles_per_tick = 1;  // ≤ kMaxTilesPerTick
+  // The agent does not move until it has heard this many other agents' descriptors (the rest
+  // of its team): a body never heard from is one the safety guard cannot see, and discovery
+  // over a lossy radio can leave two robots strangers for seconds (docs/agent.md, "Waiting for
+  // the team"). 0: no wait. At most kMaxWaitForNeighbours.
+  std::uint16_t wait_for_neighbours = 0;
 };
 
 struct AgentSettings {

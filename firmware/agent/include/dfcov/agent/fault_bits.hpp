@@ -20,6 +20,9 @@ enum FaultBit : std::uint32_t {
   // (ours or a neighbour's): two robots share an id, or someone impersonates one. Set from the
   // first one found on (docs/agent.md, "Input checks").
   kFaultIdConflict = 1u << 9,
+  // fewer than comms.wait_for_neighbours others have ever been heard: held still, since the safety
+  // guard cannot keep clear of a body it does not know (docs/agent.md, "Waiting for the team").
+  kFaultTeamIncomplete = 1u << 10,
 };
 
 // The name of each bit, for logs and the operator's monitor (dfmonitor): one table, beside the
@@ -40,6 +43,7 @@ inline constexpr FaultBitName kFaultBitNames[] = {
     {kFaultEStop, "estop"},
     {kFaultVelocityUnknown, "velocity_unknown"},
     {kFaultIdConflict, "id_conflict"},
+    {kFaultTeamIncomplete, "team_incomplete"},
 };
 
 }  // namespace dfcov::agent

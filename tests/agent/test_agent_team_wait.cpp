@@ -1,0 +1,157 @@
+// comms.wait_for_neighbours (docs/agent.md, "Waiting for the team"): an agent does not move until it has
+// heard every other member's descriptor, because its safety guard cannot keep clear of a body
+// it has never heard of (over a lossy radio, DDS discovery can leave two robots strangers for
+// seconds). Lockstep: no StepDone{0} ("ready") while a member is missing, so the world's join
+// waits; ready once the last descriptor arrives. Monotonic: every tick before that is a stop
+// with the team_incomplete fault, and the robot drives from the first tick after it.
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "agent_test_support.hpp"
+#include "dds_test_support.hpp"
+#include "dfcov/agent/agent_loop.hpp"
+#include "dfcov/agent/fault_bits.hpp"
+#include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+
+namespace {
+
+using dfcov::Status;
+using dfcov::agent::AgentLoop;
+using dfcov::agent::AgentSettings;
+using dfcov::agent::ClockKind;
+using dfcov::agent::kFaultTeamIncomplete;
+using dfcov::dds::DdsLink;
+using dfcov::dds::LinkConfig;
+using dfcov::dds::Topic;
+using dfcov::dds::topic_mask;
+
+constexpr double kPeriod_s = 0.05;
+constexpr double kStartX_m = 2.0;
+constexpr double kStartY_m = 2.5;
+
+AgentSettings settings_for(std::uint32_t domain, ClockKind clock, std::uint16_t wait_for) {
+  AgentSettings s;
+  s.agent_id = 1;
+  s.domain_id = domain;
+  s.clock = clock;
+  s.period_s = kPeriod_s;
+  s.robot.id = 1;
+  s.robot.period_s = kPeriod_s;
+  s.robot.dynamics = dfcov::ctrl::DynamicsKind::unicycle;
+  s.robot.radii.safety_m = 0.5;
+  s.robot.radii.detection_m = 2.0;
+  s.start = dfcov::Pose{kStartX_m, kStartY_m, 0.0};
+  s.comms.wait_for_neighbours = wait_for;
+  return s;
+}
+
+// A neighbour's link: it publishes as agent `id` (its own partition) and hears StepDone.
+std::unique_ptr<DdsLink> peer_link(std::uint32_t domain, std::uint16_t id) {
+  auto link = std::make_unique<DdsLink>();
+  LinkConfig config;
+  config.agent_id = id;
+  config.domain_id = domain;
+  config.publishes = topic_mask(Topic::agent_descriptor, Topic::mission, Topic::sim_clock);
+  config.subscribes = topic_mask(Topic::step_done);
+  if (!is_ok(link->start(config))) return nullptr;
+  return link;
+}
+
+bool ready_seen(DdsLink& link) {
+  bool seen = false;
+  dfcov_msg_StepDone done{};
+  while (link.take(done)) seen = seen || (done.agent_id == 1 && done.step == 0);
+  return seen;
+}
+
+double moved_m(const AgentLoop& loop) {
+  return std::hypot(loop.pose().x_m - kStartX_m, loop.pose().y_m - kStartY_m);
+}
+
+void lockstep_is_not_ready_until_the_whole_team_is_heard(void** /*state*/) {
+  const std::uint32_t domain = dfcov::test::private_domain_id();
+  auto loop = std::make_unique<AgentLoop>();
+  assert_int_equal(static_cast<int>(loop->setup(settings_for(domain, ClockKind::lockstep, 2))),
+                   static_cast<int>(Status::ok));
+  auto peer2 = peer_link(domain, 2);
+  assert_true(peer2 != nullptr);
+  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
+  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::peer_descriptor(2))), 0);
+
+  // Two seconds with the mission and one of the two others: heard, but not ready.
+  bool early_ready = false;
+  const auto waited = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (std::chrono::steady_clock::now() < waited) {
+    (void)loop->serve_lockstep();
+    early_ready = early_ready || ready_seen(*peer2);
+  }
+  assert_true(loop->has_mission());
+  assert_int_equal(loop->neighbours_known(), 1);
+  assert_false(loop->team_heard());
+  assert_false(loop->joined());
+  assert_false(early_ready);
+
+  // The third member speaks: ready follows.
+  auto peer3 = peer_link(domain, 3);
+  assert_true(peer3 != nullptr);
+  assert_int_equal(static_cast<int>(peer3->publish(dfcov::test::peer_descriptor(3))), 0);
+  bool ready = false;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!ready && std::chrono::steady_clock::now() < give_up) {
+    (void)loop->serve_lockstep();
+    ready = ready_seen(*peer2);
+  }
+  assert_true(ready);
+  assert_true(loop->joined());
+  assert_true(loop->team_heard());
+  assert_int_equal(loop->neighbours_known(), 2);
+  loop->shutdown();
+}
+
+void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
+  const std::uint32_t domain = dfcov::test::private_domain_id();
+  auto loop = std::make_unique<AgentLoop>();
+  const AgentSettings settings = settings_for(domain, ClockKind::monotonic, 1);
+  assert_int_equal(static_cast<int>(loop->setup(settings)), static_cast<int>(Status::ok));
+  auto peer2 = peer_link(domain, 2);
+  assert_true(peer2 != nullptr);
+  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
+
+  const double timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
+  double now_s = 100.0;
+  const auto tick = [&] {
+    loop->tick_monotonic(now_s, 0);
+    now_s += timer_period_s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  };
+  for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick();
+  assert_true(loop->has_mission());
+  for (int i = 0; i < 40; ++i) tick();
+  // Uniform deployment from a corner of the area pulls hard; only the wait keeps it there.
+  assert_true((loop->faults() & kFaultTeamIncomplete) != 0);
+  assert_true(loop->counters().team_wait_ticks >= 40);
+  assert_true(moved_m(*loop) == 0.0);
+  assert_int_equal(static_cast<int>(loop->mode()), static_cast<int>(dfcov::ctrl::Mode::stopped));
+
+  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::peer_descriptor(2))), 0);
+  for (int i = 0; i < 4000 && !loop->team_heard(); ++i) tick();
+  assert_true(loop->team_heard());
+  const std::uint64_t waited = loop->counters().team_wait_ticks;
+  for (int i = 0; i < 20; ++i) tick();
+  assert_true((loop->faults() & kFaultTeamIncomplete) == 0);
+  assert_int_equal(loop->counters().team_wait_ticks, waited);
+  assert_true(moved_m(*loop) > 0.05);
+  loop->shutdown();
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(lockstep_is_not_ready_until_the_whole_team_is_heard),
+      cmocka_unit_test(monotonic_holds_still_until_the_whole_team_is_heard),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
