@@ -321,32 +321,19 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   }
   // (e) the base: a controller that cannot move it still ticks; the fault is reported. An
   // operator's EStop overrides everything the controller wants.
-  if (!velocity_known) {
-    // A law fed a wrong velocity would push the robot anywhere: held still until it is known.
+  const auto stop_by_rule = [&](std::uint32_t fault, std::uint64_t& ticks_counter) {
     command = ctrl::Command::stop(settings_.robot.dynamics);
     mode_ = ctrl::Mode::stopped;
     report.mode = mode_;
     hold = true;
-    tick_faults_ |= kFaultVelocityUnknown;
-    ++counters_.velocity_unknown_ticks;
-  }
-  if (!update_team_heard()) {
-    hold = true;
-    command = ctrl::Command::stop(settings_.robot.dynamics);
-    mode_ = ctrl::Mode::stopped;
-    report.mode = mode_;
-    tick_faults_ |= kFaultTeamIncomplete;
-    ++counters_.team_wait_ticks;
-  }
+    tick_faults_ |= fault;
+    ++ticks_counter;
+  };
+  // A law fed a wrong velocity would push the robot anywhere: held still until it is known.
+  if (!velocity_known) stop_by_rule(kFaultVelocityUnknown, counters_.velocity_unknown_ticks);
+  if (!update_team_heard()) stop_by_rule(kFaultTeamIncomplete, counters_.team_wait_ticks);
   take_estops();
-  if (estopped()) {
-    hold = true;
-    command = ctrl::Command::stop(settings_.robot.dynamics);
-    mode_ = ctrl::Mode::stopped;
-    report.mode = mode_;
-    tick_faults_ |= kFaultEStop;
-    ++counters_.estop_ticks;
-  }
+  if (estopped()) stop_by_rule(kFaultEStop, counters_.estop_ticks);
   act(command, t_s, hold);
   if (!settings_.can.ideal() && !base_.health().ok) {
     tick_faults_ |= kFaultBaseUnhealthy;
