@@ -296,6 +296,7 @@ void World::take_agent_messages() {
     AgentOutcome& outcome = agents_[it->second].outcome;
     outcome.scans_used = status.scans_used;
     outcome.loop_overruns = status.loop_overruns;
+    outcome.worst_cycle_us = status.worst_cycle_us;
     outcome.rejected_samples = status.rejected_samples;
     outcome.faults = status.faults;
   }

@@ -60,9 +60,10 @@ struct AgentOutcome {
   // last AgentStatus).
   std::uint64_t scans_sent = 0;
   std::uint64_t scans_used = 0;
-  // Its health as its last AgentStatus told it: loop overruns and rejected samples since start,
-  // and the fault bits of that tick (firmware/agent fault_bits.hpp).
+  // Its health as its last AgentStatus told it: loop overruns, its longest tick and rejected
+  // samples since start, and the fault bits of that tick (firmware/agent fault_bits.hpp).
   std::uint64_t loop_overruns = 0;
+  std::uint64_t worst_cycle_us = 0;
   std::uint64_t rejected_samples = 0;
   std::uint32_t faults = 0;
 };

@@ -69,6 +69,7 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                                     {"connectivity", connectivity_of(a)},
                                     {"scans", {{"sent", a.scans_sent}, {"used", a.scans_used}}},
                                     {"loop_overruns", a.loop_overruns},
+                                    {"worst_cycle_us", a.worst_cycle_us},
                                     {"rejected_samples", a.rejected_samples},
                                     {"faults", a.faults}};
     peak_rss_kb = std::max(peak_rss_kb, a.peak_rss_kb);

@@ -376,6 +376,15 @@ void the_loop_real_time_keys_are_read_and_checked(void** /*state*/) {
   expect_error("agent_id = 1\n[loop]\npriority = 100\n", "agent.toml:3:", "'loop.priority' must be in 0..99");
   expect_error("agent_id = 1\n[loop]\ncpu = -2\n", "agent.toml:3:", "'loop.cpu' must be in -1..1023");
   expect_error("agent_id = 1\n[loop]\nlock_memory = true\n", "agent.toml:3:", "must be one of \"off\", \"try\", \"require\"");
+  // The overrun policy: held after 3 late ticks in a row, released after 20 on time, by default.
+  assert_int_equal(defaults.overrun.hold_after_ticks, 3);
+  assert_int_equal(defaults.overrun.release_after_ticks, 20);
+  assert_string_equal(
+      load("agent_id = 1\n[loop]\noverrun_hold_after_ticks = 0\noverrun_release_after_ticks = 7\n", s).c_str(), "");
+  assert_int_equal(s.overrun.hold_after_ticks, 0);
+  assert_int_equal(s.overrun.release_after_ticks, 7);
+  expect_error("agent_id = 1\n[loop]\noverrun_release_after_ticks = 0\n", "agent.toml:3:", "must be in 1..10000");
+  expect_error("agent_id = 1\n[loop]\noverrun_hold_after_ticks = -1\n", "agent.toml:3:", "must be in 0..10000");
 }
 
 void defaults_need_only_an_id(void** /*state*/) {

@@ -231,7 +231,9 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   if (!has_id && root.get("agent_id") == nullptr && !overrides.agent_id) r.error_in_file("'agent_id' is required");
 
   const toml::table* loop = r.sub(root, "loop");
-  if (loop != nullptr) r.check_keys(*loop, "loop", {"clock", "period_s", "lock_memory", "priority", "cpu"});
+  if (loop != nullptr) r.check_keys(*loop, "loop",
+                                  {"clock", "period_s", "lock_memory", "priority", "cpu", "overrun_hold_after_ticks",
+                                   "overrun_release_after_ticks"});
   const int clock = r.choice(loop, "loop", "clock", {"lockstep", "monotonic"});
   if (clock >= 0) s.clock = static_cast<ClockKind>(clock);
   r.number(loop, "loop", "period_s", Bound::positive, s.period_s);
@@ -243,6 +245,13 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   }
   std::int64_t cpu = s.realtime.cpu;
   if (r.integer(loop, "loop", "cpu", -1, 1023, cpu)) s.realtime.cpu = static_cast<std::int32_t>(cpu);
+  std::int64_t ticks = 0;
+  if (r.integer(loop, "loop", "overrun_hold_after_ticks", 0, kMaxOverrunTicks, ticks)) {
+    s.overrun.hold_after_ticks = static_cast<std::int32_t>(ticks);
+  }
+  if (r.integer(loop, "loop", "overrun_release_after_ticks", 1, kMaxOverrunTicks, ticks)) {
+    s.overrun.release_after_ticks = static_cast<std::int32_t>(ticks);
+  }
 
   const toml::table* dds = r.sub(root, "dds");
   if (dds != nullptr) r.check_keys(*dds, "dds", {"domain_id"});

@@ -1,5 +1,6 @@
 #include "dfcov/agent/agent_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dfcov/agent/base_motion.hpp"
@@ -209,7 +210,21 @@ void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
   const bool overrun = overruns > counters_.loop_overruns;
   counters_.loop_overruns = overruns;
   tick_faults_ = overrun ? kFaultLoopOverrun : 0u;
+  update_overrun_hold(overrun);
   tick(t_s, 0, false);
+}
+
+void AgentLoop::update_overrun_hold(bool late) {
+  std::int32_t& streak = late ? late_ticks_in_a_row_ : timely_ticks_in_a_row_;
+  if (streak < kMaxOverrunTicks) ++streak;
+  (late ? timely_ticks_in_a_row_ : late_ticks_in_a_row_) = 0;
+  const OverrunPolicy& policy = settings_.overrun;
+  if (policy.hold_after_ticks > 0 && late_ticks_in_a_row_ >= policy.hold_after_ticks) overrun_hold_ = true;
+  if (overrun_hold_ && timely_ticks_in_a_row_ >= policy.release_after_ticks) overrun_hold_ = false;
+}
+
+void AgentLoop::note_cycle_ns(std::int64_t cycle_ns) {
+  if (cycle_ns > worst_cycle_ns_) worst_cycle_ns_ = cycle_ns;
 }
 
 double AgentLoop::monotonic_time_s(double now_s) {
@@ -332,6 +347,7 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   // A law fed a wrong velocity would push the robot anywhere: held still until it is known.
   if (!velocity_known) stop_by_rule(kFaultVelocityUnknown, counters_.velocity_unknown_ticks);
   if (!update_team_heard()) stop_by_rule(kFaultTeamIncomplete, counters_.team_wait_ticks);
+  if (overrun_hold_) stop_by_rule(kFaultOverrunHold, counters_.overrun_hold_ticks);
   take_estops();
   if (estopped()) stop_by_rule(kFaultEStop, counters_.estop_ticks);
   act(command, t_s, hold);
@@ -393,6 +409,8 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.mode = static_cast<std::uint8_t>(mode_);
   status.local_error = report.xi_local;
   status.loop_overruns = static_cast<std::uint32_t>(counters_.loop_overruns);
+  constexpr std::int64_t kMaxMicroseconds = 0xffffffffLL;
+  status.worst_cycle_us = static_cast<std::uint32_t>(std::min(worst_cycle_ns_ / 1000, kMaxMicroseconds));
   status.faults = faults_;
   status.rejected_samples = verdicts_.rejected();
   status.controller_errors = static_cast<std::uint32_t>(counters_.controller_errors);

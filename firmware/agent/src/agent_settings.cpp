@@ -49,6 +49,11 @@ Status validate(const AgentSettings& settings) {
   if (!positive(settings.comms.neighbour_timeout_s)) return Status::invalid_argument;
   if (settings.comms.tiles_per_tick < 0 || settings.comms.tiles_per_tick > kMaxTilesPerTick) return Status::invalid_argument;
   if (settings.comms.wait_for_neighbours > kMaxWaitForNeighbours) return Status::invalid_argument;
+  const OverrunPolicy& o = settings.overrun;
+  if (o.hold_after_ticks < 0 || o.hold_after_ticks > kMaxOverrunTicks || o.release_after_ticks < 1 ||
+      o.release_after_ticks > kMaxOverrunTicks) {
+    return Status::invalid_argument;
+  }
   if (!is_finite(settings.start)) return Status::not_finite;
   if (settings.robot.id != settings.agent_id || settings.robot.period_s != settings.period_s) {
     return Status::invalid_argument;

@@ -47,7 +47,9 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
               static_cast<unsigned long long>(c.consensus_states_held),
               static_cast<unsigned long long>(c.consensus_states_dropped),
               static_cast<unsigned long long>(c.consensus_states_late), loop.lambda2_estimate());
-  std::printf(" estop_ticks=%llu", static_cast<unsigned long long>(c.estop_ticks));
+  std::printf(" estop_ticks=%llu overrun_hold_ticks=%llu worst_cycle_us=%lld", static_cast<unsigned long long>(c.estop_ticks),
+              static_cast<unsigned long long>(c.overrun_hold_ticks),
+              static_cast<long long>(loop.worst_cycle_ns() / 1000));
   std::printf(" velocity_unknown_ticks=%llu wrench_refusals=%llu", static_cast<unsigned long long>(c.velocity_unknown_ticks),
               static_cast<unsigned long long>(c.wrench_refusals));
   std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
@@ -117,13 +119,19 @@ int main(int argc, char** argv) {
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {
     // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock.
-    while (g_stop_requested == 0) (void)g_loop.serve_lockstep();
+    while (g_stop_requested == 0) {
+      const std::int64_t start_ns = runtime::monotonic_now_ns();
+      // It waits only when it did not tick, so a tick's time is its cycle.
+      if (g_loop.serve_lockstep()) g_loop.note_cycle_ns(runtime::monotonic_now_ns() - start_ns);
+    }
   } else {
     // One call per consensus round: every R-th is the control tick (AgentLoop::tick_monotonic).
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(agent::monotonic_timer_period_s(settings) * 1e9));
     while (g_stop_requested == 0) {
       timer.wait_next();
+      const std::int64_t woke_ns = runtime::monotonic_now_ns();
       g_loop.tick_monotonic(runtime::monotonic_now_s(), timer.overruns());
+      g_loop.note_cycle_ns(runtime::monotonic_now_ns() - woke_ns);
     }
   }
   g_loop.shutdown();

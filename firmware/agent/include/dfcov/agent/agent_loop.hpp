@@ -54,6 +54,7 @@ struct LoopCounters {
   std::uint64_t velocity_unknown_ticks = 0;
   std::uint64_t wrench_refusals = 0;
   std::uint64_t team_wait_ticks = 0;  // monotonic: ticks held still until the team was heard
+  std::uint64_t overrun_hold_ticks = 0;  // monotonic: ticks held still by the overrun policy
 };
 
 // The period of dfagent's timer in monotonic mode: the control period divided into its
@@ -87,6 +88,10 @@ class AgentLoop {
   // `overruns` is the timer's count so far. Every consensus_rounds()-th call is a control tick
   // (which runs round 0), the calls between run the period's other rounds.
   void tick_monotonic(double now_s, std::uint64_t overruns);
+  // How long the call that just returned took (its caller's clock, from the wake-up): the worst
+  // goes out in AgentStatus.worst_cycle_us.
+  void note_cycle_ns(std::int64_t cycle_ns);
+  std::int64_t worst_cycle_ns() const { return worst_cycle_ns_; }
 
   // Orderly stop frames for the drives (when there is a base), then the DDS link. Idempotent.
   void shutdown();
@@ -136,12 +141,17 @@ class AgentLoop {
   template <typename T>
   void publish(const T& message);
   bool update_team_heard();
+  void update_overrun_hold(bool late);
 
   AgentSettings settings_{};
   bool set_up_ = false;
   bool joined_ = false;
   bool descriptor_announced_ = false;  // lockstep: our descriptor went out with the mission
   bool team_heard_ = false;
+  std::int64_t worst_cycle_ns_ = 0;
+  std::int32_t late_ticks_in_a_row_ = 0;    // monotonic control ticks after an overrun
+  std::int32_t timely_ticks_in_a_row_ = 0;  // and on time
+  bool overrun_hold_ = false;
   bool shut_down_ = false;
   std::uint64_t ready_polls_ = 0;  // polls since StepDone{0} without a SimClock
 

@@ -65,12 +65,23 @@ struct CommsSettings {
   std::uint16_t wait_for_neighbours = 0;
 };
 
+// Monotonic clock: what the loop does when its ticks come late (docs/agent.md, "Overruns"). A
+// late tick leaves the last command on for longer than the period the safety guard assumed, so
+// after `hold_after_ticks` control ticks in a row that followed an overrun the robot is held
+// still, until `release_after_ticks` ticks in a row have come on time.
+struct OverrunPolicy {
+  std::int32_t hold_after_ticks = 3;      // 0: never hold (only the fault bit)
+  std::int32_t release_after_ticks = 20;  // ≥ 1
+};
+inline constexpr std::int32_t kMaxOverrunTicks = 10000;
+
 struct AgentSettings {
   std::uint16_t agent_id = 0;
   ClockKind clock = ClockKind::lockstep;
   double period_s = 0.05;
   // Memory locking, SCHED_FIFO priority and CPU of the loop ([loop] lock_memory, priority, cpu).
   runtime::RealtimeSettings realtime{};
+  OverrunPolicy overrun{};
   std::uint32_t domain_id = 0;
   CanSettings can{};
   // id, period, adf, dynamics, steering, limits, radii, guard share, switching; gains stay at

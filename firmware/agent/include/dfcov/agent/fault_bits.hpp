@@ -23,6 +23,9 @@ enum FaultBit : std::uint32_t {
   // fewer than comms.wait_for_neighbours others have ever been heard: held still, since the safety
   // guard cannot keep clear of a body it does not know (docs/agent.md, "Waiting for the team").
   kFaultTeamIncomplete = 1u << 10,
+  // Monotonic: ticks kept coming late (OverrunPolicy): held still until they come on time again
+  // (docs/agent.md, "Overruns").
+  kFaultOverrunHold = 1u << 11,
 };
 
 // The name of each bit, for logs and the operator's monitor (dfmonitor): one table, beside the
@@ -44,6 +47,7 @@ inline constexpr FaultBitName kFaultBitNames[] = {
     {kFaultVelocityUnknown, "velocity_unknown"},
     {kFaultIdConflict, "id_conflict"},
     {kFaultTeamIncomplete, "team_incomplete"},
+    {kFaultOverrunHold, "overrun_hold"},
 };
 
 }  // namespace dfcov::agent

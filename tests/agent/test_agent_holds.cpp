@@ -1,9 +1,12 @@
-// comms.wait_for_neighbours (docs/agent.md, "Waiting for the team"): an agent does not move until it has
+// The loop's stops by rule (docs/agent.md).
+// comms.wait_for_neighbours ("Waiting for the team"): an agent does not move until it has
 // heard every other member's descriptor, because its safety guard cannot keep clear of a body
 // it has never heard of (over a lossy radio, DDS discovery can leave two robots strangers for
 // seconds). Lockstep: no StepDone{0} ("ready") while a member is missing, so the world's join
 // waits; ready once the last descriptor arrives. Monotonic: every tick before that is a stop
 // with the team_incomplete fault, and the robot drives from the first tick after it.
+// The overrun policy ("Overruns"): ticks that keep coming late hold the robot still, from the
+// hold_after_ticks-th late tick in a row until release_after_ticks ticks in a row were on time.
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -21,6 +24,8 @@ using dfcov::Status;
 using dfcov::agent::AgentLoop;
 using dfcov::agent::AgentSettings;
 using dfcov::agent::ClockKind;
+using dfcov::agent::kFaultLoopOverrun;
+using dfcov::agent::kFaultOverrunHold;
 using dfcov::agent::kFaultTeamIncomplete;
 using dfcov::dds::DdsLink;
 using dfcov::dds::LinkConfig;
@@ -146,12 +151,75 @@ void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
   loop->shutdown();
 }
 
+void late_ticks_hold_the_robot_until_they_come_on_time(void** /*state*/) {
+  const std::uint32_t domain = dfcov::test::private_domain_id();
+  auto loop = std::make_unique<AgentLoop>();
+  AgentSettings settings = settings_for(domain, ClockKind::monotonic, 0);
+  settings.overrun.hold_after_ticks = 3;
+  settings.overrun.release_after_ticks = 5;
+  assert_int_equal(static_cast<int>(loop->setup(settings)), static_cast<int>(Status::ok));
+  auto peer2 = peer_link(domain, 2);
+  assert_true(peer2 != nullptr);
+  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
+
+  const double timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
+  double now_s = 100.0;
+  std::uint64_t overruns = 0;
+  // One control tick; `late`: the timer missed a period before it.
+  const auto tick = [&](bool late) {
+    if (late) ++overruns;
+    loop->tick_monotonic(now_s, overruns);
+    now_s += timer_period_s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  };
+  for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick(false);
+  assert_true(loop->has_mission());
+  for (int i = 0; i < 5; ++i) tick(false);
+  assert_true(moved_m(*loop) > 0.0);
+  // Two late ticks: flagged, still driving.
+  double before_m = moved_m(*loop);
+  tick(true);
+  tick(true);
+  assert_true((loop->faults() & kFaultLoopOverrun) != 0);
+  assert_true((loop->faults() & kFaultOverrunHold) == 0);
+  assert_true(moved_m(*loop) != before_m);
+  // The third in a row: held, and held through four timely ticks.
+  tick(true);
+  assert_true((loop->faults() & kFaultOverrunHold) != 0);
+  const dfcov::Pose held = loop->pose();
+  for (int i = 0; i < 4; ++i) {
+    tick(false);
+    assert_true((loop->faults() & kFaultOverrunHold) != 0);
+    assert_true((loop->faults() & kFaultLoopOverrun) == 0);
+  }
+  assert_true(loop->pose().x_m == held.x_m && loop->pose().y_m == held.y_m && loop->pose().theta_rad == held.theta_rad);
+  assert_int_equal(loop->counters().overrun_hold_ticks, 5);
+  // The fifth timely tick releases it.
+  before_m = moved_m(*loop);
+  for (int i = 0; i < 3; ++i) tick(false);
+  assert_true((loop->faults() & kFaultOverrunHold) == 0);
+  assert_true(moved_m(*loop) != before_m);
+  assert_int_equal(loop->counters().overrun_hold_ticks, 5);
+  // A late tick between timely ones starts the count again: two late, one timely, two late.
+  tick(true);
+  tick(true);
+  tick(false);
+  tick(true);
+  tick(true);
+  assert_true((loop->faults() & kFaultOverrunHold) == 0);
+  loop->note_cycle_ns(1234567);
+  loop->note_cycle_ns(1000);
+  assert_int_equal(loop->worst_cycle_ns(), 1234567);
+  loop->shutdown();
+}
+
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(lockstep_is_not_ready_until_the_whole_team_is_heard),
       cmocka_unit_test(monotonic_holds_still_until_the_whole_team_is_heard),
+      cmocka_unit_test(late_ticks_hold_the_robot_until_they_come_on_time),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
