@@ -22,8 +22,8 @@ using namespace dfcov::monitor;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// id state mode x_m y_m theta_deg speed_mps xi age_s overruns rejected bad faults drives
-constexpr std::size_t kColumns = 14;
+// id state mode x_m y_m theta_deg speed_mps xi age_s overruns worst_us rejected bad faults drives
+constexpr std::size_t kColumns = 15;
 
 std::vector<std::string> tokens(const std::string& line) {
   std::istringstream in(line);
@@ -128,7 +128,7 @@ void bad_samples_are_counted_and_never_shown(void** /*state*/) {
   assert_int_equal(t.size(), kColumns);
   assert_string_equal(t[3].c_str(), "1.00");
   assert_string_equal(t[7].c_str(), "12.5");
-  assert_string_equal(t[11].c_str(), "5");
+  assert_string_equal(t[12].c_str(), "5");
 
   // A bad first sample makes a row with nothing known, which still has every column.
   table.on_pose(pose(9, kNaN, kNaN, kNaN), 1.0);
@@ -145,6 +145,7 @@ void huge_values_keep_the_columns(void** /*state*/) {
   table.on_pose(pose(2, 1e-300, -1e300, 1e300, -1e10), 0.0);  // speed overflows to +inf
   StatusSample s = status(2, -1.7e308);
   s.loop_overruns = 0xffffffffu;
+  s.worst_cycle_us = 0xfffffffeu;
   s.rejected_samples = 0xffffffffu;
   s.faults = 0xffffffffu;
   s.mode = 250;
@@ -155,12 +156,13 @@ void huge_values_keep_the_columns(void** /*state*/) {
   assert_string_equal(t[2].c_str(), "coverage");  // the pose's mode wins over the status's 250
   assert_true(t[3].find('e') != std::string::npos);
   assert_string_equal(t[9].c_str(), "4294967295");
+  assert_string_equal(t[10].c_str(), "4294967294");
   // The fixed columns end where an ordinary line's do: nothing shifted.
   RobotTable small;
   small.on_pose(pose(2, 0.0, 1.0, 1.0), 0.0);
   small.on_status(status(2, 1.0), 0.0);
   const std::string ordinary = robot_line(small.rows().at(0), at(0.0));
-  assert_int_equal(end_of_token(line, 11), end_of_token(ordinary, 11));
+  assert_int_equal(end_of_token(line, 12), end_of_token(ordinary, 12));
 }
 
 void robots_beyond_capacity_are_counted_not_shown(void** /*state*/) {
@@ -212,7 +214,7 @@ void faults_and_drives_are_named(void** /*state*/) {
   table.on_status(s, 0.0);
   const std::vector<std::string> t = tokens(robot_line(table.rows().at(0), at(0.0)));
   assert_int_equal(t.size(), kColumns);
-  assert_string_equal(t[13].c_str(), "9:state?/reason?,2:FAULT/drive_error/0x02000000,3:FAULT/drive_silent");
+  assert_string_equal(t[14].c_str(), "9:state?/reason?,2:FAULT/drive_error/0x02000000,3:FAULT/drive_silent");
 }
 
 void fields_stay_in_their_width(void** /*state*/) {

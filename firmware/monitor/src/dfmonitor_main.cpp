@@ -1,6 +1,6 @@
 // dfmonitor: an operator's live view of a fleet on a DDS domain (docs/monitor.md). It reads
 // AgentPose and AgentStatus, as any robot of the team or the simulator would, and shows one
-// line per robot, redrawn every --refresh-s: mode, pose, speed, ξ_i, overruns, rejected
+// line per robot, redrawn every --refresh-s: mode, pose, speed, ξ_i, overruns, worst cycle, rejected
 // samples, faults, each drive's state and error, and how long ago it was last heard; a robot
 // heard from nothing for longer than --silent-after-s is marked SILENT. It writes nothing to
 // the domain.

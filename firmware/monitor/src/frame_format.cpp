@@ -45,7 +45,8 @@ std::string column_line() {
   return right_field("id", kId) + text_field("state", kState) + text_field("mode", kMode) +
          right_field("x_m", kPosition) + right_field("y_m", kPosition) + right_field("theta_deg", kTheta) +
          right_field("speed_mps", kSpeed) + right_field("xi", kXi) + right_field("age_s", kAge) +
-         right_field("overruns", kCount) + right_field("rejected", kCount) + right_field("bad", kBad) +
+         right_field("overruns", kCount) + right_field("worst_us", kCount) + right_field("rejected", kCount) +
+         right_field("bad", kBad) +
          " faults drives";
 }
 
@@ -68,9 +69,10 @@ std::string robot_line(const RobotRow& row, const FrameContext& context) {
   text += general_field(status != nullptr ? status->local_error : kNotKnown, kXi, 5);
   text += number_field(age_s(row, context.now_s), kAge, 2);
   if (status != nullptr) {
-    text += count_field(status->loop_overruns, kCount) + count_field(status->rejected_samples, kCount);
+    text += count_field(status->loop_overruns, kCount) + count_field(status->worst_cycle_us, kCount) +
+            count_field(status->rejected_samples, kCount);
   } else {
-    text += right_field("-", kCount) + right_field("-", kCount);
+    text += right_field("-", kCount) + right_field("-", kCount) + right_field("-", kCount);
   }
   text += count_field(row.bad_samples, kBad);
   text += " " + (status != nullptr ? fault_names(status->faults) : std::string("-"));

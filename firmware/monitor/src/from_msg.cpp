@@ -22,6 +22,7 @@ StatusSample from_msg(const dfcov_msg_AgentStatus& m) {
   s.mode = m.mode;
   s.local_error = m.local_error;
   s.loop_overruns = m.loop_overruns;
+  s.worst_cycle_us = m.worst_cycle_us;
   s.faults = m.faults;
   s.rejected_samples = m.rejected_samples;
   s.controller_errors = m.controller_errors;

@@ -32,6 +32,7 @@ struct StatusSample {
   std::uint8_t mode = 0;
   double local_error = 0.0;  // ξ_i
   std::uint32_t loop_overruns = 0;
+  std::uint32_t worst_cycle_us = 0;  // the agent's longest tick since start
   std::uint32_t faults = 0;  // agent/fault_bits.hpp
   std::uint32_t rejected_samples = 0;
   std::uint32_t controller_errors = 0;
