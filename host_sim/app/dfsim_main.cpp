@@ -197,6 +197,14 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
     for (const auto& a : processes.agents) peak_kb = std::max(peak_kb, a.peak_rss_kb);
     std::printf("%s: dfagent peak RSS %ld kB (largest of %zu agents)\n", scenario.name.c_str(), peak_kb,
                 processes.agents.size());
+    // Two periods behind: the robots' commands ran noticeably longer than they meant.
+    if (processes.realtime_lag_max_s > 2.0 * scenario.period_s) {
+      std::fprintf(stderr,
+                   "dfsim: warning: the world fell up to %.2f s behind the wall clock; each robot's latest command "
+                   "was applied for longer than it meant, so this run does not describe real robots "
+                   "(docs/processes.md, \"Real-time mode\")\n",
+                   processes.realtime_lag_max_s);
+    }
   }
 #endif
   const auto& last = result.log.metrics.back();

@@ -326,7 +326,11 @@ std::string World::join() {
       for (const WorldAgent& a : agents_) {
         if (a.last_step_done < 0) missing += " " + std::to_string(a.id);
       }
-      return "agents not ready after " + std::to_string(options_.join_timeout_s) + " s:" + missing;
+      // An agent is ready once it has its mission and has heard every other agent (docs/agent.md,
+      // "Waiting for the team"); its log's end line says how many it knew.
+      return "agents not ready after " + std::to_string(options_.join_timeout_s) + " s:" + missing +
+             " (each waits for its mission and for every other agent's descriptor; see " + options_.out_dir +
+             "/agents)";
     }
     (void)link.wait_arrival(seen, kLookEvery_ns);
   }
@@ -481,6 +485,7 @@ std::string World::run(const ProgressFn& progress) {
 
   if (const std::string e = prepare(); !e.empty()) return e;
   if (const std::string e = join(); !e.empty()) return e;
+  if (options_.realtime) result_.realtime_lag_max_s = 0.0;
 
   const double period_s = scenario_.period_s;
   const std::int64_t total_steps = step_of(scenario_.duration_s, period_s);
@@ -503,8 +508,11 @@ std::string World::run(const ProgressFn& progress) {
       link_.link().release_wakes();
       // 2. The agents tick (lockstep), or the world just keeps the wall-clock pace.
       if (options_.realtime) {
-        std::this_thread::sleep_until(loop_start + std::chrono::duration_cast<Clock::duration>(
-                                                       std::chrono::duration<double>(t_s + period_s)));
+        const auto due = loop_start + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(t_s + period_s));
+        const double lag_s = std::chrono::duration<double>(Clock::now() - due).count();
+        result_.realtime_lag_max_s = std::fmax(result_.realtime_lag_max_s, lag_s > 0.0 ? lag_s : 0.0);
+        std::this_thread::sleep_until(due);
         take_agent_messages();
         for (WorldAgent& a : agents_) {
           if (!a.outcome.dead && !a.process->alive()) mark_dead(a, t_s);

@@ -78,6 +78,10 @@ struct ProcessResult {
   // partition binds (firmware/dds partitions.hpp), and writers found speaking for a held id.
   std::uint64_t world_wrong_partition = 0;
   std::uint64_t world_id_conflicts = 0;
+  // --realtime: how far the world fell behind the wall clock at worst (0 when it kept the pace;
+  // NaN in lockstep). A world that falls behind applies each robot's latest command for longer
+  // than the robot meant, so such a run does not describe real robots (docs/processes.md).
+  double realtime_lag_max_s = std::numeric_limits<double>::quiet_NaN();
   std::string error;  // empty on success
 };
 

@@ -78,6 +78,9 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                     {"actuation", result.ideal_actuation ? "ideal" : "drives"},
                     {"agent_peak_rss_kb_max", peak_rss_kb},
                     {"secure", result.secure},
+                    {"realtime_lag_max_s", std::isfinite(result.realtime_lag_max_s)
+                                               ? nlohmann::json(result.realtime_lag_max_s)
+                                               : nlohmann::json(nullptr)},
                     {"world_link", {{"wrong_partition", result.world_wrong_partition},
                                     {"id_conflicts", result.world_id_conflicts}}},
                     {"agents", agents}};

@@ -54,6 +54,7 @@ void ideal_processes_cover_like_in_process(void** /*state*/) {
               xi_pr, cov_in, cov_pr, sp["real_time_factor"].get<double>());
   assert_true(std::fabs(xi_in - xi_pr) <= 0.05);
   assert_true(std::fabs(cov_in - cov_pr) <= 0.10);
+  assert_true(sp["processes"]["realtime_lag_max_s"].is_null());
 }
 
 void realtime_without_drives_deploys_like_in_process(void** /*state*/) {
@@ -74,9 +75,13 @@ void realtime_without_drives_deploys_like_in_process(void** /*state*/) {
   assert_true(std::fabs(xi_rt - xi_in) <= 0.10);
   assert_true(rt["run"]["min_pair_distance"].get<double>() >= 0.5);
   assert_int_equal(rt["run"]["max_collisions"].get<long>(), 0);
+  // How far the world fell behind the wall clock is reported (a lockstep run has none).
+  assert_true(rt["processes"]["realtime_lag_max_s"].is_number());
+  assert_true(rt["processes"]["realtime_lag_max_s"].get<double>() >= 0.0);
   for (const auto& [id, agent] : rt["processes"]["agents"].items()) {
     assert_true(agent["loop_overruns"].is_number_integer());
     assert_true(agent["steps_done"].get<long>() > 0);  // its StepDones carried the commands
+    assert_true(agent["worst_cycle_us"].get<long>() > 0);  // dfagent timed its ticks
   }
 }
 
