@@ -115,36 +115,48 @@ void lockstep_is_not_ready_until_the_whole_team_is_heard(void** /*state*/) {
   loop->shutdown();
 }
 
-void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
-  const std::uint32_t domain = dfcov::test::private_domain_id();
-  auto loop = std::make_unique<AgentLoop>();
-  const AgentSettings settings = settings_for(domain, ClockKind::monotonic, 1);
-  assert_int_equal(static_cast<int>(loop->setup(settings)), static_cast<int>(Status::ok));
-  auto peer2 = peer_link(domain, 2);
-  assert_true(peer2 != nullptr);
-  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
-
-  const double timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
+// A monotonic agent ticked by hand, with a peer's link that sent it a deployment mission.
+struct MonotonicAgent {
+  std::unique_ptr<AgentLoop> loop = std::make_unique<AgentLoop>();
+  std::unique_ptr<DdsLink> peer2;
+  double timer_period_s = 0.0;
   double now_s = 100.0;
-  const auto tick = [&] {
-    loop->tick_monotonic(now_s, 0);
+  std::uint64_t overruns = 0;
+
+  // Set up, mission sent and applied.
+  bool start(const AgentSettings& settings) {
+    if (!is_ok(loop->setup(settings))) return false;
+    peer2 = peer_link(settings.domain_id, 2);
+    if (peer2 == nullptr || !is_ok(peer2->publish(dfcov::test::mission_msg(1, 0)))) return false;
+    timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
+    for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick();
+    return loop->has_mission();
+  }
+  // One control tick; `late`: the timer missed a period before it.
+  void tick(bool late = false) {
+    if (late) ++overruns;
+    loop->tick_monotonic(now_s, overruns);
     now_s += timer_period_s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  };
-  for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick();
-  assert_true(loop->has_mission());
-  for (int i = 0; i < 40; ++i) tick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+};
+
+void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
+  MonotonicAgent agent;
+  assert_true(agent.start(settings_for(dfcov::test::private_domain_id(), ClockKind::monotonic, 1)));
+  AgentLoop* loop = agent.loop.get();
+  for (int i = 0; i < 40; ++i) agent.tick();
   // Uniform deployment from a corner of the area pulls hard; only the wait keeps it there.
   assert_true((loop->faults() & kFaultTeamIncomplete) != 0);
   assert_true(loop->counters().team_wait_ticks >= 40);
   assert_true(moved_m(*loop) == 0.0);
   assert_int_equal(static_cast<int>(loop->mode()), static_cast<int>(dfcov::ctrl::Mode::stopped));
 
-  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::peer_descriptor(2))), 0);
-  for (int i = 0; i < 4000 && !loop->team_heard(); ++i) tick();
+  assert_int_equal(static_cast<int>(agent.peer2->publish(dfcov::test::peer_descriptor(2))), 0);
+  for (int i = 0; i < 4000 && !loop->team_heard(); ++i) agent.tick();
   assert_true(loop->team_heard());
   const std::uint64_t waited = loop->counters().team_wait_ticks;
-  for (int i = 0; i < 20; ++i) tick();
+  for (int i = 0; i < 20; ++i) agent.tick();
   assert_true((loop->faults() & kFaultTeamIncomplete) == 0);
   assert_int_equal(loop->counters().team_wait_ticks, waited);
   assert_true(moved_m(*loop) > 0.05);
@@ -152,28 +164,13 @@ void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
 }
 
 void late_ticks_hold_the_robot_until_they_come_on_time(void** /*state*/) {
-  const std::uint32_t domain = dfcov::test::private_domain_id();
-  auto loop = std::make_unique<AgentLoop>();
-  AgentSettings settings = settings_for(domain, ClockKind::monotonic, 0);
+  AgentSettings settings = settings_for(dfcov::test::private_domain_id(), ClockKind::monotonic, 0);
   settings.overrun.hold_after_ticks = 3;
   settings.overrun.release_after_ticks = 5;
-  assert_int_equal(static_cast<int>(loop->setup(settings)), static_cast<int>(Status::ok));
-  auto peer2 = peer_link(domain, 2);
-  assert_true(peer2 != nullptr);
-  assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
-
-  const double timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
-  double now_s = 100.0;
-  std::uint64_t overruns = 0;
-  // One control tick; `late`: the timer missed a period before it.
-  const auto tick = [&](bool late) {
-    if (late) ++overruns;
-    loop->tick_monotonic(now_s, overruns);
-    now_s += timer_period_s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  };
-  for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick(false);
-  assert_true(loop->has_mission());
+  MonotonicAgent agent;
+  assert_true(agent.start(settings));
+  AgentLoop* loop = agent.loop.get();
+  const auto tick = [&agent](bool late) { agent.tick(late); };
   for (int i = 0; i < 5; ++i) tick(false);
   assert_true(moved_m(*loop) > 0.0);
   // Two late ticks: flagged, still driving.
