@@ -119,18 +119,16 @@ int main(int argc, char** argv) {
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {
     // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock.
-    while (g_stop_requested == 0) {
-      const std::int64_t start_ns = runtime::monotonic_now_ns();
-      // It waits only when it did not tick, so a tick's time is its cycle.
-      if (g_loop.serve_lockstep()) g_loop.note_cycle_ns(runtime::monotonic_now_ns() - start_ns);
-    }
+    // No cycle times: the world waits for every agent, and each clock read is a system call
+    // under user-mode Linux (no vDSO), on the path lockstep runs most.
+    while (g_stop_requested == 0) (void)g_loop.serve_lockstep();
   } else {
     // One call per consensus round: every R-th is the control tick (AgentLoop::tick_monotonic).
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(agent::monotonic_timer_period_s(settings) * 1e9));
     while (g_stop_requested == 0) {
       timer.wait_next();
       const std::int64_t woke_ns = runtime::monotonic_now_ns();
-      g_loop.tick_monotonic(runtime::monotonic_now_s(), timer.overruns());
+      g_loop.tick_monotonic(1e-9 * static_cast<double>(woke_ns), timer.overruns());
       g_loop.note_cycle_ns(runtime::monotonic_now_ns() - woke_ns);
     }
   }
