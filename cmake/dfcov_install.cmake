@@ -27,7 +27,7 @@ install(FILES ${PROJECT_BINARY_DIR}/dfcovConfig.cmake ${PROJECT_BINARY_DIR}/dfco
 
 # The programs that exist in this build (the cross presets build fewer), and what they read.
 set(DFCOV_INSTALLED_PROGRAMS "")
-foreach(program dfagent dfestop dfbase dfmonitor dfsim dfdrives)
+foreach(program dfagent dfestop dfbase dfmonitor dfsim dfdrives dflaunch)
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     list(APPEND DFCOV_INSTALLED_PROGRAMS ${program})

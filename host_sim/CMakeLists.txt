@@ -64,6 +64,7 @@ set(DFCOV_SIM_HAS_PROCESSES OFF)
 if(DFCOV_BUILD_DDS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(DFCOV_SIM_HAS_PROCESSES ON)
   add_subdirectory(processes)
+  add_subdirectory(launcher)  # dflaunch: the mission for real robots (docs/launcher.md)
 endif()
 
 add_executable(dfsim app/dfsim_main.cpp)

@@ -76,6 +76,7 @@ struct RunOptions {
   bool join_timeout_given = false;
   std::string secure_pki_dir;  // --secure: DDS Security with this PKI (docs/security.md)
   std::string secure_config;   // --secure-config: the template instead of the build's
+  std::string netns_prefix;    // --netns-prefix: agent i in network namespace <prefix><i>
 };
 
 constexpr double kUmlTimeoutStretch = 5.0;
@@ -125,6 +126,10 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
       return kExitBadInput;
     }
     const bool ideal = options.actuation == "ideal";
+    if (!options.netns_prefix.empty() && !ideal) {
+      std::cerr << "dfsim: --netns-prefix needs --actuation ideal (the drives' vcan buses stay in this namespace)\n";
+      return kExitBadInput;
+    }
     std::string prefix = ideal ? std::string() : dfcov::sim::vcan_prefix_from_environment();
     if (prefix.empty() && !ideal) {
       if (!options.quiet) {
@@ -148,6 +153,7 @@ int run(const std::string& path, const std::string& out_dir, const RunOptions& o
     p.ideal_actuation = ideal;
     p.domain_id = options.domain_id;
     p.realtime = options.realtime;
+    p.netns_prefix = options.netns_prefix;
     p.secure_pki_dir = options.secure_pki_dir;
     p.secure_config = options.secure_config;
     p.step_timeout_s = options.step_timeout_given ? options.step_timeout_s : stretch * options.step_timeout_s;
@@ -306,6 +312,8 @@ int main(int argc, char** argv) {
                       "processes: DDS Security with this PKI folder (scripts/make-test-pki.sh, docs/security.md)");
   run_cmd->add_option("--secure-config", options.secure_config,
                       "processes, with --secure: Cyclone configuration template (default: config/cyclonedds-secure.xml)");
+  run_cmd->add_option("--netns-prefix", options.netns_prefix,
+                      "processes, ideal actuation: agent i runs in network namespace <prefix><i> (scripts/netns-team.sh)");
   run_cmd->add_option("--step-timeout-s", options.step_timeout_s, "processes: wall-clock limit for a StepDone");
   run_cmd->add_option("--join-timeout-s", options.join_timeout_s,
                       "processes: wall-clock limit for every agent to be ready");

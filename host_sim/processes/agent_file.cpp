@@ -133,7 +133,7 @@ std::string agent_file_text(const Scenario& scenario, const AgentSpec& agent, co
   o << "# Written by dfsim from " << scenario.source_path << " (docs/processes.md)\n";
   o << "agent_id = " << c.id << "\n\n";
   o << "[loop]\nclock = \"" << (options.realtime ? "monotonic" : "lockstep") << "\"\nperiod_s = " << scenario.period_s
-    << "\n\n";
+    << "\ntime_base = \"simulator\"\nrun_id = " << options.run_id << "\n\n";
   o << "[dds]\ndomain_id = " << options.domain_id << "\n\n";
   o << "[can]\ninterface = \"" << options.can_interface << "\"\n";
   o << "base = \"" << (unicycle ? "differential" : "mecanum") << "\"\n";

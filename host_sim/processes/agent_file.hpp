@@ -14,6 +14,7 @@ struct AgentFileOptions {
   std::uint32_t domain_id = 0;
   bool realtime = false;          // clock = "monotonic" instead of "lockstep"
   double neighbour_timeout_s = 1.0;
+  std::uint64_t run_id = 0;       // the run's SimClock.run_id (docs/time-base.md)
 };
 
 // The base every agent of a dynamics gets: unicycle and dynamic unicycle → differential (nodes

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <sched.h>
 #include <fstream>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -33,11 +34,22 @@ std::vector<std::string> child_environment(const std::vector<std::string>& extra
 }  // namespace
 
 std::string AgentProcess::start(const std::string& executable, const std::vector<std::string>& args,
-                                const std::string& log_path, const std::vector<std::string>& extra_env) {
+                                const std::string& log_path, const std::vector<std::string>& extra_env,
+                                const std::string& netns) {
   if (!reaped_) return "agent already running";
   if (access(executable.c_str(), X_OK) != 0) return "cannot execute " + executable + ": " + std::strerror(errno);
+  // Opened here: the child may only make async-signal-safe calls, and setns(2) is one.
+  int netns_fd = -1;
+  if (!netns.empty()) {
+    const std::string path = "/run/netns/" + netns;
+    netns_fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (netns_fd < 0) return "network namespace " + path + ": " + std::strerror(errno) + " (ip netns add " + netns + ")";
+  }
   const int log_fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (log_fd < 0) return "cannot write " + log_path + ": " + std::strerror(errno);
+  if (log_fd < 0) {
+    if (netns_fd >= 0) close(netns_fd);
+    return "cannot write " + log_path + ": " + std::strerror(errno);
+  }
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(executable.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -50,6 +62,7 @@ std::string AgentProcess::start(const std::string& executable, const std::vector
   const pid_t pid = fork();
   if (pid < 0) {
     close(log_fd);
+    if (netns_fd >= 0) close(netns_fd);
     return std::string("fork failed: ") + std::strerror(errno);
   }
   if (pid == 0) {
@@ -60,10 +73,12 @@ std::string AgentProcess::start(const std::string& executable, const std::vector
     dup2(log_fd, STDERR_FILENO);
     const int null_fd = open("/dev/null", O_RDONLY);
     if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
+    if (netns_fd >= 0 && setns(netns_fd, CLONE_NEWNET) != 0) _exit(126);
     execve(executable.c_str(), argv.data(), envp.data());
     _exit(127);
   }
   close(log_fd);
+  if (netns_fd >= 0) close(netns_fd);
   pid_ = pid;
   reaped_ = false;
   exit_status_ = -1;

@@ -16,9 +16,11 @@ class AgentProcess {
   AgentProcess& operator=(const AgentProcess&) = delete;
 
   // Empty on success, else what failed. `extra_env` ("NAME=value") is added to (or replaces in)
-  // the environment the child inherits.
+  // the environment the child inherits. `netns`: the name of a network namespace
+  // (/run/netns/<name>, `ip netns add`) the child runs in, as a robot on its own host would;
+  // "" = ours.
   std::string start(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path,
-                    const std::vector<std::string>& extra_env = {});
+                    const std::vector<std::string>& extra_env = {}, const std::string& netns = {});
   // True while the child has not exited (reaps it when it has).
   bool alive();
   // The child's peak resident set (VmHWM) in kB while it runs; 0 when it cannot be read.

@@ -73,4 +73,18 @@ std::vector<dfcov_msg_DensityTile> density_tiles(std::uint32_t mission_id, const
   return tiles;
 }
 
+MissionMessages mission_messages(std::uint32_t mission_id, const Scenario& scenario, const ctrl::Mission& mission,
+                                 const std::vector<float>& raster) {
+  MissionMessages out;
+  const bool with_raster = mission.task.density_source == ctrl::DensitySource::raster && !raster.empty();
+  const ctrl::Gains gains = scenario.agents.empty() ? ctrl::Gains{} : scenario.agents.front().config.gains;
+  if (with_raster) out.tiles = density_tiles(mission_id, scenario.grid, raster);
+  out.mission = mission_message(mission_id, mission, gains, scenario.grid, with_raster);
+  return out;
+}
+
+ctrl::Mission retask_mission(const Scenario& scenario, const RetaskSpec& retask) {
+  return {retask.task, scenario.mission.cost};
+}
+
 }  // namespace dfcov::sim

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <random>
 #include <thread>
 #include <unistd.h>
 
@@ -106,6 +107,15 @@ ctrl::Command ideal_command_of(const dfcov_msg_StepDone& done, ctrl::DynamicsKin
   return c;
 }
 
+// Ties the agents to this run's SimClock (docs/time-base.md): positive and within TOML's
+// integers, so the agent file can carry it.
+std::uint64_t draw_run_id() {
+  std::random_device device;
+  const std::uint64_t bits = (static_cast<std::uint64_t>(device()) << 32) ^ device();
+  const std::uint64_t id = bits & 0x7fffffffffffffffULL;
+  return id == 0 ? 1 : id;
+}
+
 const char* pose_mode_name(std::uint8_t mode) {
   return mode <= static_cast<std::uint8_t>(ctrl::Mode::idle) ? ctrl::mode_name(static_cast<ctrl::Mode>(mode))
                                                               : "unknown";
@@ -181,7 +191,8 @@ std::string World::prepare() {
              "of a robot with mass); use --actuation drives";
     }
   }
-  if (const std::string e = link_.start(domain); !e.empty()) return e;
+  result_.run_id = draw_run_id();
+  if (const std::string e = link_.start(domain, result_.run_id); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;
   if (const std::string e = publish_mission(mission_id_, mission_, raster_); !e.empty()) return e;
@@ -195,6 +206,7 @@ std::string World::prepare() {
     file.can_interface = options_.ideal_actuation ? std::string() : options_.can_prefix + std::to_string(i);
     file.domain_id = domain;
     file.realtime = options_.realtime;
+    file.run_id = result_.run_id;
     const std::string path = agent_file_path(options_.out_dir, spec.config.id);
     if (const std::string e = scenario_read::write_file_text(path, agent_file_text(scenario_, spec, file)); !e.empty()) return e;
 
@@ -223,7 +235,8 @@ std::string World::prepare() {
     const std::string log_path = options_.out_dir + "/agents/agent_" + std::to_string(agent.id) + ".log";
     std::vector<std::string> env;
     if (!options_.secure_pki_dir.empty()) env.push_back(agent_identity_env(agent.id));
-    if (const std::string e = agent.process->start(executable, {"--config", path}, log_path, env); !e.empty()) {
+    const std::string netns = options_.netns_prefix.empty() ? std::string() : options_.netns_prefix + std::to_string(i);
+    if (const std::string e = agent.process->start(executable, {"--config", path}, log_path, env, netns); !e.empty()) {
       return "agent " + std::to_string(agent.id) + ": " + e;
     }
     sensors_.emplace_back(spec.sensor, spec.config.id, obstacle_world_);
@@ -232,24 +245,22 @@ std::string World::prepare() {
     agents_.push_back(std::move(agent));
   }
   if (!scenario_.agents.empty()) rounds_ = agent::consensus_rounds(scenario_.agents.front().config.connectivity);
-  for (const RetaskSpec& r : scenario_.retasks) retasks_.push_back({r.at_s, {r.task, scenario_.mission.cost}, r.raster, false});
+  for (const RetaskSpec& r : scenario_.retasks) retasks_.push_back({r.at_s, retask_mission(scenario_, r), r.raster, false});
   fault_done_.assign(scenario_.faults.size(), false);
   return {};
 }
 
 std::string World::publish_mission(std::uint32_t mission_id, const ctrl::Mission& mission,
                                    const std::vector<float>& density) {
-  const bool raster = mission.task.density_source == ctrl::DensitySource::raster && !density.empty();
-  const ctrl::Gains gains = scenario_.agents.empty() ? ctrl::Gains{} : scenario_.agents.front().config.gains;
+  const MissionMessages messages = mission_messages(mission_id, scenario_, mission, density);
   // The tiles first: an agent that has the mission then finds its raster complete.
-  if (raster) {
-    for (const dfcov_msg_DensityTile& tile : density_tiles(mission_id, scenario_.grid, density)) {
+  if (messages.mission.density_tile_count > 0) {
+    for (const dfcov_msg_DensityTile& tile : messages.tiles) {
       if (!link_.publish_density_tile(tile)) return "DensityTile not written";
     }
     if (!link_.flush(dds::Topic::density_tile)) return "DensityTile not written";
   }
-  if (!link_.publish_mission(mission_message(mission_id, mission, gains, scenario_.grid, raster)) ||
-      !link_.flush(dds::Topic::mission)) {
+  if (!link_.publish_mission(messages.mission) || !link_.flush(dds::Topic::mission)) {
     return "Mission not written";
   }
   return {};
@@ -385,8 +396,7 @@ void World::publish_scans(double t_s) {
 void World::run_rounds(std::int64_t step, double t_s) {
   const double period_s = scenario_.period_s;
   for (std::int32_t r = 1; r < rounds_ && g_interrupted == 0; ++r) {
-    (void)link_.publish_clock(
-        {static_cast<unsigned long long>(step), t_s, period_s, static_cast<std::uint8_t>(r)});
+    (void)link_.publish_clock(static_cast<std::uint64_t>(step), t_s, period_s, static_cast<std::uint8_t>(r));
     wait_round(agent::consensus_round_time_s(t_s, period_s, rounds_, r));
   }
 }
@@ -504,7 +514,7 @@ std::string World::run(const ProgressFn& progress) {
         (void)link_.publish_mocap({a.id, t_s, p.x_m, p.y_m, p.theta_rad});
       }
       publish_scans(t_s);
-      (void)link_.publish_clock({static_cast<unsigned long long>(step), t_s, period_s, 0});
+      (void)link_.publish_clock(static_cast<std::uint64_t>(step), t_s, period_s, 0);
       link_.link().release_wakes();
       // 2. The agents tick (lockstep), or the world just keeps the wall-clock pace.
       if (options_.realtime) {

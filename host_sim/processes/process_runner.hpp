@@ -23,6 +23,9 @@ struct ProcessRunOptions {
   bool ideal_actuation = false;
   std::int64_t domain_id = -1;   // < 0: 1 + pid mod 99, so parallel runs stay apart
   bool realtime = false;         // wall-clock pace, agents on their own timers
+  // Agent i (scenario order) runs in network namespace "<prefix><i>": robots on separate hosts
+  // (docs/processes.md, "Robots on separate hosts"). "" = every agent in ours. Ideal actuation only.
+  std::string netns_prefix;
   double step_timeout_s = 2.0;   // wall-clock limit for a StepDone
   double join_timeout_s = 30.0;  // wall-clock limit for every agent's StepDone{0}
   // DDS Security (docs/security.md): a folder made by scripts/make-test-pki.sh; empty: plain.
@@ -82,6 +85,7 @@ struct ProcessResult {
   // NaN in lockstep). A world that falls behind applies each robot's latest command for longer
   // than the robot meant, so such a run does not describe real robots (docs/processes.md).
   double realtime_lag_max_s = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t run_id = 0;  // SimClock.run_id of this run, in every agent file
   std::string error;  // empty on success
 };
 

@@ -78,6 +78,7 @@ std::string add_process_summary(const std::string& summary_path, const ProcessRe
                     {"actuation", result.ideal_actuation ? "ideal" : "drives"},
                     {"agent_peak_rss_kb_max", peak_rss_kb},
                     {"secure", result.secure},
+                    {"run_id", std::to_string(result.run_id)},  // a string: JSON readers lose bits past 2^53
                     {"realtime_lag_max_s", std::isfinite(result.realtime_lag_max_s)
                                                ? nlohmann::json(result.realtime_lag_max_s)
                                                : nlohmann::json(nullptr)},

@@ -11,7 +11,8 @@ using dds::Topic;
 WorldLink::WorldLink() : link_(std::make_unique<dds::DdsLink>()) {}
 WorldLink::~WorldLink() { stop(); }
 
-std::string WorldLink::start(std::uint32_t domain_id) {
+std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id) {
+  run_id_ = run_id;
   dds::LinkConfig config;
   config.agent_id = 0;  // the world writes no agent-keyed topic of its own
   config.domain_id = domain_id;
@@ -64,7 +65,13 @@ bool WorldLink::publish_mocap(const dfcov_msg_MocapPose& pose) {
 bool WorldLink::publish_scan(const dfcov_msg_ProximityScan& scan) {
   return publish_chunked(scan, Topic::proximity_scan, dds::MessageTraits<dfcov_msg_ProximityScan>::kOutboxDepth);
 }
-bool WorldLink::publish_clock(const dfcov_msg_SimClock& clock) {
+bool WorldLink::publish_clock(std::uint64_t step, double time_s, double period_s, std::uint8_t round) {
+  dfcov_msg_SimClock clock{};
+  clock.run_id = run_id_;
+  clock.step = step;
+  clock.time_s = time_s;
+  clock.period_s = period_s;
+  clock.round = round;
   // The link writes (and the agents deliver) a round's MocapPose and ProximityScan before its
   // SimClock.
   return is_ok(link_->publish(clock));

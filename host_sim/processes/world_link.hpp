@@ -16,8 +16,8 @@ class WorldLink {
   WorldLink();
   ~WorldLink();
 
-  // Empty on success, else what failed.
-  std::string start(std::uint32_t domain_id);
+  // Empty on success, else what failed. Every SimClock goes out with `run_id`.
+  std::string start(std::uint32_t domain_id, std::uint64_t run_id);
   void stop();
 
   // Each returns false when the link refused the message or did not get it written in time.
@@ -25,7 +25,7 @@ class WorldLink {
   bool publish_density_tile(const dfcov_msg_DensityTile& tile);
   bool publish_mocap(const dfcov_msg_MocapPose& pose);
   bool publish_scan(const dfcov_msg_ProximityScan& scan);
-  bool publish_clock(const dfcov_msg_SimClock& clock);
+  bool publish_clock(std::uint64_t step, double time_s, double period_s, std::uint8_t round);
   // Waits (wall clock, bounded) until everything published on the topic has been written.
   bool flush(dds::Topic topic, double timeout_s = 1.0);
 
@@ -36,6 +36,7 @@ class WorldLink {
   bool publish_chunked(const T& message, dds::Topic topic, std::size_t depth);
 
   std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
+  std::uint64_t run_id_ = 0;
 };
 
 }  // namespace dfcov::sim

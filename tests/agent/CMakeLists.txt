@@ -41,6 +41,7 @@ if(TARGET dfcov_agent_core)
   dfcov_add_agent_dds_test(NAME test_agent_consensus_rounds SOURCES test_agent_consensus_rounds.cpp
                            LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_agent_holds SOURCES test_agent_holds.cpp LIBS dfcov_agent_loop)
+  dfcov_add_agent_dds_test(NAME test_agent_time_base SOURCES test_agent_time_base.cpp LIBS dfcov_agent_loop)
   # The loop tests above run in the cross build under qemu too (the loop and its DDS link on the
   # target's libddsc). The process tests are native only: under qemu a test cannot start the
   # aarch64 dfagent as its child (the kernel runs a foreign ELF only through binfmt_misc, which a
@@ -66,5 +67,20 @@ if(TARGET dfcov_agent_core AND TARGET dfdrives)
   add_dependencies(test_dfagent_can dfagent dfdrives)
   get_test_property(test_dfagent_can ENVIRONMENT _env)
   set_tests_properties(test_dfagent_can PROPERTIES
+    ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV};DFCOV_VCAN_COUNT=1" TIMEOUT 180)
+endif()
+
+# The loop's allocation proof with drives: AgentLoop on its monotonic timer over vcan against the
+# emulated drives (DriveBank, in the test's process), a peer's DdsLink, an EStop, a silent drive.
+if(TARGET dfcov_agent_loop AND TARGET dfcov_sim_drives)
+  dfcov_add_test(NAME test_agent_loop_allocation_can
+                 SOURCES test_agent_loop_allocation_can.cpp ${PROJECT_SOURCE_DIR}/tests/dds/thread_counting_allocator.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/support/heap_interposer.cpp
+                 LIBS dfcov_agent_loop dfcov_sim_drives dfcov_runtime
+                 LABELS dds agent vcan RUNNER ${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh)
+  target_include_directories(test_agent_loop_allocation_can PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds
+                             ${PROJECT_SOURCE_DIR}/tests/vcan ${PROJECT_SOURCE_DIR}/host_sim)
+  get_test_property(test_agent_loop_allocation_can ENVIRONMENT _env)
+  set_tests_properties(test_agent_loop_allocation_can PROPERTIES
     ENVIRONMENT "${_env};${DFCOV_CYCLONEDDS_ENV};DFCOV_VCAN_COUNT=1" TIMEOUT 180)
 endif()

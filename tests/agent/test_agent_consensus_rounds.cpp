@@ -163,7 +163,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
     (void)link.publish(pose);
     // The peer's round 0 goes out before the agent ticks: the agent must hold it back.
     peer.round(t_s, has_newest ? &newest : nullptr, link);
-    (void)link.publish(dfcov_msg_SimClock{k, t_s, kPeriod_s, 0});
+    (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, 0});
     if (!wait_taking(link, played, last_done, [&] { return last_done >= k && has_state_at(played, t_s); })) {
       played.stuck = true;
       progress.stuck.store(true);
@@ -173,7 +173,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
       const double round_s = dfcov::agent::consensus_round_time_s(t_s, kPeriod_s, kRounds, r);
       const dfcov_msg_ConnectivityState previous = played.agent_states.back();
       peer.round(round_s, &previous, link);
-      (void)link.publish(dfcov_msg_SimClock{k, t_s, kPeriod_s, static_cast<std::uint8_t>(r)});
+      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, static_cast<std::uint8_t>(r)});
       if (!wait_taking(link, played, last_done, [&] { return has_state_at(played, round_s); })) {
         played.stuck = true;
         progress.stuck.store(true);
@@ -184,7 +184,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
     // the next step's clock can replace it in the one-deep clock outbox.
     if (k == kSteps / 2) {
       const std::uint64_t written = link.counters(Topic::sim_clock).written;
-      (void)link.publish(dfcov_msg_SimClock{k, t_s, kPeriod_s, kRounds});
+      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, kRounds});
       (void)dfcov::test::wait_until([&] { return link.counters(Topic::sim_clock).written > written; }, [] {}, 0.001);
     }
     newest = played.agent_states.back();

@@ -387,6 +387,34 @@ void the_loop_real_time_keys_are_read_and_checked(void** /*state*/) {
   expect_error("agent_id = 1\n[loop]\noverrun_hold_after_ticks = -1\n", "agent.toml:3:", "must be in 0..10000");
 }
 
+void the_time_base_keys_are_read_and_checked(void** /*state*/) {
+  using dfcov::agent::ClockCheck;
+  using dfcov::agent::TimeBase;
+  AgentSettings defaults;
+  assert_string_equal(load("agent_id = 1\n", defaults).c_str(), "");
+  // The simulator's time, its run id 0, the check required once on the wall clock.
+  assert_int_equal(static_cast<int>(defaults.time.base), static_cast<int>(TimeBase::simulator));
+  assert_int_equal(static_cast<int>(defaults.time.check), static_cast<int>(ClockCheck::require));
+  assert_close(defaults.time.max_clock_error_s, 0.01, 0.0, 0.0);
+  assert_int_equal(defaults.time.run_id, 0);
+  AgentSettings s;
+  assert_string_equal(load("agent_id = 1\n[loop]\nclock = \"monotonic\"\ntime_base = \"wall\"\nclock_check = \"off\"\n"
+                           "max_clock_error_s = 0.002\nrun_id = 9223372036854775807\n",
+                           s)
+                          .c_str(),
+                      "");
+  assert_int_equal(static_cast<int>(s.time.base), static_cast<int>(TimeBase::wall));
+  assert_int_equal(static_cast<int>(s.time.check), static_cast<int>(ClockCheck::off));
+  assert_close(s.time.max_clock_error_s, 0.002, 0.0, 0.0);
+  assert_true(s.time.run_id == 9223372036854775807ULL);
+  expect_error("agent_id = 1\n[loop]\ntime_base = \"wall\"\n", "agent.toml:3:", "needs loop.clock = \"monotonic\"");
+  expect_error("agent_id = 1\n[loop]\nclock = \"monotonic\"\ntime_base = \"gps\"\n", "agent.toml:4:",
+               "must be one of \"simulator\", \"wall\"");
+  expect_error("agent_id = 1\n[loop]\nmax_clock_error_s = 1.5\n", "agent.toml:3:", "is not a synchronised clock");
+  expect_error("agent_id = 1\n[loop]\nmax_clock_error_s = -0.1\n", "agent.toml:3:", "max_clock_error_s");
+  expect_error("agent_id = 1\n[loop]\nrun_id = -1\n", "agent.toml:3:", "'loop.run_id' must be in 0..");
+}
+
 void defaults_need_only_an_id(void** /*state*/) {
   AgentSettings s;
   assert_string_equal(load("agent_id = 5\n", s).c_str(), "");
@@ -414,6 +442,7 @@ int main() {
       cmocka_unit_test(connectivity_errors_name_the_key),
       cmocka_unit_test(every_obstacle_key_is_read),
       cmocka_unit_test(obstacle_errors_name_the_key),
+      cmocka_unit_test(the_time_base_keys_are_read_and_checked),
       cmocka_unit_test(defaults_need_only_an_id),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

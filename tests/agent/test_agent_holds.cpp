@@ -12,8 +12,8 @@
 #include <memory>
 #include <thread>
 
-#include "agent_test_support.hpp"
 #include "dds_test_support.hpp"
+#include "loop_test_rig.hpp"
 #include "dfcov/agent/agent_loop.hpp"
 #include "dfcov/agent/fault_bits.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
@@ -28,41 +28,11 @@ using dfcov::agent::kFaultLoopOverrun;
 using dfcov::agent::kFaultOverrunHold;
 using dfcov::agent::kFaultTeamIncomplete;
 using dfcov::dds::DdsLink;
-using dfcov::dds::LinkConfig;
-using dfcov::dds::Topic;
-using dfcov::dds::topic_mask;
 
-constexpr double kPeriod_s = 0.05;
-constexpr double kStartX_m = 2.0;
-constexpr double kStartY_m = 2.5;
-
-AgentSettings settings_for(std::uint32_t domain, ClockKind clock, std::uint16_t wait_for) {
-  AgentSettings s;
-  s.agent_id = 1;
-  s.domain_id = domain;
-  s.clock = clock;
-  s.period_s = kPeriod_s;
-  s.robot.id = 1;
-  s.robot.period_s = kPeriod_s;
-  s.robot.dynamics = dfcov::ctrl::DynamicsKind::unicycle;
-  s.robot.radii.safety_m = 0.5;
-  s.robot.radii.detection_m = 2.0;
-  s.start = dfcov::Pose{kStartX_m, kStartY_m, 0.0};
-  s.comms.wait_for_neighbours = wait_for;
-  return s;
-}
-
-// A neighbour's link: it publishes as agent `id` (its own partition) and hears StepDone.
-std::unique_ptr<DdsLink> peer_link(std::uint32_t domain, std::uint16_t id) {
-  auto link = std::make_unique<DdsLink>();
-  LinkConfig config;
-  config.agent_id = id;
-  config.domain_id = domain;
-  config.publishes = topic_mask(Topic::agent_descriptor, Topic::mission, Topic::sim_clock);
-  config.subscribes = topic_mask(Topic::step_done);
-  if (!is_ok(link->start(config))) return nullptr;
-  return link;
-}
+using dfcov::test::MonotonicAgent;
+using dfcov::test::rig_moved_m;
+using dfcov::test::rig_peer_link;
+using dfcov::test::rig_settings;
 
 bool ready_seen(DdsLink& link) {
   bool seen = false;
@@ -71,16 +41,12 @@ bool ready_seen(DdsLink& link) {
   return seen;
 }
 
-double moved_m(const AgentLoop& loop) {
-  return std::hypot(loop.pose().x_m - kStartX_m, loop.pose().y_m - kStartY_m);
-}
-
 void lockstep_is_not_ready_until_the_whole_team_is_heard(void** /*state*/) {
   const std::uint32_t domain = dfcov::test::private_domain_id();
   auto loop = std::make_unique<AgentLoop>();
-  assert_int_equal(static_cast<int>(loop->setup(settings_for(domain, ClockKind::lockstep, 2))),
+  assert_int_equal(static_cast<int>(loop->setup(rig_settings(domain, ClockKind::lockstep, 2))),
                    static_cast<int>(Status::ok));
-  auto peer2 = peer_link(domain, 2);
+  auto peer2 = rig_peer_link(domain, 2);
   assert_true(peer2 != nullptr);
   assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::mission_msg(1, 0))), 0);
   assert_int_equal(static_cast<int>(peer2->publish(dfcov::test::peer_descriptor(2))), 0);
@@ -99,7 +65,7 @@ void lockstep_is_not_ready_until_the_whole_team_is_heard(void** /*state*/) {
   assert_false(early_ready);
 
   // The third member speaks: ready follows.
-  auto peer3 = peer_link(domain, 3);
+  auto peer3 = rig_peer_link(domain, 3);
   assert_true(peer3 != nullptr);
   assert_int_equal(static_cast<int>(peer3->publish(dfcov::test::peer_descriptor(3))), 0);
   bool ready = false;
@@ -115,41 +81,15 @@ void lockstep_is_not_ready_until_the_whole_team_is_heard(void** /*state*/) {
   loop->shutdown();
 }
 
-// A monotonic agent ticked by hand, with a peer's link that sent it a deployment mission.
-struct MonotonicAgent {
-  std::unique_ptr<AgentLoop> loop = std::make_unique<AgentLoop>();
-  std::unique_ptr<DdsLink> peer2;
-  double timer_period_s = 0.0;
-  double now_s = 100.0;
-  std::uint64_t overruns = 0;
-
-  // Set up, mission sent and applied.
-  bool start(const AgentSettings& settings) {
-    if (!is_ok(loop->setup(settings))) return false;
-    peer2 = peer_link(settings.domain_id, 2);
-    if (peer2 == nullptr || !is_ok(peer2->publish(dfcov::test::mission_msg(1, 0)))) return false;
-    timer_period_s = dfcov::agent::monotonic_timer_period_s(settings);
-    for (int i = 0; i < 4000 && !loop->has_mission(); ++i) tick();
-    return loop->has_mission();
-  }
-  // One control tick; `late`: the timer missed a period before it.
-  void tick(bool late = false) {
-    if (late) ++overruns;
-    loop->tick_monotonic(now_s, overruns);
-    now_s += timer_period_s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-};
-
 void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
   MonotonicAgent agent;
-  assert_true(agent.start(settings_for(dfcov::test::private_domain_id(), ClockKind::monotonic, 1)));
+  assert_true(agent.start(rig_settings(dfcov::test::private_domain_id(), ClockKind::monotonic, 1)));
   AgentLoop* loop = agent.loop.get();
   for (int i = 0; i < 40; ++i) agent.tick();
   // Uniform deployment from a corner of the area pulls hard; only the wait keeps it there.
   assert_true((loop->faults() & kFaultTeamIncomplete) != 0);
   assert_true(loop->counters().team_wait_ticks >= 40);
-  assert_true(moved_m(*loop) == 0.0);
+  assert_true(rig_moved_m(*loop) == 0.0);
   assert_int_equal(static_cast<int>(loop->mode()), static_cast<int>(dfcov::ctrl::Mode::stopped));
 
   assert_int_equal(static_cast<int>(agent.peer2->publish(dfcov::test::peer_descriptor(2))), 0);
@@ -159,12 +99,12 @@ void monotonic_holds_still_until_the_whole_team_is_heard(void** /*state*/) {
   for (int i = 0; i < 20; ++i) agent.tick();
   assert_true((loop->faults() & kFaultTeamIncomplete) == 0);
   assert_int_equal(loop->counters().team_wait_ticks, waited);
-  assert_true(moved_m(*loop) > 0.05);
+  assert_true(rig_moved_m(*loop) > 0.05);
   loop->shutdown();
 }
 
 void late_ticks_hold_the_robot_until_they_come_on_time(void** /*state*/) {
-  AgentSettings settings = settings_for(dfcov::test::private_domain_id(), ClockKind::monotonic, 0);
+  AgentSettings settings = rig_settings(dfcov::test::private_domain_id(), ClockKind::monotonic, 0);
   settings.overrun.hold_after_ticks = 3;
   settings.overrun.release_after_ticks = 5;
   MonotonicAgent agent;
@@ -172,14 +112,14 @@ void late_ticks_hold_the_robot_until_they_come_on_time(void** /*state*/) {
   AgentLoop* loop = agent.loop.get();
   const auto tick = [&agent](bool late) { agent.tick(late); };
   for (int i = 0; i < 5; ++i) tick(false);
-  assert_true(moved_m(*loop) > 0.0);
+  assert_true(rig_moved_m(*loop) > 0.0);
   // Two late ticks: flagged, still driving.
-  double before_m = moved_m(*loop);
+  double before_m = rig_moved_m(*loop);
   tick(true);
   tick(true);
   assert_true((loop->faults() & kFaultLoopOverrun) != 0);
   assert_true((loop->faults() & kFaultOverrunHold) == 0);
-  assert_true(moved_m(*loop) != before_m);
+  assert_true(rig_moved_m(*loop) != before_m);
   // The third in a row: held, and held through four timely ticks.
   tick(true);
   assert_true((loop->faults() & kFaultOverrunHold) != 0);
@@ -192,10 +132,10 @@ void late_ticks_hold_the_robot_until_they_come_on_time(void** /*state*/) {
   assert_true(loop->pose().x_m == held.x_m && loop->pose().y_m == held.y_m && loop->pose().theta_rad == held.theta_rad);
   assert_int_equal(loop->counters().overrun_hold_ticks, 5);
   // The fifth timely tick releases it.
-  before_m = moved_m(*loop);
+  before_m = rig_moved_m(*loop);
   for (int i = 0; i < 3; ++i) tick(false);
   assert_true((loop->faults() & kFaultOverrunHold) == 0);
-  assert_true(moved_m(*loop) != before_m);
+  assert_true(rig_moved_m(*loop) != before_m);
   assert_int_equal(loop->counters().overrun_hold_ticks, 5);
   // A late tick between timely ones starts the count again: two late, one timely, two late.
   tick(true);

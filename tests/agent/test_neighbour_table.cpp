@@ -113,6 +113,27 @@ void time_only_moves_forward_and_stays_plausible(void** /*state*/) {
   ASSERT_VERDICT(Verdict::accepted, check_stamp(params(), 4.0, 5.0));
 }
 
+// Wall time base: two clocks may disagree by clock_disagreement_s, so every pose is that much
+// older to the guards, and a stamp that much ahead is not yet from the future.
+void clock_disagreement_ages_poses_and_widens_the_future(void** /*state*/) {
+  TableParams p = params();
+  p.clock_disagreement_s = 0.02;
+  NeighbourTable t;
+  assert_int_equal(static_cast<int>(t.configure(p)), 0);
+  ASSERT_VERDICT(Verdict::accepted, t.add_descriptor(descriptor(2), 0.0));
+  ASSERT_VERDICT(Verdict::accepted, t.add_pose(pose(2, 5.0, 1.0), 5.0));
+  assert_close(t.neighbours(5.3)[0].age_s, 0.32, 1e-12, 0.0);
+  assert_close(t.neighbours(4.9)[0].age_s, 0.02, 1e-12, 0.0);  // ahead of us: only the disagreement
+  ASSERT_VERDICT(Verdict::accepted, check_stamp(p, 5.069, 5.0));
+  ASSERT_VERDICT(Verdict::future, check_stamp(p, 5.071, 5.0));
+  ASSERT_VERDICT(Verdict::future, check_stamp(params(), 5.051, 5.0));
+  // Strangers too.
+  ASSERT_VERDICT(Verdict::unknown_id, t.add_pose(pose(3, 5.0, 4.0), 5.0));
+  for (const auto& n : t.neighbours(5.1)) assert_close(n.age_s, 0.12, 1e-12, 0.0);
+  p.clock_disagreement_s = -0.01;
+  assert_int_not_equal(static_cast<int>(t.configure(p)), 0);
+}
+
 void a_silent_neighbour_stops_covering_then_is_forgotten(void** /*state*/) {
   NeighbourTable t;
   assert_int_equal(static_cast<int>(t.configure(params())), 0);
@@ -294,6 +315,7 @@ int main() {
       cmocka_unit_test(a_pose_needs_a_descriptor_first),
       cmocka_unit_test(own_id_and_non_finite_are_rejected),
       cmocka_unit_test(time_only_moves_forward_and_stays_plausible),
+      cmocka_unit_test(clock_disagreement_ages_poses_and_widens_the_future),
       cmocka_unit_test(a_silent_neighbour_stops_covering_then_is_forgotten),
       cmocka_unit_test(the_comms_range_filters_neighbours_and_their_messages),
       cmocka_unit_test(sample_and_claim_streams_have_their_own_order),

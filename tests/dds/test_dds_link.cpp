@@ -7,7 +7,9 @@
 //    inbox always has the MocapPose written before it there too (the link's round order);
 //  - a ProximityScan reaches only the agent it is about, "no return" (+inf) intact;
 //  - a second writer of a held id (a twin robot, an impostor of our own id) is counted once,
-//    and a robot that restarts (new participant) takes its id over without a report.
+//    and a robot that restarts (new participant) takes its id over without a report;
+//  - a flood of made-up agent ids from a foreign participant fills at most the reader's
+//    instance limit (resource_limits.hpp) and the rest is refused and counted.
 // Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,9 @@
 
 #include "dds_test_support.hpp"
 #include "dfcov/dds/dds_link.hpp"
+#include "dfcov/dds/detail/channel.hpp"
+#include "dfcov/dds/partitions.hpp"
+#include "dfcov/dds/resource_limits.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
 namespace {
@@ -357,7 +362,7 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
   for (std::uint64_t step = 1; step <= kSteps; ++step) {
     world->hold_wakes();
     (void)world->publish(dfcov_msg_MocapPose{1, 0.05 * step, 1.0, 2.0, 0.5});
-    (void)world->publish(dfcov_msg_SimClock{step, 0.05 * step, 0.05, 0});
+    (void)world->publish(dfcov_msg_SimClock{0, step, 0.05 * step, 0.05, 0});
     world->release_wakes();
     dfcov_msg_SimClock clock{};
     bool got = false;
@@ -475,6 +480,52 @@ void two_writers_for_one_id_are_reported_and_a_restart_is_not(void** /*state*/) 
   for (auto* link : {restarted3.get(), impostor.get(), twin2.get(), real2.get(), observer.get()}) link->stop();
 }
 
+void a_flood_of_made_up_ids_is_bounded(void** /*state*/) {
+  const auto poses = topic_mask(Topic::agent_pose);
+  auto observer = started_link(1, 0, poses);
+  // A participant of its own, built from the IDL alone, as anyone on the network could.
+  const dds_entity_t participant = dds_create_participant(dfcov::test::private_domain_id(), nullptr, nullptr);
+  assert_true(participant > 0);
+  dds_qos_t* qos = dfcov::dds::detail::make_topic_qos(Topic::agent_pose);
+  const dds_entity_t topic = dds_create_topic(participant, &dfcov_msg_AgentPose_desc,
+                                              dfcov::dds::topic_name(Topic::agent_pose), qos, nullptr);
+  assert_true(topic > 0);
+  dds_qos_t* publisher_qos = dds_create_qos();
+  const std::string partition = dfcov::dds::agent_partition(2);
+  const char* partitions[] = {partition.c_str()};
+  dds_qset_partition(publisher_qos, 1, partitions);
+  const dds_entity_t publisher = dds_create_publisher(participant, publisher_qos, nullptr);
+  const dds_entity_t writer = dds_create_writer(publisher, topic, qos, nullptr);
+  dds_delete_qos(publisher_qos);
+  dds_delete_qos(qos);
+  assert_true(writer > 0);
+  // Wait until the observer's reader is matched, then one pose for each of 3 × the limit ids.
+  assert_true(wait_until(
+      [&] {
+        dds_publication_matched_status_t m{};
+        return dds_get_publication_matched_status(writer, &m) == DDS_RETCODE_OK && m.current_count > 0;
+      },
+      [] {}));
+  constexpr std::int32_t kIds = 3 * dfcov::dds::kMaxAgentInstances;
+  for (std::int32_t i = 0; i < kIds; ++i) {
+    dfcov_msg_AgentPose p{};
+    p.agent_id = static_cast<std::uint16_t>(1000 + i);
+    p.time_s = 1.0;
+    assert_int_equal(dds_write(writer, &p), DDS_RETCODE_OK);
+    if (i % 64 == 63) std::this_thread::sleep_for(std::chrono::milliseconds(5));  // loopback, best effort
+  }
+  const auto refused = [&] { return observer->counters(Topic::agent_pose).limit_rejected; };
+  assert_true(wait_until([&] { return refused() >= static_cast<std::uint64_t>(kIds - dfcov::dds::kMaxAgentInstances); },
+                         [] {}));
+  // Every one that got in was dropped anyway (wrong partition for its id), none beyond the limit.
+  const dfcov::dds::TopicCounters c = observer->counters(Topic::agent_pose);
+  assert_true(c.wrong_partition <= static_cast<std::uint64_t>(dfcov::dds::kMaxAgentInstances));
+  assert_int_equal(c.received, 0);
+  assert_true(c.wrong_partition + c.limit_rejected <= static_cast<std::uint64_t>(kIds));
+  dds_delete(participant);
+  observer->stop();
+}
+
 void mailbox_keeps_the_newest_in_order(void** /*state*/) {
   dfcov::dds::Mailbox<int, 3> box;
   // A loop at a real-time priority never waits behind a preempted I/O thread.
@@ -510,6 +561,7 @@ int main() {
       cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),
       cmocka_unit_test(two_writers_for_one_id_are_reported_and_a_restart_is_not),
+      cmocka_unit_test(a_flood_of_made_up_ids_is_bounded),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

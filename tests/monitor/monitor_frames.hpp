@@ -26,7 +26,7 @@ struct MonitorRow {
 // Column indices of a robot line.
 enum MonitorColumn : std::size_t {
   kColId = 0, kColState, kColMode, kColX, kColY, kColTheta, kColSpeed, kColXi, kColAge,
-  kColOverruns, kColWorstCycle, kColRejected, kColBad, kColFaults, kColDrives, kMonitorColumns
+  kColOverruns, kColWorstCycle, kColRejected, kColBad, kColMission, kColClock, kColFaults, kColDrives, kMonitorColumns
 };
 
 struct MonitorFrame {

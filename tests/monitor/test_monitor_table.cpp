@@ -22,8 +22,9 @@ using namespace dfcov::monitor;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// id state mode x_m y_m theta_deg speed_mps xi age_s overruns worst_us rejected bad faults drives
-constexpr std::size_t kColumns = 15;
+// id state mode x_m y_m theta_deg speed_mps xi age_s overruns worst_us rejected bad mission clock_ms
+// faults drives
+constexpr std::size_t kColumns = 17;
 
 std::vector<std::string> tokens(const std::string& line) {
   std::istringstream in(line);
@@ -147,6 +148,8 @@ void huge_values_keep_the_columns(void** /*state*/) {
   s.loop_overruns = 0xffffffffu;
   s.worst_cycle_us = 0xfffffffeu;
   s.rejected_samples = 0xffffffffu;
+  s.mission_id = 0xffffffffu;
+  s.clock_error_us = 0xfffffffeu;  // the largest known bound: 4294967.294 ms
   s.faults = 0xffffffffu;
   s.mode = 250;
   table.on_status(s, 0.0);
@@ -157,12 +160,14 @@ void huge_values_keep_the_columns(void** /*state*/) {
   assert_true(t[3].find('e') != std::string::npos);
   assert_string_equal(t[9].c_str(), "4294967295");
   assert_string_equal(t[10].c_str(), "4294967294");
+  assert_string_equal(t[13].c_str(), "4294967295");
+  assert_true(t[14].find('e') != std::string::npos);  // too wide for its field: exponent form
   // The fixed columns end where an ordinary line's do: nothing shifted.
   RobotTable small;
   small.on_pose(pose(2, 0.0, 1.0, 1.0), 0.0);
   small.on_status(status(2, 1.0), 0.0);
   const std::string ordinary = robot_line(small.rows().at(0), at(0.0));
-  assert_int_equal(end_of_token(line, 12), end_of_token(ordinary, 12));
+  assert_int_equal(end_of_token(line, 14), end_of_token(ordinary, 14));
 }
 
 void robots_beyond_capacity_are_counted_not_shown(void** /*state*/) {
@@ -214,7 +219,35 @@ void faults_and_drives_are_named(void** /*state*/) {
   table.on_status(s, 0.0);
   const std::vector<std::string> t = tokens(robot_line(table.rows().at(0), at(0.0)));
   assert_int_equal(t.size(), kColumns);
-  assert_string_equal(t[14].c_str(), "9:state?/reason?,2:FAULT/drive_error/0x02000000,3:FAULT/drive_silent");
+  assert_string_equal(t[16].c_str(), "9:state?/reason?,2:FAULT/drive_error/0x02000000,3:FAULT/drive_silent");
+}
+
+// AgentStatus.mission_id and clock_error_us (docs/time-base.md): the clock in ms, "unsync" when
+// the robot's kernel does not call its clock synchronised.
+void the_mission_and_the_clock_are_shown(void** /*state*/) {
+  RobotTable table;
+  StatusSample s = status(3, 1.0);
+  s.mission_id = 31234567u;
+  s.clock_error_us = 412;
+  table.on_status(s, 0.0);
+  std::vector<std::string> t = tokens(robot_line(table.rows().at(0), at(0.0)));
+  assert_int_equal(t.size(), kColumns);
+  assert_string_equal(t[13].c_str(), "31234567");
+  assert_string_equal(t[14].c_str(), "0.412");
+  s.clock_error_us = kClockErrorUnknown;
+  s.time_s = 2.0;
+  table.on_status(s, 0.1);
+  t = tokens(robot_line(table.rows().at(0), at(0.1)));
+  assert_string_equal(t[14].c_str(), "unsync");
+  // Heard only by its pose: neither is known.
+  RobotTable poses;
+  poses.on_pose(pose(4, 1.0, 1.0, 2.0), 0.0);
+  t = tokens(robot_line(poses.rows().at(0), at(0.0)));
+  assert_string_equal(t[13].c_str(), "-");
+  assert_string_equal(t[14].c_str(), "-");
+  const std::vector<std::string> names = tokens(column_line());
+  assert_string_equal(names[13].c_str(), "mission");
+  assert_string_equal(names[14].c_str(), "clock_ms");
 }
 
 void fields_stay_in_their_width(void** /*state*/) {
@@ -252,6 +285,7 @@ int main() {
       cmocka_unit_test(speed_comes_from_two_poses_by_their_stamps),
       cmocka_unit_test(bad_samples_are_counted_and_never_shown),
       cmocka_unit_test(huge_values_keep_the_columns),
+      cmocka_unit_test(the_mission_and_the_clock_are_shown),
       cmocka_unit_test(robots_beyond_capacity_are_counted_not_shown),
       cmocka_unit_test(faults_and_drives_are_named),
       cmocka_unit_test(fields_stay_in_their_width),

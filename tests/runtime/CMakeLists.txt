@@ -4,4 +4,5 @@
 # whole address space.
 if(TARGET dfcov_runtime AND NOT CMAKE_CROSSCOMPILING)
   dfcov_add_test(NAME test_realtime_setup SOURCES test_realtime_setup.cpp LIBS dfcov_runtime dfcov_common LABELS unit)
+  dfcov_add_test(NAME test_service_notify SOURCES test_service_notify.cpp LIBS dfcov_runtime LABELS unit)
 endif()

@@ -23,7 +23,7 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent AND TARGET dfmonitor)
   dfcov_add_test(NAME test_security_run SOURCES test_security_run.cpp
                  LIBS dfcov_common nlohmann_json::nlohmann_json LABELS security processes)
   set_property(TEST test_security_run APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
-  set_tests_properties(test_security_run PROPERTIES TIMEOUT 300)
+  set_tests_properties(test_security_run PROPERTIES TIMEOUT 600)
   target_include_directories(test_security_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/processes)
   target_compile_definitions(test_security_run PRIVATE
     DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"

@@ -311,6 +311,25 @@ void a_secure_run_covers_like_a_plain_run(void** /*state*/) {
   covers_alike(ss, sp, "secure vs plain");
 }
 
+// The drive path too: every robot's drives emulated on its own vcan bus, which on a kernel
+// without CAN means dfsim runs the whole team inside user-mode Linux, security and all (the PKI
+// folder and the plugins are read through the guest's view of the host's files).
+void a_secure_run_on_the_drive_path_covers_like_in_process(void** /*state*/) {
+  const std::string in = dfcov::test::fresh_out_dir("secure-in");
+  assert_int_equal(dfcov::test::run_dfsim(dfcov::test::repo_scenario_path(kScenario.c_str()), in, "in-process"), 0);
+  const std::string drives = dfcov::test::fresh_out_dir("secure-drives");
+  assert_int_equal(dfcov::test::run_dfsim(dfcov::test::repo_scenario_path(kScenario.c_str()), drives, "processes",
+                                          {"--domain-id", std::to_string(domain_id()), "--secure", pki_dir()}),
+                   0);
+  const nlohmann::json si = dfcov::test::read_summary(in);
+  const nlohmann::json sd = dfcov::test::read_summary(drives);
+  no_agent_died(sd);
+  assert_true(sd["processes"]["secure"].get<bool>());
+  assert_string_equal(sd["processes"]["actuation"].get<std::string>().c_str(), "drives");
+  std::printf("drive path, secure: real-time factor %.3f\n", sd["real_time_factor"].get<double>());
+  covers_alike(sd, si, "secure drive path vs in-process");
+}
+
 }  // namespace
 
 int main() {
@@ -320,6 +339,7 @@ int main() {
       cmocka_unit_test(a_robot_certificate_speaks_only_for_that_robot),
       cmocka_unit_test(dfmonitor_sees_a_secure_run_only_with_a_certificate),
       cmocka_unit_test(a_secure_run_covers_like_a_plain_run),
+      cmocka_unit_test(a_secure_run_on_the_drive_path_covers_like_in_process),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -85,6 +85,7 @@ set_tests_properties(check_symbols_names_the_offenders PROPERTIES
                      FAIL_REGULAR_EXPRESSION "offender: [^ ]*dfcov_fixture_helper"
                      LABELS "unit;rules")
 dfcov_add_test(NAME test_odrive_can SOURCES test_odrive_can.cpp LIBS dfcov_common LABELS unit)
+dfcov_add_test(NAME test_time_base SOURCES test_time_base.cpp LIBS dfcov_common LABELS unit)
 dfcov_add_test(NAME test_can_bus_core SOURCES test_can_bus_core.cpp LIBS dfcov_can_core LABELS unit)
 
 # The CAN bus core is restricted too.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -81,6 +82,25 @@ void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   const int mode = r.choice(can, "can", "control_mode", {"velocity", "torque"});
   if (mode >= 0) out.control_mode = static_cast<drive::ControlMode>(mode);
   r.number(can, "can", "max_wheel_torque_nm", Bound::positive, out.max_wheel_torque_nm);
+}
+
+// [loop] time_base, clock_check, max_clock_error_s, run_id (docs/time-base.md).
+void read_time_base(Reader& r, const toml::table* loop, AgentSettings& s) {
+  // The orders of the choices are those of TimeBase and ClockCheck.
+  const int base = r.choice(loop, "loop", "time_base", {"simulator", "wall"});
+  if (base >= 0) s.time.base = static_cast<TimeBase>(base);
+  const int check = r.choice(loop, "loop", "clock_check", {"require", "off"});
+  if (check >= 0) s.time.check = static_cast<ClockCheck>(check);
+  r.number(loop, "loop", "max_clock_error_s", Bound::non_negative, s.time.max_clock_error_s);
+  if (s.time.max_clock_error_s > kMaxClockError_s) {
+    r.error_at(r.node_of(loop, "max_clock_error_s")->source(),
+               "'loop.max_clock_error_s' above " + std::to_string(kMaxClockError_s) +
+                   " s is not a synchronised clock (the guard would age every pose by twice it)");
+  }
+  std::int64_t run_id = 0;
+  if (r.integer(loop, "loop", "run_id", 0, std::numeric_limits<std::int64_t>::max(), run_id)) {
+    s.time.run_id = static_cast<std::uint64_t>(run_id);
+  }
 }
 
 void read_robot(Reader& r, const toml::table* robot, AgentSettings& out) {
@@ -196,6 +216,10 @@ void check_across_keys(Reader& r, const toml::table& root, const AgentSettings& 
                  dynamics_name(c.dynamics) + "\"): the largest torque a wheel's drive may be sent, N·m");
     }
   }
+  if (s.time.base == TimeBase::wall && s.clock != ClockKind::monotonic) {
+    report(at("loop", "time_base"), "'loop.time_base' = \"wall\" needs loop.clock = \"monotonic\" (a lockstep agent "
+                                    "ticks on the simulator's steps, which are its time)");
+  }
   if (c.radii.detection_m <= c.radii.safety_m) {
     report(at("robot", "comms_radius_m"), "'robot.comms_radius_m' must be greater than collision_radius_m");
     return;
@@ -233,10 +257,12 @@ std::string parse_agent_text(const std::string& text, const std::string& source_
   const toml::table* loop = r.sub(root, "loop");
   if (loop != nullptr) r.check_keys(*loop, "loop",
                                   {"clock", "period_s", "lock_memory", "priority", "cpu", "overrun_hold_after_ticks",
-                                   "overrun_release_after_ticks"});
+                                   "overrun_release_after_ticks", "time_base", "clock_check", "max_clock_error_s",
+                                   "run_id"});
   const int clock = r.choice(loop, "loop", "clock", {"lockstep", "monotonic"});
   if (clock >= 0) s.clock = static_cast<ClockKind>(clock);
   r.number(loop, "loop", "period_s", Bound::positive, s.period_s);
+  read_time_base(r, loop, s);
   const int lock = r.choice(loop, "loop", "lock_memory", {"off", "try", "require"});
   if (lock >= 0) s.realtime.memory_lock = static_cast<runtime::MemoryLock>(lock);
   std::int64_t priority = s.realtime.priority;

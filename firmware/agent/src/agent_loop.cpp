@@ -8,6 +8,8 @@
 #include "dfcov/agent/drive_status.hpp"
 #include "dfcov/agent/fault_bits.hpp"
 #include "dfcov/controller/decide/motion_model.hpp"
+#include "dfcov/controller/estimate/coverage_tile.hpp"
+#include "dfcov/dds/resource_limits.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
 
 namespace dfcov::agent {
@@ -15,6 +17,13 @@ namespace dfcov::agent {
 static_assert(kMaxTilesPerTick <= static_cast<std::int32_t>(dds::MessageTraits<dfcov_msg_CoverageTile>::kOutboxDepth),
               "a tick's tiles must fit the link's tile outbox (they go out in one round)");
 static_assert(ctrl::kMaxConsensusRounds <= 255, "SimClock.round is an octet");
+// The readers' resource limits must hold a full team, and the tiles of its full maps.
+static_assert(static_cast<std::int32_t>(ctrl::kMaxNeighbours) + 1 <= dds::kMaxAgentInstances,
+              "a full team must fit the agent-keyed readers' instance limit");
+static_assert((static_cast<std::int64_t>(ctrl::kMaxMapCells) / ctrl::kTileCells + 1) *
+                      (static_cast<std::int64_t>(ctrl::kMaxNeighbours) + 1) <=
+                  dds::kMaxCoverageTileInstances,
+              "a full team's full maps must fit the CoverageTile reader's instance limit");
 
 namespace {
 
@@ -56,8 +65,13 @@ Status AgentLoop::setup(const AgentSettings& settings) {
   // (the team's limits are not known yet), which the guards turn into a wider berth.
   params.stranger_limits.max_speed_mps = 2.0 * settings.robot.limits.max_speed_mps;
   params.stranger_limits.max_turn_radps = 2.0 * settings.robot.limits.max_turn_radps;
+  if (settings.time.base == TimeBase::wall) params.clock_disagreement_s = 2.0 * settings.time.max_clock_error_s;
   s = table_.configure(params);
   if (!is_ok(s)) return s;
+  // A wall clock is not trusted until dfagent has asked the kernel (note_clock_sync).
+  const bool wall = settings.time.base == TimeBase::wall;
+  clock_trusted_ = !wall || settings.time.check == ClockCheck::off;
+  clock_error_us_ = wall ? dfcov_msg_kClockErrorUnknown : 0u;
   pose_ = settings.start;
   odometry_ = settings.start;
 
@@ -110,7 +124,7 @@ void AgentLoop::publish(const T& message) {
 
 bool AgentLoop::poll_lockstep() {
   if (!set_up_ || shut_down_) return false;
-  take_missions();
+  take_missions(last_t_s_ + settings_.period_s);
   // Before the clock is read the next tick can only be the next step's.
   take_mocap(last_t_s_ + settings_.period_s);
   if (!joined_) {
@@ -136,10 +150,12 @@ bool AgentLoop::poll_lockstep() {
   // The world waits for every StepDone before the next step, so a step never skips: a clock
   // that jumps ahead (or whose time is not step · period) is not the world's, and taking it
   // would make every true clock after it look old and stop lockstep for good.
+  // A clock of another run (an old simulator still up, a second one on the domain) is not ours.
   const double period_s = settings_.period_s;
-  const auto newer = [rounds, period_s](const dfcov_msg_SimClock& c, std::uint64_t step, std::uint8_t round) {
+  const std::uint64_t run_id = settings_.time.run_id;
+  const auto newer = [rounds, period_s, run_id](const dfcov_msg_SimClock& c, std::uint64_t step, std::uint8_t round) {
     const double expected_s = static_cast<double>(c.step) * c.period_s;
-    if (!(std::fabs(c.period_s - period_s) <= 1e-9 * period_s) ||
+    if (c.run_id != run_id || !(std::fabs(c.period_s - period_s) <= 1e-9 * period_s) ||
         !(std::fabs(c.time_s - expected_s) <= 1e-6 * (1.0 + expected_s))) {
       return false;
     }
@@ -197,7 +213,7 @@ void AgentLoop::tick_monotonic(double now_s, std::uint64_t overruns) {
   const auto rounds = static_cast<std::uint64_t>(consensus_rounds(settings_.robot.connectivity));
   const bool control_due = monotonic_calls_++ % rounds == 0;
   const double t_s = monotonic_time_s(now_s);
-  take_missions();
+  take_missions(t_s);
   take_mocap(t_s + settings_.period_s);
   if (!control_due) {
     if (connectivity_on()) {
@@ -223,15 +239,27 @@ void AgentLoop::update_overrun_hold(bool late) {
   if (overrun_hold_ && timely_ticks_in_a_row_ >= policy.release_after_ticks) overrun_hold_ = false;
 }
 
+void AgentLoop::note_clock_sync(bool synchronised, double max_error_s) {
+  if (settings_.time.base != TimeBase::wall) return;
+  const bool known = synchronised && std::isfinite(max_error_s) && max_error_s >= 0.0;
+  clock_error_us_ = known ? static_cast<std::uint32_t>(std::min(max_error_s * 1e6, 4294967294.0)) : dfcov_msg_kClockErrorUnknown;
+  clock_trusted_ = settings_.time.check == ClockCheck::off || (known && max_error_s <= settings_.time.max_clock_error_s);
+}
+
 void AgentLoop::note_cycle_ns(std::int64_t cycle_ns) {
   if (cycle_ns > worst_cycle_ns_) worst_cycle_ns_ = cycle_ns;
 }
 
 double AgentLoop::monotonic_time_s(double now_s) {
   if (first_now_s_ < 0.0) first_now_s_ = now_s;
+  const bool wall = settings_.time.base == TimeBase::wall;
   dfcov_msg_SimClock clock{};
   while (link_.take(clock)) {
-    if (!std::isfinite(clock.time_s)) {
+    // Once we follow our run's clock, one that disagrees with our own count by more than
+    // kClockJump_s is not the simulator's pace but someone else's clock: taking a forged far
+    // future would make every true stamp look old, for good.
+    const bool jump = has_clock_ && !(std::fabs(clock.time_s - (clock_time_s_ + (now_s - clock_arrival_s_))) <= kClockJump_s);
+    if (wall || clock.run_id != settings_.time.run_id || !std::isfinite(clock.time_s) || jump) {
       ++counters_.clock_ignored;
       continue;
     }
@@ -239,8 +267,9 @@ double AgentLoop::monotonic_time_s(double now_s) {
     clock_time_s_ = clock.time_s;
     clock_arrival_s_ = now_s;
   }
-  // The simulator's epoch when there is one, so every agent's stamps compare; else our own.
-  double t_s = has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_) : now_s - first_now_s_;
+  // The wall clock is every robot's already. On the simulator's time base: its epoch when there
+  // is one, so every agent's stamps compare; else our own.
+  double t_s = wall ? now_s : has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_) : now_s - first_now_s_;
   if (t_s < last_t_s_) t_s = last_t_s_;  // a SimClock behind our extrapolation: time does not go back
   return t_s;
 }
@@ -348,6 +377,9 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   if (!velocity_known) stop_by_rule(kFaultVelocityUnknown, counters_.velocity_unknown_ticks);
   if (!update_team_heard()) stop_by_rule(kFaultTeamIncomplete, counters_.team_wait_ticks);
   if (overrun_hold_) stop_by_rule(kFaultOverrunHold, counters_.overrun_hold_ticks);
+  // Stamps compared with a clock of unknown error could make a near neighbour's pose look
+  // fresh when it is not: the guard's margins would be short.
+  if (!clock_trusted_) stop_by_rule(kFaultClockUntrusted, counters_.clock_untrusted_ticks);
   take_estops();
   if (estopped()) stop_by_rule(kFaultEStop, counters_.estop_ticks);
   act(command, t_s, hold);
@@ -407,6 +439,8 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.agent_id = settings_.agent_id;
   status.time_s = t_s;
   status.mode = static_cast<std::uint8_t>(mode_);
+  status.mission_id = has_mission_ ? current_mission_id_ : 0u;
+  status.clock_error_us = clock_error_us_;
   status.local_error = report.xi_local;
   status.loop_overruns = static_cast<std::uint32_t>(counters_.loop_overruns);
   constexpr std::int64_t kMaxMicroseconds = 0xffffffffLL;

@@ -5,6 +5,7 @@
 #include "dfcov/agent/agent_loop.hpp"
 #include "dfcov/agent/base_motion.hpp"
 #include "dfcov/agent/conversions.hpp"
+#include "dfcov/common/time_base.hpp"
 #include "dfcov/controller/task/task_spec.hpp"
 
 namespace dfcov::agent {
@@ -14,11 +15,18 @@ namespace {
 constexpr double kStampSlack_s = 1e-9;
 }  // namespace
 
-void AgentLoop::take_missions() {
+void AgentLoop::take_missions(double now_s) {
   while (link_.take(mission_msg_)) {
     const std::uint32_t id = mission_msg_.mission_id;
     // Only a higher id replaces: transient-local history may hand an older mission over again.
     if ((has_mission_ && id <= current_mission_id_) || (has_pending_ && id <= pending_.mission_id)) continue;
+    // Ids are issue seconds or small counts: one far ahead is forged or broken, and taking it
+    // would refuse every true mission after it (common/time_base.hpp).
+    if (!mission_id_within_lead(id, now_s)) {
+      ++counters_.missions_ahead;
+      verdicts_.count(Verdict::future);
+      continue;
+    }
     DecodedMission decoded;
     const Status s = decode_mission(mission_msg_, decoded);
     if (!is_ok(s)) {

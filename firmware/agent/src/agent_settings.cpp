@@ -54,6 +54,12 @@ Status validate(const AgentSettings& settings) {
       o.release_after_ticks > kMaxOverrunTicks) {
     return Status::invalid_argument;
   }
+  // Lockstep ticks are the simulator's steps: it has no wall clock of its own.
+  if (settings.time.base == TimeBase::wall && settings.clock != ClockKind::monotonic) return Status::invalid_argument;
+  if (!std::isfinite(settings.time.max_clock_error_s) || settings.time.max_clock_error_s < 0.0 ||
+      settings.time.max_clock_error_s > kMaxClockError_s) {
+    return Status::invalid_argument;
+  }
   if (!is_finite(settings.start)) return Status::not_finite;
   if (settings.robot.id != settings.agent_id || settings.robot.period_s != settings.period_s) {
     return Status::invalid_argument;

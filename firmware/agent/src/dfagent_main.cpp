@@ -19,6 +19,8 @@
 #include "dfcov/runtime/monotonic_clock.hpp"
 #include "dfcov/runtime/realtime_setup.hpp"
 #include "dfcov/runtime/periodic_timer.hpp"
+#include "dfcov/runtime/service_notify.hpp"
+#include "dfcov/runtime/synchronised_clock.hpp"
 
 namespace {
 
@@ -53,6 +55,8 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
   std::printf(" velocity_unknown_ticks=%llu wrench_refusals=%llu", static_cast<unsigned long long>(c.velocity_unknown_ticks),
               static_cast<unsigned long long>(c.wrench_refusals));
   std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
+  std::printf(" clock_untrusted_ticks=%llu missions_ahead=%llu", static_cast<unsigned long long>(c.clock_untrusted_ticks),
+              static_cast<unsigned long long>(c.missions_ahead));
   std::printf(" id_conflicts=%llu last_conflict_id=%u", static_cast<unsigned long long>(loop.link().id_conflicts()),
               loop.link().last_conflict_id());
   std::printf(" wrong_partition=%llu", static_cast<unsigned long long>(loop.link().wrong_partition()));
@@ -105,6 +109,17 @@ int main(int argc, char** argv) {
   }
   if (realtime.refused) return 4;
 
+  // Run by systemd (deploy/systemd/dfagent@.service): READY=1 after set-up, WATCHDOG=1 from the
+  // loop itself, so a loop that stops ticking gets the process restarted.
+  runtime::ServiceNotifier notifier = runtime::ServiceNotifier::from_environment();
+  const std::int64_t watchdog_ping_ns = notifier.watchdog_period_ns() / 2;
+  std::int64_t next_ping_ns = 0;
+  const auto feed_watchdog = [&](std::int64_t now_ns) {
+    if (now_ns < next_ping_ns) return;
+    (void)notifier.watchdog();
+    next_ping_ns = now_ns + watchdog_ping_ns;
+  };
+
   const Status s = g_loop.setup(settings);
   const char* interface_name = settings.can.ideal() ? "(ideal)" : settings.can.interface_name.data();
   if (!is_ok(s)) {
@@ -112,26 +127,51 @@ int main(int argc, char** argv) {
                  status_name(s), g_loop.link().last_dds_error(), interface_name);
     return 3;
   }
-  std::printf("dfagent %u: clock=%s period_s=%g domain=%u interface=%s %s\n", settings.agent_id,
-              settings.clock == agent::ClockKind::lockstep ? "lockstep" : "monotonic", settings.period_s,
+  std::printf("dfagent %u: clock=%s time_base=%s period_s=%g domain=%u interface=%s %s\n", settings.agent_id,
+              settings.clock == agent::ClockKind::lockstep ? "lockstep" : "monotonic",
+              settings.time.base == agent::TimeBase::wall ? "wall" : "simulator", settings.period_s,
               settings.domain_id, interface_name, runtime::describe(settings.realtime, realtime).c_str());
+  if (settings.time.base == agent::TimeBase::wall) {
+    const runtime::ClockSync sync = runtime::read_clock_sync();
+    std::printf("dfagent %u: wall clock %s, error bound %.6f s (limit %.6f s, check %s)\n", settings.agent_id,
+                sync.synchronised ? "synchronised" : "NOT synchronised", sync.max_error_s,
+                settings.time.max_clock_error_s, settings.time.check == agent::ClockCheck::off ? "off" : "required");
+  }
+  (void)notifier.ready();
 
   // The run phase: no allocation from here on (the loop is tested for it).
   if (settings.clock == agent::ClockKind::lockstep) {
     // Between steps the loop sleeps until the DDS I/O thread has delivered the next clock.
     // No cycle times: the world waits for every agent, and each clock read is a system call
     // under user-mode Linux (no vDSO), on the path lockstep runs most.
-    while (g_stop_requested == 0) (void)g_loop.serve_lockstep();
+    // The clock is read only for a service watchdog.
+    while (g_stop_requested == 0) {
+      (void)g_loop.serve_lockstep();
+      if (watchdog_ping_ns > 0) feed_watchdog(runtime::monotonic_now_ns());
+    }
   } else {
     // One call per consensus round: every R-th is the control tick (AgentLoop::tick_monotonic).
+    // The timer and the cycle times run on the monotonic clock; on the wall time base the
+    // stamps are the synchronised wall clock's, whose state the kernel is asked once a second.
+    const bool wall = settings.time.base == agent::TimeBase::wall;
+    constexpr std::int64_t kClockSyncCheck_ns = 1'000'000'000;
+    std::int64_t next_sync_check_ns = 0;
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(agent::monotonic_timer_period_s(settings) * 1e9));
     while (g_stop_requested == 0) {
       timer.wait_next();
       const std::int64_t woke_ns = runtime::monotonic_now_ns();
-      g_loop.tick_monotonic(1e-9 * static_cast<double>(woke_ns), timer.overruns());
+      if (watchdog_ping_ns > 0) feed_watchdog(woke_ns);
+      if (wall && woke_ns >= next_sync_check_ns) {
+        const runtime::ClockSync sync = runtime::read_clock_sync();
+        g_loop.note_clock_sync(sync.synchronised, sync.max_error_s);
+        next_sync_check_ns = woke_ns + kClockSyncCheck_ns;
+      }
+      const std::int64_t stamp_ns = wall ? runtime::wall_since_epoch_ns() : woke_ns;
+      g_loop.tick_monotonic(1e-9 * static_cast<double>(stamp_ns), timer.overruns());
       g_loop.note_cycle_ns(runtime::monotonic_now_ns() - woke_ns);
     }
   }
+  (void)notifier.stopping();
   g_loop.shutdown();
   print_counters(g_loop);
   return 0;

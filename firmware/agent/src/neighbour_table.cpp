@@ -18,7 +18,7 @@ Verdict check_stamp(const TableParams& params, double time_s, double now_s) {
   if (!std::isfinite(time_s)) return Verdict::not_finite;
   // A microsecond of slack: t_k = k·T computed by two programs may differ in the last bit.
   constexpr double kSlack_s = 1e-6;
-  if (time_s > now_s + params.period_s + kSlack_s) return Verdict::future;
+  if (time_s > now_s + params.period_s + params.clock_disagreement_s + kSlack_s) return Verdict::future;
   if (time_s < now_s - params.timeout_s - kSlack_s) return Verdict::too_old;
   return Verdict::accepted;
 }
@@ -27,7 +27,8 @@ Status NeighbourTable::configure(const TableParams& params) {
   const bool ok = std::isfinite(params.period_s) && params.period_s > 0.0 && std::isfinite(params.timeout_s) &&
                   params.timeout_s > 0.0 && std::isfinite(params.forget_after_s) &&
                   params.forget_after_s >= params.timeout_s && std::isfinite(params.range_m) &&
-                  params.range_m >= 0.0 && is_ok(ctrl::validate(params.stranger_limits));
+                  params.range_m >= 0.0 && std::isfinite(params.clock_disagreement_s) &&
+                  params.clock_disagreement_s >= 0.0 && is_ok(ctrl::validate(params.stranger_limits));
   if (!ok) return Status::invalid_argument;
   params_ = params;
   clear();
@@ -197,8 +198,9 @@ Span<const ctrl::NeighbourState> NeighbourTable::neighbours(double now_s) {
     s.adf.params = e.descriptor.adf;
     s.adf.pose = e.pose.pose;
     s.covering = age_s <= params_.timeout_s;
-    // The guards widen the neighbour by how far it may have moved since its pose was taken.
-    s.age_s = age_s > 0.0 ? age_s : 0.0;
+    // The guards widen the neighbour by how far it may have moved since its pose was taken,
+    // by either robot's clock.
+    s.age_s = (age_s > 0.0 ? age_s : 0.0) + params_.clock_disagreement_s;
     s.limits = ctrl::Limits{e.descriptor.max_speed_mps, e.descriptor.max_turn_radps};
     (void)states_.push_back(s);  // capacity of entries_ and strangers_ together: cannot fail
   }
@@ -209,7 +211,7 @@ Span<const ctrl::NeighbourState> NeighbourTable::neighbours(double now_s) {
     s.id = p.id;
     s.adf.pose = p.pose;  // default ADF parameters: it covers nothing
     s.covering = false;
-    s.age_s = age_s > 0.0 ? age_s : 0.0;
+    s.age_s = (age_s > 0.0 ? age_s : 0.0) + params_.clock_disagreement_s;
     s.limits = params_.stranger_limits;
     (void)states_.push_back(s);
   }

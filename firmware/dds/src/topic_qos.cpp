@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "dfcov/dds/detail/channel.hpp"
+#include "dfcov/dds/resource_limits.hpp"
 
 namespace dfcov::dds::detail {
 namespace {
@@ -61,4 +62,26 @@ dds_qos_t* make_topic_qos(Topic topic) {
   return qos;
 }
 
+dds_qos_t* make_reader_qos(Topic topic) {
+  dds_qos_t* qos = make_topic_qos(topic);
+  const std::int32_t depth = choice_for(topic).depth;
+  const std::int32_t instances = max_reader_instances(topic);
+  dds_qset_resource_limits(qos, instances * depth, instances, depth);
+  return qos;
+}
+
 }  // namespace dfcov::dds::detail
+
+namespace dfcov::dds {
+
+std::int32_t max_reader_instances(Topic topic) {
+  switch (topic) {
+    case Topic::coverage_tile: return kMaxCoverageTileInstances;
+    case Topic::mission: return kMaxMissionInstances;
+    case Topic::density_tile: return kMaxDensityTileInstances;
+    case Topic::sim_clock: return 1;  // no key: one instance
+    default: return kMaxAgentInstances;
+  }
+}
+
+}  // namespace dfcov::dds

@@ -25,6 +25,13 @@ constexpr int kXi = 12;  // %.5g at its widest: -1.2346e+308
 constexpr int kAge = 7;
 constexpr int kCount = 10;  // every 32-bit count
 constexpr int kBad = 4;
+constexpr int kClock = 9;  // ms, 3 decimals
+
+// The clock's error bound in ms; "unsync" for a clock the kernel does not call synchronised.
+std::string clock_field(std::uint32_t error_us) {
+  if (error_us == kClockErrorUnknown) return right_field("unsync", kClock);
+  return number_field(1e-3 * static_cast<double>(error_us), kClock, 3);
+}
 
 }  // namespace
 
@@ -46,7 +53,7 @@ std::string column_line() {
          right_field("x_m", kPosition) + right_field("y_m", kPosition) + right_field("theta_deg", kTheta) +
          right_field("speed_mps", kSpeed) + right_field("xi", kXi) + right_field("age_s", kAge) +
          right_field("overruns", kCount) + right_field("worst_us", kCount) + right_field("rejected", kCount) +
-         right_field("bad", kBad) +
+         right_field("bad", kBad) + right_field("mission", kCount) + right_field("clock_ms", kClock) +
          " faults drives";
 }
 
@@ -75,6 +82,11 @@ std::string robot_line(const RobotRow& row, const FrameContext& context) {
     text += right_field("-", kCount) + right_field("-", kCount) + right_field("-", kCount);
   }
   text += count_field(row.bad_samples, kBad);
+  if (status != nullptr) {
+    text += count_field(status->mission_id, kCount) + clock_field(status->clock_error_us);
+  } else {
+    text += right_field("-", kCount) + right_field("-", kClock);
+  }
   text += " " + (status != nullptr ? fault_names(status->faults) : std::string("-"));
   text += " " + (status != nullptr ? drives_text(*status) : std::string("-"));
   return text;

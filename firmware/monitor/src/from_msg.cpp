@@ -3,6 +3,7 @@
 namespace dfcov::monitor {
 
 static_assert(kMaxDrives == dfcov_msg_kMaxDrives, "the monitor's drives mirror AgentStatus.drives");
+static_assert(kClockErrorUnknown == dfcov_msg_kClockErrorUnknown, "the monitor's unknown clock is the wire's");
 
 PoseSample from_msg(const dfcov_msg_AgentPose& m) {
   PoseSample s;
@@ -26,6 +27,8 @@ StatusSample from_msg(const dfcov_msg_AgentStatus& m) {
   s.faults = m.faults;
   s.rejected_samples = m.rejected_samples;
   s.controller_errors = m.controller_errors;
+  s.mission_id = m.mission_id;
+  s.clock_error_us = m.clock_error_us;
   // The count as sent (the table refuses one beyond the array); the entries it can hold.
   s.drive_count = m.drive_count;
   for (std::size_t i = 0; i < kMaxDrives; ++i) {

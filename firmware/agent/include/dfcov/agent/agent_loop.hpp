@@ -28,7 +28,9 @@ namespace dfcov::agent {
 struct LoopCounters {
   std::uint64_t ticks = 0;
   std::uint64_t last_step = 0;            // lockstep: the last SimClock step ticked
-  std::uint64_t clock_ignored = 0;        // SimClock not newer than the last step (or not finite)
+  // SimClocks not taken: not the next step (lockstep), not finite, of another run, far from our
+  // own count (monotonic), or any at all on the wall time base.
+  std::uint64_t clock_ignored = 0;
   std::uint64_t missions_applied = 0;
   std::uint64_t missions_rejected = 0;
   std::uint64_t density_tiles_rejected = 0;
@@ -55,6 +57,8 @@ struct LoopCounters {
   std::uint64_t wrench_refusals = 0;
   std::uint64_t team_wait_ticks = 0;  // monotonic: ticks held still until the team was heard
   std::uint64_t overrun_hold_ticks = 0;  // monotonic: ticks held still by the overrun policy
+  std::uint64_t clock_untrusted_ticks = 0;  // wall time base: ticks held still, clock not trusted
+  std::uint64_t missions_ahead = 0;  // Missions refused: id too far ahead of our clock (kMissionIdLeadS)
 };
 
 // The period of dfagent's timer in monotonic mode: the control period divided into its
@@ -91,6 +95,13 @@ class AgentLoop {
   // How long the call that just returned took (its caller's clock, from the wake-up): the worst
   // goes out in AgentStatus.worst_cycle_us.
   void note_cycle_ns(std::int64_t cycle_ns);
+  // Wall time base: what the kernel says of the clock (dfagent asks it about once a second).
+  // Unsynchronised, or an error bound above time.max_clock_error_s, holds the robot still
+  // (clock_check = "require"); the bound goes out in AgentStatus.clock_error_us.
+  void note_clock_sync(bool synchronised, double max_error_s);
+  bool clock_trusted() const { return clock_trusted_; }
+  // Monotonic, simulator time base: a SimClock this far from our own count is ignored.
+  static constexpr double kClockJump_s = 1.0;
   std::int64_t worst_cycle_ns() const { return worst_cycle_ns_; }
 
   // Orderly stop frames for the drives (when there is a base), then the DDS link. Idempotent.
@@ -114,7 +125,8 @@ class AgentLoop {
 
  private:
   void tick(double t_s, std::uint64_t step, bool lockstep);
-  void take_missions();
+  // Missions with an id above the current one, and not more than kMissionIdLeadS ahead of now_s.
+  void take_missions(double now_s);
   void take_density_tiles();
   bool apply_mission(const DecodedMission& mission);
   // Motion-capture fixes stamped up to latest_s (the time of the next tick); later ones are
@@ -152,6 +164,8 @@ class AgentLoop {
   std::int32_t late_ticks_in_a_row_ = 0;    // monotonic control ticks after an overrun
   std::int32_t timely_ticks_in_a_row_ = 0;  // and on time
   bool overrun_hold_ = false;
+  bool clock_trusted_ = true;
+  std::uint32_t clock_error_us_ = 0;
   bool shut_down_ = false;
   std::uint64_t ready_polls_ = 0;  // polls since StepDone{0} without a SimClock
 

@@ -17,6 +17,31 @@ enum class ClockKind : std::uint8_t {
   monotonic = 1,  // own periodic timer, time = latest SimClock + its age
 };
 
+// Where the loop's time comes from (docs/time-base.md, "Two time bases").
+enum class TimeBase : std::uint8_t {
+  simulator = 0,  // the simulator's SimClock of our run (lockstep: its steps; monotonic: its epoch)
+  wall = 1,       // monotonic clock only: the synchronised wall clock, CLOCK_REALTIME from kEpochUnixS
+};
+// What a wall-clock robot does when its clock cannot be trusted.
+enum class ClockCheck : std::uint8_t {
+  require = 0,  // hold still while the kernel says unsynchronised, or its error bound exceeds the limit
+  off = 1,      // robots that share one host, and so one clock (tests, a bench)
+};
+
+// A clock worse than this is not a synchronised clock (and would age every pose by 2 s).
+inline constexpr double kMaxClockError_s = 1.0;
+
+struct TimeBaseSettings {
+  TimeBase base = TimeBase::simulator;
+  ClockCheck check = ClockCheck::require;
+  // The largest error each robot's clock may have. The guard ages every neighbour's pose by
+  // twice this (both clocks may be off, in opposite directions), so it is also a cost: at
+  // 1 m/s, 10 ms is 2 cm more clearance.
+  double max_clock_error_s = 0.01;
+  // Simulator time base: the SimClock.run_id of the run this agent belongs to (dfsim writes it).
+  std::uint64_t run_id = 0;
+};
+
 enum class BaseKindSetting : std::uint8_t { differential = 0, mecanum = 1 };
 
 // IFNAMSIZ is 16; a little more keeps a too-long name visible to the error message.
@@ -79,6 +104,7 @@ struct AgentSettings {
   std::uint16_t agent_id = 0;
   ClockKind clock = ClockKind::lockstep;
   double period_s = 0.05;
+  TimeBaseSettings time{};
   // Memory locking, SCHED_FIFO priority and CPU of the loop ([loop] lock_memory, priority, cpu).
   runtime::RealtimeSettings realtime{};
   OverrunPolicy overrun{};

@@ -26,6 +26,9 @@ enum FaultBit : std::uint32_t {
   // Monotonic: ticks kept coming late (OverrunPolicy): held still until they come on time again
   // (docs/agent.md, "Overruns").
   kFaultOverrunHold = 1u << 11,
+  // Wall time base: the kernel reports the clock unsynchronised, or its error bound above
+  // loop.max_clock_error_s: held still (docs/time-base.md).
+  kFaultClockUntrusted = 1u << 12,
 };
 
 // The name of each bit, for logs and the operator's monitor (dfmonitor): one table, beside the
@@ -48,6 +51,7 @@ inline constexpr FaultBitName kFaultBitNames[] = {
     {kFaultIdConflict, "id_conflict"},
     {kFaultTeamIncomplete, "team_incomplete"},
     {kFaultOverrunHold, "overrun_hold"},
+    {kFaultClockUntrusted, "clock_untrusted"},
 };
 
 }  // namespace dfcov::agent

@@ -58,6 +58,10 @@ struct TableParams {
   // The limits assumed for a body whose descriptor has not arrived: the guards widen its pose
   // by age·max_speed_mps. The launcher's choice is twice the agent's own (agent_loop.cpp).
   ctrl::Limits stranger_limits{};
+  // How far two robots' clocks may disagree (wall time base: twice the clock error bound,
+  // docs/time-base.md; 0 on the simulator's clock): a pose is aged by this much more, and a
+  // stamp this much ahead is not yet from the future.
+  double clock_disagreement_s = 0.0;
 };
 
 // Checks a message's stamp against now: future beyond one period, older than the timeout.

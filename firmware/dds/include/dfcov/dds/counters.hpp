@@ -18,6 +18,7 @@ struct TopicCounters {
   std::uint64_t wrong_partition = 0;
   std::uint64_t ignored = 0;             // sensor data about another agent
   std::uint64_t deadline_missed = 0;     // a peer's instance went silent past kLivenessDeadline_s
+  std::uint64_t limit_rejected = 0;      // refused by the reader's resource limits (resource_limits.hpp)
   // Writers found speaking for an agent id that another writer still on the network holds
   // (detail/writer_claims.hpp), and the last such id.
   std::uint64_t id_conflicts = 0;
@@ -39,6 +40,7 @@ struct AtomicTopicCounters {
   std::atomic<std::uint64_t> wrong_partition{0};
   std::atomic<std::uint64_t> ignored{0};
   std::atomic<std::uint64_t> deadline_missed{0};
+  std::atomic<std::uint64_t> limit_rejected{0};
   std::atomic<std::uint64_t> id_conflicts{0};
   std::atomic<std::uint32_t> last_conflict_id{0};
 
@@ -58,6 +60,7 @@ struct AtomicTopicCounters {
     c.wrong_partition = wrong_partition.load(std::memory_order_relaxed);
     c.ignored = ignored.load(std::memory_order_relaxed);
     c.deadline_missed = deadline_missed.load(std::memory_order_relaxed);
+    c.limit_rejected = limit_rejected.load(std::memory_order_relaxed);
     c.id_conflicts = id_conflicts.load(std::memory_order_relaxed);
     c.last_conflict_id = last_conflict_id.load(std::memory_order_relaxed);
     return c;

@@ -5,7 +5,8 @@
 //       id state  mode           x_m       y_m theta_deg speed_mps           xi   age_s ...
 //        1 live   coverage      4.15      7.94      17.2      1.00       318.52    0.05 ...
 //        2 SILENT stopped       9.50      1.25     -68.8         -         51.2    2.45 ...
-// and after age_s: overruns, worst_us (longest tick), rejected, bad (samples the table refused), faults, drives.
+// and after age_s: overruns, worst_us (longest tick), rejected, bad (samples the table refused), mission,
+// clock_ms (the clock's error bound), faults, drives.
 // `state` is "live" or "SILENT" (nothing heard for longer than silent_after_s); `-` is a value
 // not known yet (no pose or no status heard) or nothing to report. Plain ASCII: a log or a test
 // reads it as well as a terminal (docs/monitor.md).

@@ -9,6 +9,8 @@ namespace dfcov::monitor {
 
 // Per-axis entries an AgentStatus can carry (idl/dfcov.idl kMaxDrives).
 inline constexpr std::size_t kMaxDrives = 4;
+// StatusSample.clock_error_us of a clock that is not synchronised (idl/dfcov.idl kClockErrorUnknown).
+inline constexpr std::uint32_t kClockErrorUnknown = 0xffffffffu;
 
 struct PoseSample {
   std::uint16_t agent_id = 0;
@@ -36,6 +38,8 @@ struct StatusSample {
   std::uint32_t faults = 0;  // agent/fault_bits.hpp
   std::uint32_t rejected_samples = 0;
   std::uint32_t controller_errors = 0;
+  std::uint32_t mission_id = 0;      // the mission it runs, 0 before the first
+  std::uint32_t clock_error_us = 0;  // its clock's error bound; kClockErrorUnknown: not synchronised
   std::uint8_t drive_count = 0;  // ≤ kMaxDrives in a sample the table accepts
   std::array<DriveSample, kMaxDrives> drives{};
 };

@@ -18,6 +18,9 @@ namespace dfcov::dds::detail {
 
 // The QoS of a topic (docs/dds.md); the caller owns the result (dds_delete_qos).
 dds_qos_t* make_topic_qos(Topic topic);
+// The topic's QoS and a reader's resource limits (resource_limits.hpp): readers only, since the
+// simulator's and the launcher's writers keep every mission and tile they published.
+dds_qos_t* make_reader_qos(Topic topic);
 bool has_liveness_deadline(Topic topic);
 
 // The key of the instance an `own` topic's writer registers at start.
@@ -110,7 +113,9 @@ class Channel final : public ChannelBase {
       if (rc == DDS_RETCODE_OK) claims_.hold_own(setup.agent_id, own_writer);
     }
     if (rc == DDS_RETCODE_OK && setup.subscribe) {
-      reader_ = dds_create_reader(kAgentKeyed ? setup.agent_subscriber : setup.participant, topic_, qos, nullptr);
+      dds_qos_t* reader_qos = make_reader_qos(Traits::kTopic);
+      reader_ = dds_create_reader(kAgentKeyed ? setup.agent_subscriber : setup.participant, topic_, reader_qos, nullptr);
+      dds_delete_qos(reader_qos);
       if (reader_ < 0) rc = reader_;
       if (rc == DDS_RETCODE_OK) {
         read_condition_ = dds_create_readcondition(reader_, DDS_ANY_STATE);
@@ -133,6 +138,10 @@ class Channel final : public ChannelBase {
         if (infos_[k].valid_data && deliver(take_buffer_[k], infos_[k])) delivered = true;
       }
       if (static_cast<std::size_t>(n) < kTakeBatch) break;
+    }
+    dds_sample_rejected_status_t rejected{};
+    if (dds_get_sample_rejected_status(reader_, &rejected) == DDS_RETCODE_OK && rejected.total_count_change > 0) {
+      AtomicTopicCounters::add(counters_.limit_rejected, static_cast<std::uint64_t>(rejected.total_count_change));
     }
     if (has_liveness_deadline(Traits::kTopic)) {
       dds_requested_deadline_missed_status_t status{};

@@ -1,0 +1,27 @@
+#pragma once
+// How many instances a reader of each topic keeps (docs/dds.md, "Resource limits"). Without a
+// limit Cyclone keeps every instance any participant registers, so a flood of made-up keys (an
+// AgentPose for every id from 0 to 65535, tiles for every column) grows the robot's memory
+// without bound. With one, the reader refuses the instances beyond it and counts them
+// (TopicCounters::limit_rejected). Each limit is several times what a full team uses; a flood
+// that fills it can still hide a real newcomer, which only DDS Security stops (docs/security.md).
+#include <cstdint>
+
+#include "dfcov/dds/topics.hpp"
+
+namespace dfcov::dds {
+
+// Agent-keyed topics (one instance per agent id): 8 × the controller's team capacity (32 + 1),
+// rounded up; also the EStop targets.
+inline constexpr std::int32_t kMaxAgentInstances = 256;
+// CoverageTile, one instance per (sender, tile): 64 senders' full maps of 256 tiles (65,536
+// cells, the controller's default map capacity).
+inline constexpr std::int32_t kMaxCoverageTileInstances = 64 * 256;
+// Mission, one instance per id, and DensityTile, one per (mission, tile): the simulator and the
+// launcher keep every mission they published, so this is how many a run may issue.
+inline constexpr std::int32_t kMaxMissionInstances = 256;
+inline constexpr std::int32_t kMaxDensityTileInstances = 32 * 256;
+
+std::int32_t max_reader_instances(Topic topic);
+
+}  // namespace dfcov::dds

@@ -1,0 +1,42 @@
+#pragma once
+// dflaunch's side of DDS: a DdsLink that writes Mission and DensityTile (reliable,
+// transient-local: a robot that joins while this link lives still gets them) and reads
+// AgentStatus. Nothing agent-keyed is written, so the launcher takes agent id 0 like dfsim's
+// world (WorldLink); the link reads AgentStatus in every robot's partition (docs/dds.md).
+// Under DDS Security the "launcher" identity may write exactly these topics (docs/security.md).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "dfcov/dds/dds_link.hpp"
+#include "processes/mission_message.hpp"
+
+namespace dfcov::launcher {
+
+class LauncherLink {
+ public:
+  LauncherLink();
+  ~LauncherLink();
+
+  // Empty on success, else what failed (with Cyclone's return code).
+  std::string start(std::uint32_t domain_id);
+  void stop();
+
+  // The tiles, then the Mission, each waited for until written (wall clock, bounded). Empty on
+  // success, else what was not written.
+  std::string publish(const sim::MissionMessages& messages);
+
+  // The oldest AgentStatus heard; false when none is waiting.
+  bool take_status(dfcov_msg_AgentStatus& status) { return link_->take(status); }
+  // Sleeps until an AgentStatus has been delivered or timeout_s passed.
+  void wait_for_status(double timeout_s);
+
+ private:
+  template <typename T>
+  bool publish_chunked(const T& message, dds::Topic topic);
+  bool flush(dds::Topic topic, double timeout_s = 2.0);
+
+  std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
+};
+
+}  // namespace dfcov::launcher
