@@ -32,10 +32,6 @@ class LauncherLink {
   void wait_for_status(double timeout_s);
 
  private:
-  template <typename T>
-  bool publish_chunked(const T& message, dds::Topic topic);
-  bool flush(dds::Topic topic, double timeout_s = 2.0);
-
   std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
 };
 

@@ -6,6 +6,7 @@ add_library(dfcov_sim_processes STATIC
   can_runner.cpp
   connectivity_watch.cpp
   mission_message.cpp
+  outbox_writes.cpp
   process_runner.cpp
   process_summary.cpp
   secure_setup.cpp

@@ -1,12 +1,15 @@
 #include "processes/world_link.hpp"
 
-#include <chrono>
-
 #include "dfcov/dds/message_traits.hpp"
+#include "processes/outbox_writes.hpp"
 
 namespace dfcov::sim {
 
 using dds::Topic;
+
+namespace {
+constexpr double kFlushTimeout_s = 1.0;
+}  // namespace
 
 WorldLink::WorldLink() : link_(std::make_unique<dds::DdsLink>()) {}
 WorldLink::~WorldLink() { stop(); }
@@ -32,38 +35,19 @@ std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id) {
 
 void WorldLink::stop() { link_->stop(); }
 
-bool WorldLink::flush(Topic topic, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  link_->wake_now();
-  for (;;) {
-    const std::uint64_t seen = link_->io_rounds();
-    const dds::TopicCounters c = link_->counters(topic);
-    if (c.written + c.write_failed + c.outbox_overwritten >= c.published) return c.write_failed == 0;
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::steady_clock::duration::zero()) return false;
-    (void)link_->wait_io_round(seen, std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
-  }
-}
-
-template <typename T>
-bool WorldLink::publish_chunked(const T& message, Topic topic, std::size_t depth) {
-  const dds::TopicCounters c = link_->counters(topic);
-  const std::uint64_t waiting = c.published - c.written - c.write_failed - c.outbox_overwritten;
-  if (waiting + 1 >= depth && !flush(topic)) return false;
-  return is_ok(link_->publish(message));
-}
+bool WorldLink::flush(Topic topic, double timeout_s) { return flush_topic(*link_, topic, timeout_s); }
 
 bool WorldLink::publish_mission(const dfcov_msg_Mission& mission) {
-  return publish_chunked(mission, Topic::mission, dds::MessageTraits<dfcov_msg_Mission>::kOutboxDepth);
+  return publish_without_overwrite(*link_, mission, kFlushTimeout_s);
 }
 bool WorldLink::publish_density_tile(const dfcov_msg_DensityTile& tile) {
-  return publish_chunked(tile, Topic::density_tile, dds::MessageTraits<dfcov_msg_DensityTile>::kOutboxDepth);
+  return publish_without_overwrite(*link_, tile, kFlushTimeout_s);
 }
 bool WorldLink::publish_mocap(const dfcov_msg_MocapPose& pose) {
-  return publish_chunked(pose, Topic::mocap_pose, dds::MessageTraits<dfcov_msg_MocapPose>::kOutboxDepth);
+  return publish_without_overwrite(*link_, pose, kFlushTimeout_s);
 }
 bool WorldLink::publish_scan(const dfcov_msg_ProximityScan& scan) {
-  return publish_chunked(scan, Topic::proximity_scan, dds::MessageTraits<dfcov_msg_ProximityScan>::kOutboxDepth);
+  return publish_without_overwrite(*link_, scan, kFlushTimeout_s);
 }
 bool WorldLink::publish_clock(std::uint64_t step, double time_s, double period_s, std::uint8_t round) {
   dfcov_msg_SimClock clock{};

@@ -32,9 +32,6 @@ class WorldLink {
   dds::DdsLink& link() { return *link_; }
 
  private:
-  template <typename T>
-  bool publish_chunked(const T& message, dds::Topic topic, std::size_t depth);
-
   std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
   std::uint64_t run_id_ = 0;
 };

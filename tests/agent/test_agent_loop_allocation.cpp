@@ -238,14 +238,7 @@ void run_phase_never_allocates(void** /*state*/) {
   assert_int_equal(c.consensus_round_errors, 0);
 }
 
-// The counter is live on this thread: one armed allocation is seen (else zero proves nothing).
-void counter_sees_an_allocation(void** /*state*/) {
-  dfcov::test::thread_alloc::arm();
-  auto* volatile p = new int(3);
-  delete p;
-  dfcov::test::thread_alloc::disarm();
-  assert_true(dfcov::test::thread_alloc::allocations() >= 1);
-}
+void counter_sees_an_allocation(void** /*state*/) { assert_true(dfcov::test::thread_alloc::sees_an_allocation()); }
 
 }  // namespace
 

@@ -389,14 +389,7 @@ void can_run_phase_never_allocates(void** /*state*/) {
   assert_true(shared.closed_loop_entries[1] >= 3);  // ... and after the recovery
 }
 
-// The counter is live on this thread: one armed allocation is seen (else zero proves nothing).
-void counter_sees_an_allocation(void** /*state*/) {
-  dfcov::test::thread_alloc::arm();
-  auto* volatile p = new int(3);
-  delete p;
-  dfcov::test::thread_alloc::disarm();
-  assert_true(dfcov::test::thread_alloc::allocations() >= 1);
-}
+void counter_sees_an_allocation(void** /*state*/) { assert_true(dfcov::test::thread_alloc::sees_an_allocation()); }
 
 }  // namespace
 

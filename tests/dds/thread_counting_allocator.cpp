@@ -39,4 +39,11 @@ std::size_t deallocations() { return g_deallocations.load(); }
 const char* mechanism() {
   return g_installed ? dfcov::test::heap::mechanism() : "none (hooks refused)";
 }
+bool sees_an_allocation() {
+  arm();
+  auto* volatile p = new int(3);
+  delete p;
+  disarm();
+  return allocations() >= 1;
+}
 }  // namespace dfcov::test::thread_alloc

@@ -13,5 +13,8 @@ void disarm();  // stops counting on the calling thread
 std::size_t allocations();
 std::size_t deallocations();
 const char* mechanism();
+// One armed new/delete on this thread is counted: the counter is live (else a count of zero
+// proves nothing). Leaves the counter disarmed.
+bool sees_an_allocation();
 
 }  // namespace dfcov::test::thread_alloc
