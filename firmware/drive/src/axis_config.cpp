@@ -24,14 +24,6 @@ Status validate_torque_mode(const AxisConfig& config) {
 
 }  // namespace
 
-std::uint32_t node_conflict_threshold(double window_s, double period_s) {
-  // Finite and positive inputs (validate checks them first); capped so a bad pair cannot
-  // overflow the conversion.
-  const double allowed = std::floor(1.5 * window_s / period_s);
-  if (!(allowed < 1e6)) return 1000000u;
-  return static_cast<std::uint32_t>(allowed) + 1u;
-}
-
 Status validate(const AxisConfig& config) {
   if (config.node_id > can::kMaxNodeId) return Status::invalid_argument;
   if (const Status s = validate_torque_mode(config); !is_ok(s)) return s;
@@ -54,18 +46,9 @@ Status validate(const AxisConfig& config) {
                            config.stop_resend_period_s,    config.max_speed_revps,
                            config.drive_watchdog_timeout_s, config.recovery_window_s,
                            config.recovery_backoff_s,      config.brake_timeout_s,
-                           config.rest_speed_revps,        config.heartbeat_period_s,
-                           config.encoder_period_s,        config.heartbeat_conflict_window_s,
-                           config.encoder_conflict_window_s};
+                           config.rest_speed_revps};
   for (const double value : values) {
     if (const Status s = positive(value); !is_ok(s)) return s;
-  }
-  // The rule keeps threshold − 1 receive times of each kind.
-  const double windows[][2] = {{config.heartbeat_conflict_window_s, config.heartbeat_period_s},
-                               {config.encoder_conflict_window_s, config.encoder_period_s}};
-  for (const auto& window : windows) {
-    const std::uint32_t threshold = node_conflict_threshold(window[0], window[1]);
-    if (threshold < 2u || threshold - 1u > kMaxConflictHistory) return Status::invalid_argument;
   }
   return Status::ok;
 }

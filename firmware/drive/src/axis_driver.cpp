@@ -27,24 +27,8 @@ const char* fault_reason_name(FaultReason reason) {
     case FaultReason::drive_silent: return "drive silent";
     case FaultReason::encoder_stale: return "encoder stale";
     case FaultReason::watchdog_unverified: return "watchdog unverified";
-    case FaultReason::node_conflict: return "node conflict";
   }
   return "unknown fault reason";
-}
-
-void ReceiveWindow::configure(std::uint32_t keep) {
-  keep_ = std::clamp<std::uint32_t>(keep, 1u, kMaxConflictHistory);
-  count_ = 0;
-  next_ = 0;
-}
-
-bool ReceiveWindow::record(double t_s, double window_s) {
-  // Full: the slot about to be overwritten holds the oldest of the last keep_ times.
-  const bool crowded = count_ == keep_ && t_s - times_s_[next_] <= window_s;
-  times_s_[next_] = t_s;
-  next_ = (next_ + 1u) % keep_;
-  if (count_ < keep_) ++count_;
-  return crowded;
 }
 
 Status AxisDriver::configure(const AxisConfig& config) {
@@ -52,20 +36,8 @@ Status AxisDriver::configure(const AxisConfig& config) {
   if (!is_ok(valid)) return valid;
   *this = AxisDriver{};
   config_ = config;
-  heartbeat_window_.configure(node_conflict_threshold(config.heartbeat_conflict_window_s, config.heartbeat_period_s) - 1u);
-  encoder_window_.configure(node_conflict_threshold(config.encoder_conflict_window_s, config.encoder_period_s) - 1u);
   configured_ = true;
   return Status::ok;
-}
-
-void AxisDriver::check_conflict(ReceiveWindow& window, double window_s, double rx_time_s) {
-  if (!window.record(rx_time_s, window_s)) return;
-  ++counters_.crowded_frames;
-  // An axis that was never started, or was stopped or estopped, is the owner's to command; a
-  // faulted one is already being stopped (its recovery's bring-up meets this rule again).
-  if (state_ == AxisState::bringing_up || state_ == AxisState::running) {
-    fault(FaultReason::node_conflict, 0, rx_time_s);
-  }
 }
 
 void AxisDriver::enter(AxisState state, double now_s) {
@@ -108,12 +80,6 @@ void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error, double now_
   fault_axis_error_ = axis_error;
   ++counters_.faults;
   stop_due_ = true;
-  if (reason == FaultReason::node_conflict) {
-    // A configuration error: a new bring-up cannot fix it, so it is held until the owner's
-    // clear_errors_and_restart().
-    recovery_scheduled_ = false;
-    return;
-  }
   schedule_recovery(now_s);
 }
 
@@ -237,7 +203,6 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
   if (const Status s = accept_frame(message.node_id, rx_time_s); !is_ok(s)) return s;
   switch (message.command) {
     case can::CommandId::heartbeat:
-      check_conflict(heartbeat_window_, config_.heartbeat_conflict_window_s, rx_time_s);
       on_heartbeat(message, rx_time_s);
       return Status::ok;
     case can::CommandId::get_encoder_estimates: {
@@ -247,7 +212,6 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
         ++counters_.rejected;
         return Status::not_finite;
       }
-      check_conflict(encoder_window_, config_.encoder_conflict_window_s, rx_time_s);
       feedback_.position_rev = position_rev;
       feedback_.velocity_revps = velocity_revps;
       feedback_.rx_time_s = rx_time_s;

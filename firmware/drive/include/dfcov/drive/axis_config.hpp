@@ -29,9 +29,6 @@ enum class ControlMode : std::uint8_t { velocity = 0, torque = 1 };
 // ODrive's Control_Mode for Set_Controller_Mode.
 std::uint32_t odrive_control_mode(ControlMode mode);
 
-// Bounds the receive times kept for the node-conflict rule (per kind of frame).
-inline constexpr std::uint32_t kMaxConflictHistory = 128;
-
 // Bounds the recovery history an axis keeps (recovery_max_attempts must not exceed it).
 inline constexpr std::uint32_t kMaxRecoveryAttempts = 8;
 
@@ -49,20 +46,6 @@ struct AxisConfig {
   // 100 Hz plus 2 of margin. Gated by a heartbeat, so a drive that falls silent altogether is
   // still reported as drive_silent after heartbeat_timeout_s.
   double encoder_stale_timeout_s = 0.05;
-  // The rates the drive is configured to send at (ODrive's axis0.config.can.heartbeat_msg_rate_ms
-  // = 100 and encoder_msg_rate_ms = 10, its defaults) and the node-conflict rule built on them:
-  // one drive sends window / period frames of a kind in any window; more than 1.5 times that
-  // many — 16 heartbeats within heartbeat_conflict_window_s (1 s), or 76 estimates within
-  // encoder_conflict_window_s (0.5 s), with the defaults — is not one drive: two drives
-  // configured with this node id, or a node babbling with its ids. The axis faults as
-  // node_conflict. One drive reaches those counts only if its frames were held back and then
-  // delivered at once: estimates for more than a quarter of their window (0.26 s), about what
-  // heartbeat_timeout_s already tolerates. 1.5 × window / period must not exceed
-  // kMaxConflictHistory, and a window must be longer than 1 / 1.5 of its period.
-  double heartbeat_period_s = 0.1;
-  double encoder_period_s = 0.01;
-  double heartbeat_conflict_window_s = 1.0;
-  double encoder_conflict_window_s = 0.5;
   // A faulted, estopped or stopped axis is sent the stop sequence (Set_Input_Vel 0 with zero
   // torque feed-forward, then Set_Axis_State idle) at its first poll in that state and then
   // again at the first poll at least this long after the last one (the heartbeat period:
@@ -80,7 +63,6 @@ struct AxisConfig {
   // again recovery_backoff_s after the fault, the delay doubling with every recovery already
   // made in the last recovery_window_s; a fault that finds recovery_max_attempts of them in
   // that window stays faulted (recovery_exhausted) until clear_errors_and_restart(). 0: never.
-  // A node_conflict is never recovered automatically (axis_driver.hpp).
   std::uint32_t recovery_max_attempts = 3;
   double recovery_window_s = 60.0;
   double recovery_backoff_s = 1.0;
@@ -102,13 +84,9 @@ struct AxisConfig {
   double rest_speed_revps = 0.05;
 };
 
-// ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0,
-// a node-conflict window that needs more than kMaxConflictHistory receive times) / not_finite.
+// ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0)
+// / not_finite.
 Status validate(const AxisConfig& config);
-
-// How many frames of one kind within its conflict window make a node conflict: more than
-// 1.5 times what one drive sending every period_s does (the count itself, not the frames kept).
-std::uint32_t node_conflict_threshold(double window_s, double period_s);
 
 // The bring-up request is repeated at this period until the drive confirms it.
 inline constexpr double kBringupResendPeriod_s = 0.5;

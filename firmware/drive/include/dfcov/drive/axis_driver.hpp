@@ -7,7 +7,6 @@
 //                      ▼                                             ▼ stale encoder estimates
 //                   faulted ◀────────────────────────────────────────┘
 //                      └──after the recovery delay (bounded, see AxisConfig)──▶ bringing_up
-//                         (not after node_conflict: held until clear_errors_and_restart)
 //   any ──estop──▶ estopped          faulted | estopped ──clear_errors_and_restart──▶ bringing_up
 //   bringing_up | running | off ──stop──▶ off (stopped)       faulted | estopped ──stop──▶ same
 //
@@ -51,15 +50,6 @@
 //    what the drive itself does on an error, an estop or a watchdog expiry.
 // The drive's Get_Iq and Get_Torques frames, if its configuration sends them, are kept as
 // torque_feedback().
-//
-// Node conflict. CAN Simple carries no sender: a frame with this node id is taken as this
-// drive's. Two drives configured with one node id (or a node babbling with its ids) show as
-// more heartbeats or encoder estimates than one drive sends: more than 1.5 times window / period
-// of either within its window (AxisConfig: 16 heartbeats in 1 s, 76 estimates in 0.5 s). Counted in every state; a bringing-up or
-// running axis then faults as node_conflict, which no automatic recovery clears (a configuration
-// error does not go away by itself; two drives obeying one id's set-points move two wheels with
-// one wheel's command): the axis stays faulted, with the stop sequence, until
-// clear_errors_and_restart(), which re-faults at the next frame while the conflict lasts.
 #include <array>
 #include <cstdint>
 
@@ -80,7 +70,6 @@ enum class FaultReason : std::uint8_t {
   drive_silent,     // no heartbeat for heartbeat_timeout_s while running
   encoder_stale,    // heartbeats go on, but no encoder estimate for encoder_stale_timeout_s
   watchdog_unverified,  // the drive did not confirm its watchdog settings within bringup_timeout_s
-  node_conflict,        // more heartbeats or estimates of this node id than one drive sends
 };
 
 const char* axis_state_name(AxisState state);
@@ -101,22 +90,6 @@ struct AxisCounters {
   std::uint32_t brakes = 0;          // torque mode: stop sequences that began with a brake
   std::uint32_t brake_timeouts = 0;  // ... that idled after brake_timeout_s, not at rest
   std::uint32_t mode_switches = 0;   // torque mode: Set_Controller_Mode sent while running
-  std::uint32_t crowded_frames = 0;  // heartbeats / estimates beyond what one drive sends (node conflict)
-};
-
-// The receive times of the newest frames of one kind, for the node-conflict rule: a fixed ring.
-class ReceiveWindow {
- public:
-  // Keeps the last `keep` times (1..kMaxConflictHistory).
-  void configure(std::uint32_t keep);
-  // Records t; true when t makes keep + 1 frames within window_s.
-  bool record(double t_s, double window_s);
-
- private:
-  std::array<double, kMaxConflictHistory> times_s_{};
-  std::uint32_t keep_ = 1;
-  std::uint32_t count_ = 0;
-  std::uint32_t next_ = 0;  // the slot written next: the oldest once full
 };
 
 // What a torque-mode drive reports of its current loop (Get_Iq) and torque (Get_Torques).
@@ -221,8 +194,6 @@ class AxisDriver {
   // Whether a received frame is ours and usable at all (configured, our node, a finite time).
   Status accept_frame(std::uint8_t node_id, double rx_time_s);
   void on_heartbeat(const can::Message& message, double rx_time_s);
-  // The node-conflict rule for a frame recorded in `window`.
-  void check_conflict(ReceiveWindow& window, double window_s, double rx_time_s);
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
   Status send_torque(FrameOutbox& outbox, double torque_nm);
@@ -285,8 +256,6 @@ class AxisDriver {
   // Torque mode's brake phase of the stop sequence, begun at brake_started_s_.
   bool braking_ = false;
   double brake_started_s_ = 0.0;
-  ReceiveWindow heartbeat_window_{};
-  ReceiveWindow encoder_window_{};
   AxisFeedback feedback_{};
   TorqueFeedback torque_feedback_{};
   AxisCounters counters_{};
