@@ -2,18 +2,22 @@
 # A long fuzzing campaign (docs/fuzzing.md): every fuzz target of the `fuzz` preset in turn,
 # until it has executed RUNS inputs or spent SECONDS, whichever comes first. New inputs and any
 # crash go to out/fuzz/<target>/, the statistics to out/fuzz/<target>.log and a table to stdout.
-# Usage: scripts/fuzz-campaign.sh [--runs N] [--seconds S] [--build DIR] [target ...]
+# Usage: scripts/fuzz-campaign.sh [--runs N] [--seconds S] [--timeout S] [--build DIR] [target ...]
+# --timeout: the wall-clock seconds one input may take before libFuzzer calls it a hang (10). Raise
+# it when the campaign shares the machine (run under nice, say): a starved process is slow, not hung.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 runs=10000000
 seconds=7200
+timeout=10
 build=build-fuzz
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -32,7 +36,7 @@ for t in "${targets[@]}"; do
   mkdir -p "${work}"
   start=$(date +%s)
   result=clean
-  "${build}/bin/fuzz/fuzz_${t}" -runs="${runs}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+  "${build}/bin/fuzz/fuzz_${t}" -runs="${runs}" -max_total_time="${seconds}" -timeout="${timeout}" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="${work}/" "${work}" "tests/fuzz/corpus/${t}" >"out/fuzz/${t}.log" 2>&1 ||
     result="FAILED (see out/fuzz/${t}.log)"
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "out/fuzz/${t}.log")

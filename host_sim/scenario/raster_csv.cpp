@@ -64,7 +64,9 @@ std::optional<std::vector<float>> parse_raster_csv(const std::string& text,
                                                    std::int32_t rows, Place anchor,
                                                    Diagnostics& diag) {
   CsvReport report(csv_path, anchor, diag);
-  RasterValueCheck value_check;
+  // Built once per thread, not per file: it holds a whole map (half a megabyte, zeroed), and
+  // building it for every parse was what made the loader's fuzz target slow (docs/fuzzing.md).
+  static thread_local RasterValueCheck value_check;
   const std::size_t cell_count = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
   std::vector<float> values(cell_count, 0.0f);
   std::string_view rest(text);

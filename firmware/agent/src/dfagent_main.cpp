@@ -16,6 +16,7 @@
 
 #include "dfcov/agent/agent_file.hpp"
 #include "dfcov/agent/agent_loop.hpp"
+#include "dfcov/agent/drive_status.hpp"
 #include "dfcov/runtime/monotonic_clock.hpp"
 #include "dfcov/runtime/realtime_setup.hpp"
 #include "dfcov/runtime/periodic_timer.hpp"
@@ -55,6 +56,15 @@ void print_counters(const dfcov::agent::AgentLoop& loop) {
   std::printf(" velocity_unknown_ticks=%llu wrench_refusals=%llu", static_cast<unsigned long long>(c.velocity_unknown_ticks),
               static_cast<unsigned long long>(c.wrench_refusals));
   std::printf(" scans_used=%llu", static_cast<unsigned long long>(c.scans_used));
+  // Each axis as node:state/fault_reason (the octets of AgentStatus.drives, docs/dds.md).
+  dfcov_msg_AgentStatus drives{};
+  dfcov::agent::fill_drive_status(loop.base(), drives);
+  std::printf(" drives=");
+  for (std::size_t i = 0; i < drives.drive_count; ++i) {
+    std::printf("%s%u:%u/%u", i == 0 ? "" : ",", static_cast<unsigned>(drives.drives[i].node_id),
+                static_cast<unsigned>(drives.drives[i].state), static_cast<unsigned>(drives.drives[i].fault_reason));
+  }
+  if (drives.drive_count == 0) std::printf("-");
   std::printf(" clock_untrusted_ticks=%llu missions_ahead=%llu", static_cast<unsigned long long>(c.clock_untrusted_ticks),
               static_cast<unsigned long long>(c.missions_ahead));
   std::printf(" id_conflicts=%llu last_conflict_id=%u", static_cast<unsigned long long>(loop.link().id_conflicts()),

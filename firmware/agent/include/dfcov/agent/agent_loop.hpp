@@ -122,6 +122,8 @@ class AgentLoop {
   dds::DdsLink& link() { return link_; }
   const dds::DdsLink& link() const { return link_; }
   const can_bus::DriveBusLink* bus() const { return settings_.can.ideal() ? nullptr : &bus_; }
+  // The robot's base (configured only with drives): each axis's state and fault reason.
+  const drive::RobotBase& base() const { return base_; }
 
  private:
   void tick(double t_s, std::uint64_t step, bool lockstep);
