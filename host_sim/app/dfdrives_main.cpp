@@ -33,6 +33,7 @@ bool parse_fault_kind(const std::string& text, dfcov::sim::DriveFault& fault) {
   else if (text == "silent") fault = DriveFault::silent;
   else if (text == "error") fault = DriveFault::error;
   else if (text == "corrupt") fault = DriveFault::corrupt_frames;
+  else if (text == "flood") fault = DriveFault::flood;
   else return false;
   return true;
 }
@@ -52,8 +53,13 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.add_option("--interface", interface_name);
   app.add_option("--nodes", nodes, "node ids of the emulated axes")->delimiter(',');
-  app.add_option("--fault", faults, "NODE:KIND:AT_S with KIND silent|error|corrupt|none, "
+  app.add_option("--fault", faults, "NODE:KIND:AT_S with KIND silent|error|corrupt|flood|none, "
                                     "AT_S seconds after start (repeatable)");
+  app.add_option("--flood-period-s", axis_template.flood_period_s,
+                 "flood: one frame every this long (250 us: a full 500 kbit/s bus)");
+  app.add_option("--flood-can-id", axis_template.flood_can_id,
+                 "flood: the CAN id babbled (-1: the flooding drive's own heartbeat id); while it "
+                 "floods, frames with higher ids lose arbitration: no emulated drive hears or sends them");
   app.add_option("--duration-s", duration_s, "0: until SIGINT/SIGTERM");
   app.add_option("--step-s", step_s, "emulation step");
   app.add_option("--watchdog-timeout-s", axis_template.watchdog_timeout_s,
@@ -85,7 +91,7 @@ int main(int argc, char** argv) {
     if (std::sscanf(text.c_str(), "%d:%15[a-z]:%lf", &node, kind, &at_s) != 3 ||
         !parse_fault_kind(kind, fault) || node < 0 || node > 63 ||
         !is_ok(bank.schedule_fault(static_cast<std::uint8_t>(node), fault, at_s))) {
-      std::fprintf(stderr, "dfdrives: bad --fault '%s' (NODE:silent|error|corrupt|none:AT_S, a node of --nodes)\n",
+      std::fprintf(stderr, "dfdrives: bad --fault '%s' (NODE:silent|error|corrupt|flood|none:AT_S, a node of --nodes)\n",
                    text.c_str());
       return 2;
     }
@@ -121,14 +127,16 @@ int main(int argc, char** argv) {
     const sim::EmulatedAxis& axis = bank.axis(i);
     const sim::AxisCounters c = axis.counters();
     std::printf("axis node=%u state=%u error=0x%08x velocity_revps=%.4f received=%llu rejected=%llu "
-                "watchdog_trips=%llu\n",
+                "watchdog_trips=%llu flood_frames=%llu\n",
                 axes[i].node_id, axis.axis_state(), axis.axis_error(), axis.velocity_revps(),
                 static_cast<unsigned long long>(c.frames_received),
                 static_cast<unsigned long long>(c.frames_rejected),
-                static_cast<unsigned long long>(c.watchdog_trips));
+                static_cast<unsigned long long>(c.watchdog_trips),
+                static_cast<unsigned long long>(c.flood_frames_sent));
   }
-  std::printf("dfdrives: overruns=%llu send_failures=%llu\n",
+  std::printf("dfdrives: overruns=%llu send_failures=%llu lost_to_flood=%llu\n",
               static_cast<unsigned long long>(timer.overruns()),
-              static_cast<unsigned long long>(sink.send_failures()));
+              static_cast<unsigned long long>(sink.send_failures()),
+              static_cast<unsigned long long>(bank.frames_lost_to_flood()));
   return 0;
 }

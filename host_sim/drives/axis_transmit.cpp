@@ -41,6 +41,25 @@ void EmulatedAxis::emit_heartbeat(FrameSink& sink, double at_s) {
   ++counters_.heartbeats_sent;
 }
 
+std::uint32_t EmulatedAxis::flood_id() const {
+  return config_.flood_can_id < 0 ? can::frame_id(config_.node_id, can::CommandId::heartbeat)
+                                  : static_cast<std::uint32_t>(config_.flood_can_id);
+}
+
+void EmulatedAxis::emit_flood(FrameSink& sink, double at_s) {
+  can::Message m;
+  m.node_id = config_.node_id;
+  m.command = can::CommandId::heartbeat;
+  m.axis_error = axis_error_;
+  m.axis_state = static_cast<std::uint8_t>(axis_state_);
+  m.flags = kFlagTrajectoryDone;
+  can::Frame frame;
+  if (!is_ok(can::encode(m, frame))) return;
+  frame.id = flood_id();
+  sink.send(frame, at_s);
+  ++counters_.flood_frames_sent;
+}
+
 void EmulatedAxis::emit_encoder(FrameSink& sink, double at_s) {
   if (fault_ == DriveFault::silent) return;
   can::Message m;

@@ -23,6 +23,39 @@ Status DriveBank::configure(Span<const EmulatedAxisConfig> axes) {
   return Status::ok;
 }
 
+// What the axes transmit, through the emulated arbitration: judged frame by frame against the
+// faults in force (scheduled ones land with every axis brought to their instant first).
+class DriveBank::ArbitrationSink final : public FrameSink {
+ public:
+  ArbitrationSink(DriveBank& bank, FrameSink& next) : bank_(bank), next_(next) {}
+  void send(const can::Frame& frame, double at_s) override {
+    if (bank_.loses_to_flood(frame)) {
+      ++bank_.frames_lost_to_flood_;
+      return;
+    }
+    next_.send(frame, at_s);
+  }
+
+ private:
+  DriveBank& bank_;
+  FrameSink& next_;
+};
+
+std::int32_t DriveBank::flood_id() const {
+  std::int32_t lowest = -1;
+  for (const EmulatedAxis& axis : axes_) {
+    if (axis.fault() != DriveFault::flood) continue;
+    const std::int32_t id = static_cast<std::int32_t>(axis.flood_id());
+    if (lowest < 0 || id < lowest) lowest = id;
+  }
+  return lowest;
+}
+
+bool DriveBank::loses_to_flood(const can::Frame& frame) const {
+  const std::int32_t flood = flood_id();
+  return flood >= 0 && frame.id > static_cast<std::uint32_t>(flood);
+}
+
 EmulatedAxis* DriveBank::find_mutable(std::uint8_t node_id) {
   for (EmulatedAxis& axis : axes_) {
     if (axis.node_id() == node_id) return &axis;
@@ -38,8 +71,9 @@ const EmulatedAxis* DriveBank::find(std::uint8_t node_id) const {
 }
 
 // Earliest first, so two faults on one node due in the same step land in their order. With a
-// sink the axis is first advanced to the instant, so a long step does not pile its frames up
-// in the axis's small pending queue.
+// sink every axis is first advanced to the instant, so a long step does not pile its frames up
+// in the axis's small pending queue, and the emulated arbitration judges the frames before it
+// without the new fault.
 Status DriveBank::apply_scheduled_until(double now_s, FrameSink* sink) {
   Status first_error = Status::ok;
   while (!scheduled_.empty()) {
@@ -51,7 +85,12 @@ Status DriveBank::apply_scheduled_until(double now_s, FrameSink* sink) {
     if (due.at_s > now_s) break;
     scheduled_.swap_remove(earliest);
     EmulatedAxis* axis = find_mutable(due.node_id);  // node checked when scheduled
-    if (sink != nullptr && due.at_s >= axis->clock_s()) (void)axis->advance(due.at_s, *sink);
+    if (sink != nullptr) {
+      // Every axis, not only this one: a flood takes the bus from the others from this instant.
+      for (EmulatedAxis& each : axes_) {
+        if (due.at_s >= each.clock_s()) (void)each.advance(due.at_s, *sink);
+      }
+    }
     const Status status = axis->inject(due.fault, due.at_s);
     if (is_ok(first_error)) first_error = status;
   }
@@ -62,6 +101,10 @@ Status DriveBank::on_frame(const can::Frame& frame, double now_s) {
   if (axes_.empty()) return Status::not_configured;
   if (!std::isfinite(now_s)) return Status::not_finite;
   (void)apply_scheduled_until(now_s, nullptr);
+  if (loses_to_flood(frame)) {
+    ++frames_lost_to_flood_;
+    return Status::ok;
+  }
   for (EmulatedAxis& axis : axes_) {
     if (axis.addresses(frame)) return axis.on_frame(frame, now_s);
   }
@@ -72,9 +115,10 @@ Status DriveBank::on_frame(const can::Frame& frame, double now_s) {
 Status DriveBank::advance(double now_s, FrameSink& sink) {
   if (axes_.empty()) return Status::not_configured;
   if (!std::isfinite(now_s)) return Status::not_finite;
-  Status first_error = apply_scheduled_until(now_s, &sink);
+  ArbitrationSink bus(*this, sink);
+  Status first_error = apply_scheduled_until(now_s, &bus);
   for (EmulatedAxis& axis : axes_) {
-    const Status status = axis.advance(now_s, sink);
+    const Status status = axis.advance(now_s, bus);
     if (is_ok(first_error)) first_error = status;
   }
   return first_error;

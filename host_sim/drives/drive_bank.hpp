@@ -3,6 +3,11 @@
 // bus. Routes received frames by node id, advances every axis, gives the plant the wheel
 // velocities, and injects faults at scheduled instants (applied exactly at at_s, inside
 // whatever step spans it, before any frame of a later time is acted on).
+//
+// Arbitration under a flood (DriveFault::flood, see drive_fault.hpp): while an axis floods with
+// id F (the lowest F if several do), a frame with an id above F neither reaches an axis
+// (on_frame drops it: on a real bus it would never have won the bus) nor leaves one (advance
+// drops it); both are counted in frames_lost_to_flood. Lower ids still go through.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +51,9 @@ class DriveBank {
   // OR of every axis's axis_error.
   std::uint32_t axis_error_union() const;
   std::uint64_t frames_unrouted() const { return frames_unrouted_; }
+  // The lowest id an axis floods the bus with now, or -1.
+  std::int32_t flood_id() const;
+  std::uint64_t frames_lost_to_flood() const { return frames_lost_to_flood_; }
   std::size_t faults_scheduled() const { return scheduled_.size(); }
 
  private:
@@ -55,12 +63,15 @@ class DriveBank {
     double at_s = 0.0;
   };
 
+  class ArbitrationSink;
   EmulatedAxis* find_mutable(std::uint8_t node_id);
+  bool loses_to_flood(const can::Frame& frame) const;
   Status apply_scheduled_until(double now_s, FrameSink* sink);
 
   FixedVector<EmulatedAxis, kMaxAxesPerRobot> axes_{};
   FixedVector<ScheduledFault, kMaxScheduledFaults> scheduled_{};
   std::uint64_t frames_unrouted_ = 0;
+  std::uint64_t frames_lost_to_flood_ = 0;
 };
 
 }  // namespace dfcov::sim

@@ -8,6 +8,7 @@ const char* fault_name(DriveFault fault) {
     case DriveFault::silent: return "silent";
     case DriveFault::error: return "error";
     case DriveFault::corrupt_frames: return "corrupt_frames";
+    case DriveFault::flood: return "flood";
   }
   return "unknown fault";
 }

@@ -43,6 +43,8 @@ Status validate(const EmulatedAxisConfig& c) {
     const Status status = validate_optional_period(period_s);
     if (!is_ok(status)) return status;
   }
+  if (!std::isfinite(c.flood_period_s)) return Status::not_finite;
+  if (!(c.flood_period_s >= 1e-5) || c.flood_can_id < -1 || c.flood_can_id > 0x7FF) return Status::invalid_argument;
   const Status torque = validate(c.torque_motor);
   if (!is_ok(torque)) return torque;
   return validate(c.motor);
@@ -124,7 +126,11 @@ void EmulatedAxis::run_until(double t_s, FrameSink& sink) {
     const double watchdog_s = axis_state_ == can::kAxisStateClosedLoop && watchdog_enabled_
                                   ? last_command_s_ + watchdog_timeout_s_
                                   : kNever_s;
-    const double next_s = std::max(clock_s_, std::min({heartbeat_s, encoder_s, iq_s, torques_s, watchdog_s}));
+    const double flood_s = fault_ == DriveFault::flood
+                               ? flood_origin_s_ + static_cast<double>(flood_sent_) * config_.flood_period_s
+                               : kNever_s;
+    const double next_s =
+        std::max(clock_s_, std::min({heartbeat_s, encoder_s, iq_s, torques_s, watchdog_s, flood_s}));
     if (next_s > t_s) break;
     step_mechanics(next_s - clock_s_);
     clock_s_ = next_s;
@@ -150,6 +156,10 @@ void EmulatedAxis::run_until(double t_s, FrameSink& sink) {
       emit_readback(sink, next_s, can::CommandId::get_torques);
       ++torques_due_;
     }
+    if (flood_s <= next_s) {
+      emit_flood(sink, next_s);
+      ++flood_sent_;
+    }
   }
   step_mechanics(t_s - clock_s_);
   clock_s_ = std::max(clock_s_, t_s);
@@ -170,6 +180,10 @@ Status EmulatedAxis::inject(DriveFault fault, double now_s) {
   double at_s = 0.0;
   const Status status = catch_up(now_s, pending_, at_s);
   if (!is_ok(status)) return status;
+  if (fault == DriveFault::flood && fault_ != DriveFault::flood) {
+    flood_origin_s_ = at_s;  // the first frame at once
+    flood_sent_ = 0;
+  }
   fault_ = fault;
   if (fault == DriveFault::error) {
     axis_error_ |= kAxisErrorDrvFault;

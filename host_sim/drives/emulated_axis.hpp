@@ -73,6 +73,10 @@ struct EmulatedAxisConfig {
   // The endpoint table of the firmware release emulated (odrive_sdo.hpp).
   std::uint16_t watchdog_timeout_endpoint = drive::kEndpointWatchdogTimeout;
   std::uint16_t enable_watchdog_endpoint = drive::kEndpointEnableWatchdog;
+  // DriveFault::flood: one frame every flood_period_s (≥ 1e-5), with id flood_can_id (0..0x7FF;
+  // -1: the axis's own heartbeat id) and its heartbeat's payload.
+  double flood_period_s = 0.00025;
+  std::int32_t flood_can_id = -1;
   MotorParams motor{};
   TorqueMotorParams torque_motor{};
 };
@@ -91,6 +95,7 @@ struct AxisCounters {
   std::uint64_t encoder_frames_sent = 0;   // corrupt ones included
   std::uint64_t readback_frames_sent = 0;  // Get_Iq and Get_Torques, corrupt ones included
   std::uint64_t corrupt_frames_sent = 0;
+  std::uint64_t flood_frames_sent = 0;     // DriveFault::flood
   std::uint64_t frames_dropped = 0;        // pending queue overflow (see "Time" above)
 };
 
@@ -139,6 +144,8 @@ class EmulatedAxis {
   void set_motion(double position_rev, double velocity_revps);
   const TorqueMotorModel& torque_motor() const { return torque_motor_; }
   DriveFault fault() const { return fault_; }
+  // The id its flood is sent with (DriveFault::flood).
+  std::uint32_t flood_id() const;
   bool watchdog_enabled() const { return watchdog_enabled_; }
   double watchdog_timeout_s() const { return watchdog_timeout_s_; }
   AxisCounters counters() const;
@@ -158,6 +165,7 @@ class EmulatedAxis {
   void emit_readback(FrameSink& sink, double at_s, can::CommandId command);
   void emit_heartbeat(FrameSink& sink, double at_s);
   void emit_encoder(FrameSink& sink, double at_s);
+  void emit_flood(FrameSink& sink, double at_s);
 
   EmulatedAxisConfig config_{};
   bool configured_ = false;
@@ -181,6 +189,9 @@ class EmulatedAxis {
   std::uint64_t encoders_due_ = 0;
   std::uint64_t iq_due_ = 0;
   std::uint64_t torques_due_ = 0;
+  // DriveFault::flood: frame k of the flood is due at flood_origin_s_ + k·flood_period_s.
+  double flood_origin_s_ = 0.0;
+  std::uint64_t flood_sent_ = 0;
   FrameBuffer<kPendingCapacity> pending_{};
   AxisCounters counters_{};
 };

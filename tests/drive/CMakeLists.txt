@@ -4,6 +4,8 @@
 dfcov_add_test(NAME test_frame_outbox SOURCES test_frame_outbox.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_axis_driver SOURCES test_axis_driver.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_robot_base SOURCES test_robot_base.cpp LIBS dfcov_drive LABELS unit drive)
+# Two drives on one node id, or a node babbling with a drive's ids: node_conflict.
+dfcov_add_test(NAME test_node_conflict SOURCES test_node_conflict.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_base_kinematics SOURCES test_base_kinematics.cpp LIBS dfcov_drive LABELS unit drive)
 dfcov_add_test(NAME test_wheel_odometry SOURCES test_wheel_odometry.cpp LIBS dfcov_drive LABELS unit drive)
 # Torque mode: the axis driver, the base's wrench commands and the wrench → wheel torque map.

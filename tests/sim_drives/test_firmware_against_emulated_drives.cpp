@@ -22,6 +22,9 @@ struct Loop {
   drive::FrameOutbox outbox;
   sim::DriveBank bank;
   sim::FrameBuffer<256> drive_frames;
+  // A second drive answering for node 1 (a misconfigured ODrive), when twin_on.
+  sim::DriveBank twin;
+  bool twin_on = false;
   double now_s = 0.0;
   bool firmware_alive = true;
 
@@ -49,12 +52,25 @@ struct Loop {
       for (const sim::TimedFrame& f : drive_frames) base.on_frame(f.frame, f.at_s);
       base.command_unicycle(forward_mps, 0.0);
       base.poll(now_s, outbox);
-      for (const can::Frame& f : outbox) bank.on_frame(f, now_s);
+      for (const can::Frame& f : outbox) {
+        bank.on_frame(f, now_s);
+        if (twin_on) twin.on_frame(f, now_s);
+      }
       outbox.clear();
     }
     drive_frames.clear();
     now_s += kPeriod_s;
     bank.advance(now_s, drive_frames);
+    if (twin_on) twin.advance(now_s, drive_frames);
+  }
+  // From now on a second drive on node 1 powers up phase_s after the next period begins (its
+  // heartbeats and encoder estimates run on their own schedule) and hears node 1's commands.
+  void add_twin_on_node_1(double phase_s) {
+    sim::EmulatedAxisConfig c;
+    c.node_id = 1;
+    assert_int_equal(twin.configure(Span<const sim::EmulatedAxisConfig>(&c, 1)), 0);
+    assert_int_equal(twin.advance(now_s + phase_s, drive_frames), 0);
+    twin_on = true;
   }
   template <typename Done>
   bool run_until(double limit_s, double forward_mps, Done done) {
@@ -200,6 +216,101 @@ void scheduled_faults_act_on_time(void**) {
   assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(drive::FaultReason::drive_silent));
 }
 
+// Two drives on node 1 (a misconfigured ODrive), both powered up with the robot and both
+// obeying node 1's commands. Before the node-conflict rule the firmware took both drives'
+// heartbeats and estimates as node 1's and drove on; now it faults node 1 as node_conflict once
+// the estimates have come at twice the rate for three windows, stops every wheel (both drives on node 1 hear the stop
+// sequence) and holds it: no automatic recovery.
+void two_drives_on_one_node_id_stop_the_robot(void**) {
+  Loop loop;
+  loop.add_twin_on_node_1(0.0437);
+  loop.base.start(loop.now_s);
+  assert_true(loop.run_until(0.3, 0.2, [&] { return loop.base.health().ok; }));  // not yet told apart
+  assert_true(loop.run_until(5.0, 0.2, [&] { return !loop.base.health().ok; }));
+  std::printf("two drives on node 1: node conflict at %.3f s\n", loop.now_s);
+  // Windows of 1 s from the first frame: two crowded, and the third's 151st estimate at 200 a
+  // second, 0.75 s in.
+  assert_true(loop.now_s >= 2.75 && loop.now_s <= 2.75 + 0.15);
+  const drive::BaseHealth h = loop.base.health();
+  assert_int_equal(h.node_id, 1);
+  assert_int_equal(static_cast<int>(h.reason), static_cast<int>(drive::FaultReason::node_conflict));
+  loop.run_for(1.0, 0.2);
+  assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);
+  assert_true(std::fabs(loop.bank.axis(1).velocity_revps()) < 1e-3);
+  assert_true(std::fabs(loop.twin.axis(0).velocity_revps()) < 1e-3);
+  assert_int_equal(loop.twin.axis(0).axis_state(), can::kAxisStateIdle);
+  loop.run_for(10.0, 0.2);
+  assert_int_equal(static_cast<int>(loop.base.axis(0).state()), static_cast<int>(drive::AxisState::faulted));
+  assert_int_equal(static_cast<int>(loop.base.axis(0).fault_reason()), static_cast<int>(drive::FaultReason::node_conflict));
+  assert_int_equal(loop.base.axis(0).counters().recoveries, 0);
+  assert_int_equal(loop.bank.axis(0).axis_state(), can::kAxisStateIdle);
+}
+
+// A babbling drive (DriveFault::flood). With its own heartbeat id, which wins arbitration against
+// node 2's estimates: encoder_stale at the first heartbeat 50 ms after the last estimate, and
+// once the flood has crowded three windows, the recovery's bring-up meets a node conflict,
+// which is held. With id 0, which wins arbitration
+// against every frame of the robot: no drive's frame reaches the firmware and no set-point
+// reaches a drive, so the firmware finds both drives silent and the drives' own watchdogs (which
+// bring-up configured) stop the wheels.
+void a_flooding_drive_stops_the_robot(void**) {
+  {
+    Loop loop;
+    loop.base.start(loop.now_s);
+    assert_true(loop.run_until(1.0, 0.2, [&] { return loop.base.health().ok; }));
+    loop.run_for(1.0, 0.2);
+    const double flood_s = loop.now_s;
+    assert_int_equal(loop.bank.inject(2, sim::DriveFault::flood, flood_s), 0);
+    assert_true(loop.run_until(0.1, 0.2, [&] { return !loop.base.health().ok; }));
+    std::printf("flood: %s at %.3f s\n", drive::fault_reason_name(loop.base.health().reason), loop.now_s - flood_s);
+    assert_true(loop.now_s - flood_s <= 0.05 + 2 * kPeriod_s + 1e-9);
+    assert_int_equal(loop.base.health().node_id, 2);
+    assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(drive::FaultReason::encoder_stale));
+    loop.run_for(1.0, 0.2);
+    assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);  // the healthy wheel stopped
+    // Node 2 hears nothing of the robot under its own flood (every command id of node 2 is above
+    // its heartbeat id): its watchdog idles it.
+    assert_true(std::fabs(loop.bank.axis(1).velocity_revps()) < 1e-3);
+    assert_true((loop.bank.axis(1).axis_error() & can::kAxisErrorWatchdogExpired) != 0);
+    loop.run_for(3.0, 0.2);
+    assert_int_equal(static_cast<int>(loop.base.axis(1).fault_reason()), static_cast<int>(drive::FaultReason::node_conflict));
+    assert_false(loop.base.axis(1).recovery_pending());
+    assert_true(std::fabs(loop.bank.axis(0).velocity_revps()) < 1e-3);
+  }
+  {
+    Loop loop;
+    sim::EmulatedAxisConfig emulated[2];
+    for (int i = 0; i < 2; ++i) emulated[i].node_id = static_cast<std::uint8_t>(i + 1);
+    emulated[1].flood_can_id = 0;
+    assert_int_equal(loop.bank.configure(Span<const sim::EmulatedAxisConfig>(emulated)), 0);
+    loop.base.start(loop.now_s);
+    assert_true(loop.run_until(1.0, 0.2, [&] { return loop.base.health().ok; }));
+    loop.run_for(1.0, 0.2);
+    const double flood_s = loop.now_s;
+    assert_int_equal(loop.bank.inject(2, sim::DriveFault::flood, flood_s), 0);
+    assert_true(loop.run_until(1.0, 0.2, [&] { return !loop.base.health().ok; }));
+    // Silence: after heartbeat_timeout_s (0.35 s) plus up to one heartbeat period.
+    assert_true(loop.now_s - flood_s <= 0.45 + 2 * kPeriod_s);
+    assert_int_equal(static_cast<int>(loop.base.health().reason), static_cast<int>(drive::FaultReason::drive_silent));
+    loop.run_for(0.3, 0.2);
+    for (std::size_t i = 0; i < 2; ++i) {
+      assert_int_equal(static_cast<int>(loop.base.axis(i).fault_reason()), static_cast<int>(drive::FaultReason::drive_silent));
+      assert_true((loop.bank.axis(i).axis_error() & can::kAxisErrorWatchdogExpired) != 0);
+    }
+    // The recoveries' bring-ups (1 s after the faults) reach no drive while the flood lasts.
+    loop.run_for(2.0, 0.2);
+    assert_false(loop.base.health().ok);
+    for (std::size_t i = 0; i < 2; ++i) {
+      assert_true(std::fabs(loop.bank.axis(i).velocity_revps()) < 1e-3);
+      assert_int_equal(loop.bank.axis(i).axis_state(), can::kAxisStateIdle);
+    }
+    // The flood reached the firmware (no kernel filter here) and was refused: command 0 is none
+    // of CAN Simple's.
+    assert_true(loop.base.counters().malformed + loop.base.counters().unknown_node > 1000);
+    assert_true(loop.bank.frames_lost_to_flood() > 100);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -210,6 +321,8 @@ int main() {
       cmocka_unit_test(a_transient_fault_is_recovered_and_a_lasting_one_is_given_up),
       cmocka_unit_test(each_drive_fault_stops_the_robot),
       cmocka_unit_test(scheduled_faults_act_on_time),
+      cmocka_unit_test(two_drives_on_one_node_id_stop_the_robot),
+      cmocka_unit_test(a_flooding_drive_stops_the_robot),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -122,6 +122,76 @@ void scheduled_silence_is_exact_within_a_step(void** /*state*/) {
   assert_int_equal(bank.active_faults(), fault_bit(DriveFault::silent) | fault_bit(DriveFault::corrupt_frames));
 }
 
+std::size_t count_in(const RecordingSink& sink, std::uint32_t id, double from_s, double to_s) {
+  std::size_t n = 0;
+  for (const TimedFrame& f : sink.frames) n += f.frame.id == id && f.at_s > from_s && f.at_s <= to_s ? 1 : 0;
+  return n;
+}
+
+// A babbling drive (DriveFault::flood): its heartbeat back to back every 250 µs, and the
+// emulated arbitration: while it floods, frames with higher ids neither reach nor leave any
+// drive of the bank; lower ids go on.
+void a_flood_takes_the_bus_from_every_higher_id(void** /*state*/) {
+  DriveBank bank = four_drives();
+  RecordingSink sink;
+  all_closed_loop(bank, 0.0);
+  assert_status(bank.advance(1.0, sink), Status::ok);
+  assert_int_equal(bank.flood_id(), -1);
+  assert_status(bank.inject(5, DriveFault::flood, 1.0), Status::ok);
+  assert_int_equal(bank.flood_id(), static_cast<int>(can::frame_id(5, CommandId::heartbeat)));
+  assert_int_equal(bank.active_faults(), fault_bit(DriveFault::flood));
+  // Node 1 (ids below node 5's heartbeat) is heard, node 9 is not.
+  const std::uint64_t heard_9 = bank.find(9)->counters().frames_received;
+  assert_status(bank.on_frame(set_input_vel(1, 2.0f), 1.05), Status::ok);
+  assert_status(bank.on_frame(set_input_vel(9, 2.0f), 1.05), Status::ok);
+  assert_int_equal(bank.find(9)->counters().frames_received, heard_9);
+  assert_status(bank.advance(1.1, sink), Status::ok);
+  const std::uint32_t flood_id = can::frame_id(5, CommandId::heartbeat);
+  // 0.1 s of flood at 4000 frames/s (the first at 1.0 s itself), plus its periodic heartbeats
+  // at 1.0 and 1.1 s.
+  assert_int_equal(count_in(sink, flood_id, 0.999, 1.1), 401 + 2);
+  assert_int_equal(bank.find(5)->counters().flood_frames_sent, 401);
+  Message m;
+  assert_status(can::decode(sink.frames.back().frame, m), Status::ok);  // a well-formed heartbeat
+  assert_int_equal(m.axis_state, can::kAxisStateClosedLoop);
+  for (const std::uint8_t node : {1, 2}) {
+    assert_int_equal(count_in(sink, can::frame_id(node, CommandId::get_encoder_estimates), 1.0, 1.1), 10);
+  }
+  assert_int_equal(count_in(sink, can::frame_id(5, CommandId::get_encoder_estimates), 1.0, 1.1), 0);
+  assert_int_equal(count_in(sink, can::frame_id(9, CommandId::get_encoder_estimates), 1.0, 1.1), 0);
+  assert_int_equal(count_in(sink, can::frame_id(9, CommandId::heartbeat), 1.0, 1.1), 0);
+  assert_true(bank.frames_lost_to_flood() >= 1 + 10 + 10 + 1);
+  assert_true(bank.find(1)->target_revps() == 2.0);
+  // The flood over: everything goes through again.
+  assert_status(bank.inject(5, DriveFault::none, 1.1), Status::ok);
+  assert_status(bank.on_frame(set_input_vel(9, 2.0f), 1.15), Status::ok);
+  assert_int_equal(bank.find(9)->counters().frames_received, heard_9 + 1);
+  assert_status(bank.advance(1.25, sink), Status::ok);
+  assert_int_equal(count_in(sink, flood_id, 1.1, 1.25), 1);  // its periodic heartbeat at 1.2 s only
+  assert_true(count_in(sink, can::frame_id(9, CommandId::get_encoder_estimates), 1.1, 1.25) >= 14);
+
+  // A flood under id 0 (the highest priority there is) takes the bus from everyone.
+  EmulatedAxisConfig configs[2] = {axis_config(1), axis_config(2)};
+  configs[1].flood_can_id = 0;
+  DriveBank two;
+  assert_status(two.configure(Span<const EmulatedAxisConfig>(configs)), Status::ok);
+  RecordingSink all;
+  assert_status(two.schedule_fault(2, DriveFault::flood, 0.5), Status::ok);
+  assert_status(two.advance(0.0, all), Status::ok);  // power-up
+  assert_status(two.advance(1.0, all), Status::ok);
+  assert_int_equal(count_in(all, 0, 0.0, 1.0), 2001);
+  assert_int_equal(count_in(all, can::frame_id(1, CommandId::heartbeat), 0.5, 1.0), 0);
+  assert_int_equal(count_in(all, can::frame_id(1, CommandId::get_encoder_estimates), 0.5, 1.0), 0);
+  assert_int_equal(count_in(all, can::frame_id(1, CommandId::get_encoder_estimates), 0.0, 0.5), 50);
+  assert_status(two.on_frame(set_input_vel(1, 1.0f), 1.0), Status::ok);
+  assert_int_equal(two.find(1)->counters().frames_received, 0);
+  configs[1].flood_can_id = 0x800;
+  assert_status(two.configure(Span<const EmulatedAxisConfig>(configs)), Status::invalid_argument);
+  configs[1].flood_can_id = 0;
+  configs[1].flood_period_s = 0.0;
+  assert_status(two.configure(Span<const EmulatedAxisConfig>(configs)), Status::invalid_argument);
+}
+
 void bank_configuration_checked(void** /*state*/) {
   DriveBank bank;
   RecordingSink sink;
@@ -161,6 +231,7 @@ int main() {
       cmocka_unit_test(frames_routed_by_node_id),
       cmocka_unit_test(scheduled_fault_lands_at_its_instant),
       cmocka_unit_test(scheduled_silence_is_exact_within_a_step),
+      cmocka_unit_test(a_flood_takes_the_bus_from_every_higher_id),
       cmocka_unit_test(bank_configuration_checked),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -28,3 +28,10 @@ add_dependencies(test_drive_path dfdrives dfbase)
 dfcov_add_vcan_test(NAME test_torque_path SOURCES test_torque_path.cpp
                     LIBS dfcov_socketcan dfcov_runtime dfcov_sim_drives INTERFACES 1)
 target_include_directories(test_torque_path PRIVATE ${PROJECT_SOURCE_DIR}/host_sim)
+
+# CAN fault campaigns end to end: a second drive on one node id, a flooding drive (under id 0
+# and under its own heartbeat id), and the bounded receive side.
+dfcov_add_vcan_test(NAME test_can_faults SOURCES test_can_faults.cpp
+                    LIBS dfcov_socketcan dfcov_runtime INTERFACES 1)
+target_compile_definitions(test_can_faults PRIVATE DFCOV_DFDRIVES_PATH="$<TARGET_FILE:dfdrives>")
+add_dependencies(test_can_faults dfdrives)

@@ -17,6 +17,8 @@ Status DriveBusLink::service(double now_s) {
 void DriveBusLink::receive(double now_s) {
   if (base_ == nullptr || !bus_.is_open()) return;
   ++counters_.services;
+  // What a previous service left behind (at its frame limit) is aged against a fresh clock.
+  bus_.forget_clock();
   ReceivedFrame received;
   std::size_t n = 0;
   for (; n < kMaxFramesPerService; ++n) {

@@ -79,6 +79,7 @@ Status SocketCanBus::open(const char* interface_name, Span<const std::uint8_t> n
                    static_cast<socklen_t>(filter_count * sizeof(can_filter))) < 0 ||
       ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &error_mask, sizeof(error_mask)) < 0 ||
       ::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMP, &enable, sizeof(enable)) < 0 ||
+      ::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &enable, sizeof(enable)) < 0 ||
       ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) < 0) {
     last_errno_ = errno;
     ::close(fd);
@@ -91,10 +92,14 @@ Status SocketCanBus::open(const char* interface_name, Span<const std::uint8_t> n
 
 ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
   if (fd_ < 0) return ReceiveOutcome::error;
-  for (;;) {
+  for (std::size_t skipped = 0;; ++skipped) {
+    if (skipped == kMaxSkippedPerReceive) {
+      ++counters_.skip_limit_hits;
+      return ReceiveOutcome::nothing;  // the rest waits for the next call
+    }
     can_frame raw{};
     iovec io{&raw, sizeof(raw)};
-    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t))];
     msghdr message{};
     message.msg_iov = &io;
     message.msg_iovlen = 1;
@@ -102,7 +107,10 @@ ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
     message.msg_controllen = sizeof(control);
     const ssize_t n = ::recvmsg(fd_, &message, MSG_DONTWAIT);
     if (n < 0) {
-      if (errno == EAGAIN || errno == EWOULDBLOCK) return ReceiveOutcome::nothing;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) {
+        clock_valid_ = false;  // drained: the next frame starts a new burst
+        return ReceiveOutcome::nothing;
+      }
       last_errno_ = errno;
       ++counters_.receive_errors;
       return ReceiveOutcome::error;
@@ -127,14 +135,22 @@ ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
     out.frame.length = raw.len;
     std::memcpy(out.frame.data.data(), raw.data, out.frame.data.size());
     out.age_s = 0.0;
-    for (cmsghdr* c = measure_ages_ ? CMSG_FIRSTHDR(&message) : nullptr; c != nullptr;
-         c = CMSG_NXTHDR(&message, c)) {
-      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+    for (cmsghdr* c = CMSG_FIRSTHDR(&message); c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+      if (c->cmsg_level != SOL_SOCKET) continue;
+      if (c->cmsg_type == SO_RXQ_OVFL) {
+        std::uint32_t dropped = 0;
+        std::memcpy(&dropped, CMSG_DATA(c), sizeof(dropped));
+        counters_.frames_dropped_by_kernel = dropped;
+      } else if (c->cmsg_type == SO_TIMESTAMP && measure_ages_) {
         timeval stamp{};
         std::memcpy(&stamp, CMSG_DATA(c), sizeof(stamp));
         const double received_s =
             static_cast<double>(stamp.tv_sec) + 1e-6 * static_cast<double>(stamp.tv_usec);
-        const double age_s = realtime_now_s() - received_s;
+        if (!clock_valid_ || received_s > clock_s_) {
+          clock_s_ = realtime_now_s();
+          clock_valid_ = true;
+        }
+        const double age_s = clock_s_ - received_s;
         out.age_s = age_s > 0.0 ? age_s : 0.0;
       }
     }

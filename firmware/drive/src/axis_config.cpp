@@ -24,6 +24,14 @@ Status validate_torque_mode(const AxisConfig& config) {
 
 }  // namespace
 
+std::uint32_t node_conflict_limit(double window_s, double period_s) {
+  // Finite and positive inputs (validate checks them first); capped so a bad pair cannot
+  // overflow the conversion.
+  const double allowed = std::floor(1.5 * window_s / period_s);
+  if (!(allowed < 1e6)) return 1000000u;
+  return static_cast<std::uint32_t>(allowed);
+}
+
 Status validate(const AxisConfig& config) {
   if (config.node_id > can::kMaxNodeId) return Status::invalid_argument;
   if (const Status s = validate_torque_mode(config); !is_ok(s)) return s;
@@ -46,10 +54,16 @@ Status validate(const AxisConfig& config) {
                            config.stop_resend_period_s,    config.max_speed_revps,
                            config.drive_watchdog_timeout_s, config.recovery_window_s,
                            config.recovery_backoff_s,      config.brake_timeout_s,
-                           config.rest_speed_revps};
+                           config.rest_speed_revps,        config.heartbeat_period_s,
+                           config.encoder_period_s,        config.conflict_window_s};
   for (const double value : values) {
     if (const Status s = positive(value); !is_ok(s)) return s;
   }
+  // Shorter, and a window's count would hang on where the frames fall in it.
+  if (config.conflict_window_s < 2.0 * std::fmax(config.heartbeat_period_s, config.encoder_period_s)) {
+    return Status::invalid_argument;
+  }
+  if (config.conflict_windows < 1u || config.conflict_windows > kMaxConflictWindows) return Status::invalid_argument;
   return Status::ok;
 }
 

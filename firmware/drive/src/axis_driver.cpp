@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 
 #include "first_failure.hpp"
 
@@ -27,8 +28,27 @@ const char* fault_reason_name(FaultReason reason) {
     case FaultReason::drive_silent: return "drive silent";
     case FaultReason::encoder_stale: return "encoder stale";
     case FaultReason::watchdog_unverified: return "watchdog unverified";
+    case FaultReason::node_conflict: return "node conflict";
   }
   return "unknown fault reason";
+}
+
+bool FrameRateWindows::record(double t_s, double window_s, std::uint32_t limit, std::uint32_t windows) {
+  if (!started_ || t_s < start_s_) {
+    started_ = true;
+    start_s_ = t_s;
+    count_ = 0;
+    crowded_before_ = 0;
+  } else if (t_s >= start_s_ + window_s) {
+    // The window closes. Only the next one continues a run: after a whole window without a frame
+    // the run is over.
+    const bool adjacent = t_s < start_s_ + 2.0 * window_s;
+    crowded_before_ = count_ > limit && adjacent ? crowded_before_ + 1u : 0u;
+    start_s_ = adjacent ? start_s_ + window_s : t_s;
+    count_ = 0;
+  }
+  if (count_ < std::numeric_limits<std::uint32_t>::max()) ++count_;
+  return crowded_before_ >= windows || (count_ > limit && crowded_before_ + 1u >= windows);
 }
 
 Status AxisDriver::configure(const AxisConfig& config) {
@@ -38,6 +58,17 @@ Status AxisDriver::configure(const AxisConfig& config) {
   config_ = config;
   configured_ = true;
   return Status::ok;
+}
+
+void AxisDriver::check_conflict(FrameRateWindows& windows, double period_s, double rx_time_s) {
+  const double window_s = config_.conflict_window_s;
+  if (!windows.record(rx_time_s, window_s, node_conflict_limit(window_s, period_s), config_.conflict_windows)) return;
+  ++counters_.crowded_frames;
+  // An axis that was never started, or was stopped or estopped, is the owner's to command; a
+  // faulted one is already being stopped (its recovery's bring-up meets this rule again).
+  if (state_ == AxisState::bringing_up || state_ == AxisState::running) {
+    fault(FaultReason::node_conflict, 0, rx_time_s);
+  }
 }
 
 void AxisDriver::enter(AxisState state, double now_s) {
@@ -80,6 +111,12 @@ void AxisDriver::fault(FaultReason reason, std::uint32_t axis_error, double now_
   fault_axis_error_ = axis_error;
   ++counters_.faults;
   stop_due_ = true;
+  if (reason == FaultReason::node_conflict) {
+    // A configuration error: a new bring-up cannot fix it, so it is held until the owner's
+    // clear_errors_and_restart().
+    recovery_scheduled_ = false;
+    return;
+  }
   schedule_recovery(now_s);
 }
 
@@ -203,6 +240,7 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
   if (const Status s = accept_frame(message.node_id, rx_time_s); !is_ok(s)) return s;
   switch (message.command) {
     case can::CommandId::heartbeat:
+      check_conflict(heartbeat_windows_, config_.heartbeat_period_s, rx_time_s);
       on_heartbeat(message, rx_time_s);
       return Status::ok;
     case can::CommandId::get_encoder_estimates: {
@@ -212,6 +250,7 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
         ++counters_.rejected;
         return Status::not_finite;
       }
+      check_conflict(encoder_windows_, config_.encoder_period_s, rx_time_s);
       feedback_.position_rev = position_rev;
       feedback_.velocity_revps = velocity_revps;
       feedback_.rx_time_s = rx_time_s;

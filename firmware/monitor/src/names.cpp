@@ -28,6 +28,7 @@ const char* fault_reason_word(std::uint8_t reason) {
     case 3: return "drive_silent";
     case 4: return "encoder_stale";
     case 5: return "watchdog_unverified";
+    case 6: return "node_conflict";
     default: return "reason?";
   }
 }

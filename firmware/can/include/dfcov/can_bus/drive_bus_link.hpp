@@ -13,14 +13,17 @@
 namespace dfcov::can_bus {
 
 // Bounds one service(): at 4 axes × 110 frames/s a 10 ms period brings about 5 frames, so
-// this only matters when something floods the bus, and then the loop still keeps its period.
+// this only matters when something floods the bus, and then the loop still keeps its period
+// (a few microseconds a frame on a board). What a service leaves waits in the socket; once its
+// receive buffer is full the kernel drops frames, counted in
+// bus().counters().frames_dropped_by_kernel.
 inline constexpr std::size_t kMaxFramesPerService = 256;
 
 struct DriveBusCounters {
   std::uint32_t services = 0;
   std::uint32_t frames_routed = 0;
   std::uint32_t frames_refused = 0;  // malformed or of a node the base does not own
-  std::uint32_t receive_limit_hits = 0;
+  std::uint32_t receive_limit_hits = 0;  // services that stopped at kMaxFramesPerService
   std::uint32_t bus_restarts = 0;
   std::uint32_t send_failures = 0;  // the bus refused a frame (bus-off, bad frame)
 };

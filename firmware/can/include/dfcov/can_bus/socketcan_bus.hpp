@@ -15,6 +15,10 @@
 namespace dfcov::can_bus {
 
 inline constexpr std::size_t kMaxFilteredNodes = 16;
+// Bounds one receive(): error frames and frames we never use are consumed on the way to a data
+// frame, at most this many per call (then it answers nothing), so a flood of them cannot hold
+// the loop either.
+inline constexpr std::size_t kMaxSkippedPerReceive = 64;
 
 // A received data frame and how old it was when read, from the kernel's receive time stamp.
 struct ReceivedFrame {
@@ -29,6 +33,11 @@ struct BusCounters {
   std::uint32_t frames_rejected = 0;  // remote, extended-id or over-long frames we never use
   std::uint32_t send_errors = 0;      // any other write error (the frame is dropped)
   std::uint32_t receive_errors = 0;
+  // Frames the kernel dropped because this socket's receive buffer was full (SO_RXQ_OVFL, as of
+  // the last frame read): what a loop that reads a bounded number per period leaves behind
+  // under a flood.
+  std::uint32_t frames_dropped_by_kernel = 0;
+  std::uint32_t skip_limit_hits = 0;  // receive() calls that stopped at kMaxSkippedPerReceive
 };
 
 enum class ReceiveOutcome : std::uint8_t { frame, nothing, error };
@@ -49,13 +58,19 @@ class SocketCanBus {
   bool is_open() const { return fd_ >= 0; }
 
   // Reads at most one frame; never blocks. Error frames are consumed into health() and do not
-  // come out as frames (the call goes on to the next one).
+  // come out as frames (the call goes on to the next one, at most kMaxSkippedPerReceive times).
   ReceiveOutcome receive(ReceivedFrame& out);
 
   // true (default): ReceivedFrame::age_s is measured from the kernel's time stamp, which costs
   // one clock read per frame. false: age_s stays 0, for users on a simulated clock (lockstep),
   // where wall-clock ages mean nothing and, under user-mode Linux, each clock read is a system call.
   void measure_ages(bool measure) { measure_ages_ = measure; }
+  // Ages are measured against one clock read per burst of frames — re-read only for a frame
+  // stamped after it, and forgotten when receive() answers nothing or on this call — so a
+  // backlog costs one system call a frame, not two (under user-mode Linux each is ~30 µs or
+  // more). A reader that stops at a frame limit calls this before its next burst, else the
+  // frames it left would be aged against the old read.
+  void forget_clock() { clock_valid_ = false; }
 
   // Sends now or queues (newest frame per id wins). Never blocks. A bus-off controller takes
   // nothing: the frame is dropped and Status::not_configured returned.
@@ -79,6 +94,8 @@ class SocketCanBus {
   int fd_ = -1;
   int last_errno_ = 0;
   bool measure_ages_ = true;
+  bool clock_valid_ = false;
+  double clock_s_ = 0.0;  // CLOCK_REALTIME at the last read of this burst
   BusHealth health_{};
   TxQueue queue_{};
   BusCounters counters_{};

@@ -29,6 +29,9 @@ enum class ControlMode : std::uint8_t { velocity = 0, torque = 1 };
 // ODrive's Control_Mode for Set_Controller_Mode.
 std::uint32_t odrive_control_mode(ControlMode mode);
 
+// Bounds conflict_windows (AxisConfig).
+inline constexpr std::uint32_t kMaxConflictWindows = 16;
+
 // Bounds the recovery history an axis keeps (recovery_max_attempts must not exceed it).
 inline constexpr std::uint32_t kMaxRecoveryAttempts = 8;
 
@@ -46,6 +49,21 @@ struct AxisConfig {
   // 100 Hz plus 2 of margin. Gated by a heartbeat, so a drive that falls silent altogether is
   // still reported as drive_silent after heartbeat_timeout_s.
   double encoder_stale_timeout_s = 0.05;
+  // The rates the drive is configured to send at (ODrive's axis0.config.can.heartbeat_msg_rate_ms
+  // = 100 and encoder_msg_rate_ms = 10, its defaults) and the node-conflict rule built on them.
+  // One drive sends about conflict_window_s / period frames of a kind in a window. More than 1.5
+  // times that many (15 heartbeats or 150 estimates a second, with the defaults) in each of
+  // conflict_windows consecutive windows is not one drive: two drives configured with this node
+  // id, or a node babbling with its ids. The axis faults as node_conflict. A single crowded
+  // window is not enough, because one drive's frames held back by a stall (the sender's, the
+  // bus's or this host's) and then delivered at once crowd the window they land in; only a
+  // second sender keeps every window crowded. A twin is caught 2–3 windows after it starts.
+  // The windows are counted on the frames' receive times; conflict_window_s must be at least
+  // twice either period.
+  double heartbeat_period_s = 0.1;
+  double encoder_period_s = 0.01;
+  double conflict_window_s = 1.0;
+  std::uint32_t conflict_windows = 3;
   // A faulted, estopped or stopped axis is sent the stop sequence (Set_Input_Vel 0 with zero
   // torque feed-forward, then Set_Axis_State idle) at its first poll in that state and then
   // again at the first poll at least this long after the last one (the heartbeat period:
@@ -63,6 +81,7 @@ struct AxisConfig {
   // again recovery_backoff_s after the fault, the delay doubling with every recovery already
   // made in the last recovery_window_s; a fault that finds recovery_max_attempts of them in
   // that window stays faulted (recovery_exhausted) until clear_errors_and_restart(). 0: never.
+  // A node_conflict is never recovered automatically (axis_driver.hpp).
   std::uint32_t recovery_max_attempts = 3;
   double recovery_window_s = 60.0;
   double recovery_backoff_s = 1.0;
@@ -84,9 +103,14 @@ struct AxisConfig {
   double rest_speed_revps = 0.05;
 };
 
-// ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0)
-// / not_finite.
+// ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0,
+// a node-conflict window shorter than two periods, conflict_windows outside
+// 1..kMaxConflictWindows) / not_finite.
 Status validate(const AxisConfig& config);
+
+// The most frames of one kind a window may hold and still be one drive's: 1.5 times what one
+// drive sending every period_s sends in window_s, rounded down.
+std::uint32_t node_conflict_limit(double window_s, double period_s);
 
 // The bring-up request is repeated at this period until the drive confirms it.
 inline constexpr double kBringupResendPeriod_s = 0.5;

@@ -7,6 +7,7 @@
 //                      ▼                                             ▼ stale encoder estimates
 //                   faulted ◀────────────────────────────────────────┘
 //                      └──after the recovery delay (bounded, see AxisConfig)──▶ bringing_up
+//                         (not after node_conflict: held until clear_errors_and_restart)
 //   any ──estop──▶ estopped          faulted | estopped ──clear_errors_and_restart──▶ bringing_up
 //   bringing_up | running | off ──stop──▶ off (stopped)       faulted | estopped ──stop──▶ same
 //
@@ -50,6 +51,16 @@
 //    what the drive itself does on an error, an estop or a watchdog expiry.
 // The drive's Get_Iq and Get_Torques frames, if its configuration sends them, are kept as
 // torque_feedback().
+//
+// Node conflict. CAN Simple carries no sender: a frame with this node id is taken as this
+// drive's. Two drives configured with one node id (or a node babbling with its ids) show as
+// more heartbeats or encoder estimates than one drive sends: more than 1.5 times window / period
+// of either in each of several consecutive windows (AxisConfig: 15 heartbeats or 150 estimates a
+// second, three seconds running). Counted in every state; a bringing-up or running axis then
+// faults as node_conflict, which no automatic recovery clears (a configuration
+// error does not go away by itself; two drives obeying one id's set-points move two wheels with
+// one wheel's command): the axis stays faulted, with the stop sequence, until
+// clear_errors_and_restart(), which re-faults at the next frame while the conflict lasts.
 #include <array>
 #include <cstdint>
 
@@ -70,6 +81,7 @@ enum class FaultReason : std::uint8_t {
   drive_silent,     // no heartbeat for heartbeat_timeout_s while running
   encoder_stale,    // heartbeats go on, but no encoder estimate for encoder_stale_timeout_s
   watchdog_unverified,  // the drive did not confirm its watchdog settings within bringup_timeout_s
+  node_conflict,        // more heartbeats or estimates of this node id than one drive sends
 };
 
 const char* axis_state_name(AxisState state);
@@ -90,6 +102,23 @@ struct AxisCounters {
   std::uint32_t brakes = 0;          // torque mode: stop sequences that began with a brake
   std::uint32_t brake_timeouts = 0;  // ... that idled after brake_timeout_s, not at rest
   std::uint32_t mode_switches = 0;   // torque mode: Set_Controller_Mode sent while running
+  std::uint32_t crowded_frames = 0;  // heartbeats / estimates beyond what one drive sends (node conflict)
+};
+
+// Counts the frames of one kind in consecutive windows of receive time, for the node-conflict
+// rule (AxisConfig): fixed size, whatever the rate.
+class FrameRateWindows {
+ public:
+  // Counts a frame received at t_s; true when the `windows` windows just before the one it falls
+  // in each held more than `limit` frames, or that one does too and completes the run. A receive
+  // time before the current window (a clock stepped back) starts the count over.
+  bool record(double t_s, double window_s, std::uint32_t limit, std::uint32_t windows);
+
+ private:
+  bool started_ = false;
+  double start_s_ = 0.0;
+  std::uint32_t count_ = 0;
+  std::uint32_t crowded_before_ = 0;  // consecutive crowded windows just before this one
 };
 
 // What a torque-mode drive reports of its current loop (Get_Iq) and torque (Get_Torques).
@@ -194,6 +223,8 @@ class AxisDriver {
   // Whether a received frame is ours and usable at all (configured, our node, a finite time).
   Status accept_frame(std::uint8_t node_id, double rx_time_s);
   void on_heartbeat(const can::Message& message, double rx_time_s);
+  // The node-conflict rule for a frame of a kind sent every period_s, counted in `windows`.
+  void check_conflict(FrameRateWindows& windows, double period_s, double rx_time_s);
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
   Status send_torque(FrameOutbox& outbox, double torque_nm);
@@ -256,6 +287,8 @@ class AxisDriver {
   // Torque mode's brake phase of the stop sequence, begun at brake_started_s_.
   bool braking_ = false;
   double brake_started_s_ = 0.0;
+  FrameRateWindows heartbeat_windows_{};
+  FrameRateWindows encoder_windows_{};
   AxisFeedback feedback_{};
   TorqueFeedback torque_feedback_{};
   AxisCounters counters_{};

@@ -9,7 +9,8 @@
 // healthy are themselves sent the stop sequence (zero, then idle; see axis_driver.hpp).
 //
 // Recovery: a faulted axis is cleared and brought up again on its own, within the bounds of its
-// AxisConfig (recovery_*); the base's command stays dropped, so the robot moves again only on a
+// AxisConfig (recovery_*), except after a node conflict (a configuration error, held until
+// clear_errors_and_restart); the base's command stays dropped, so the robot moves again only on a
 // fresh command once every axis runs.
 //
 // Command timeout: a command holds for command_timeout_s. A command counts as given at the
