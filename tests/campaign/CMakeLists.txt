@@ -42,4 +42,13 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   set_tests_properties(test_dds_loss_crowded PROPERTIES TIMEOUT 300)
   dfcov_campaign_uses_dfsim(test_dds_loss_crowded)
   add_dependencies(test_dds_loss_crowded dfsim dfagent)
+  # Robots with mass over the same lossy DDS: ideal actuation refuses them, so their drives run
+  # in torque mode on vcan, one interface per agent, under run-with-vcan.sh (user-mode Linux when
+  # this kernel has no CAN; the environment, CYCLONEDDS_URI included, goes in with the command).
+  dfcov_add_test(NAME test_dds_loss_drift SOURCES test_dds_loss_drift.cpp LIBS dfcov_campaign dfcov_common
+                 LABELS campaign processes RUNNER ${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh)
+  set_property(TEST test_dds_loss_drift APPEND PROPERTY ENVIRONMENT "DFCOV_VCAN_COUNT=3" "${DFCOV_CYCLONEDDS_ENV}")
+  set_tests_properties(test_dds_loss_drift PROPERTIES TIMEOUT 600)
+  dfcov_campaign_uses_dfsim(test_dds_loss_drift)
+  add_dependencies(test_dds_loss_drift dfsim dfagent)
 endif()
