@@ -2,6 +2,7 @@
 // Runs dfsim as a child (in-process or process mode) on a test scenario and reads its outputs.
 // The test program itself runs under scripts/run-with-vcan.sh, so dfsim finds its vcan
 // interfaces in DFCOV_VCAN_PREFIX and does not need to re-execute itself.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -97,6 +98,19 @@ inline std::vector<std::map<std::string, std::string>> read_csv(const std::strin
 inline double number(const std::map<std::string, std::string>& row, const char* column) {
   const auto it = row.find(column);
   return it == row.end() ? std::nan("") : std::stod(it->second);
+}
+
+// How far each agent of a run ended from where it started (agents.csv), by id.
+inline std::map<std::string, double> start_to_end_m(const std::string& out_dir) {
+  std::map<std::string, std::pair<double, double>> first, last;
+  for (const auto& row : read_csv(out_dir + "/agents.csv")) {
+    const std::pair<double, double> p{number(row, "x"), number(row, "y")};
+    if (first.count(row.at("id")) == 0) first[row.at("id")] = p;
+    last[row.at("id")] = p;
+  }
+  std::map<std::string, double> moved_m;
+  for (const auto& [id, p0] : first) moved_m[id] = std::hypot(last[id].first - p0.first, last[id].second - p0.second);
+  return moved_m;
 }
 
 }  // namespace dfcov::test

@@ -83,15 +83,9 @@ void robots_with_mass_run_through_torque_drives(void** /*state*/) {
   }
 
   // Every robot moved: from its start to its end, at least half a metre.
-  std::map<std::string, std::pair<double, double>> first, last;
-  for (const auto& row : dfcov::test::read_csv(pr_dir + "/agents.csv")) {
-    const std::pair<double, double> p{dfcov::test::number(row, "x"), dfcov::test::number(row, "y")};
-    if (first.count(row.at("id")) == 0) first[row.at("id")] = p;
-    last[row.at("id")] = p;
-  }
-  assert_int_equal(first.size(), 3);
-  for (const auto& [id, p0] : first) {
-    const double moved_m = std::hypot(last[id].first - p0.first, last[id].second - p0.second);
+  const std::map<std::string, double> moved = dfcov::test::start_to_end_m(pr_dir);
+  assert_int_equal(moved.size(), 3);
+  for (const auto& [id, moved_m] : moved) {
     std::printf("agent %s moved %.3f m\n", id.c_str(), moved_m);
     assert_true(moved_m > 0.5);
   }
