@@ -1,11 +1,15 @@
 // dflaunch: sends a scenario's mission to real robots over DDS, without the simulator, and
-// stays up so that robots that start later still get it (docs/launcher.md).
+// stays up so that robots that start later still get it (docs/launcher.md). It also sends the
+// operator's e-stops: commands on its standard input (estop all|ID, release all|ID, status,
+// help) and SIGUSR1 (estop all).
 //
 //   dflaunch --scenario FILE [--domain-id D] [--listen-s S] [--config FILE] [--secure PKI_DIR [--identity NAME]]
 //
 // Exit status: 0 after SIGINT/SIGTERM, 2 on a bad command line or scenario file, 3 when DDS
 // cannot be opened (or the first Mission not written), 4 when the first mission's id would be
 // one the robots refuse (too far ahead of this host's clock).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -18,12 +22,14 @@
 #include <string>
 #include <vector>
 
+#include "dfcov/agent/fault_bits.hpp"
 #include "dfcov/runtime/synchronised_clock.hpp"
 #include "dfcov/version.hpp"
 #include "launcher/dds_environment.hpp"
 #include "launcher/launcher_link.hpp"
 #include "launcher/mission_id_choice.hpp"
 #include "launcher/mission_plan.hpp"
+#include "launcher/operator_console.hpp"
 #include "launcher/robot_roster.hpp"
 #include "processes/mission_message.hpp"
 #include "scenario/scenario.hpp"
@@ -37,12 +43,22 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitNoDds = 3;
 constexpr int kExitIdRefused = 4;
 
-// The longest the launcher sleeps on its link before it looks at signals and the retask times.
-constexpr double kLookEvery_s = 0.1;
+// The longest the launcher sleeps on its link before it looks at signals, the operator's
+// console and the retask times: an operator's e-stop waits at most this long to go out.
+constexpr double kLookEvery_s = 0.05;
 constexpr double kReportEvery_s = 1.0;
 
 volatile std::sig_atomic_t g_stop_requested = 0;
+volatile std::sig_atomic_t g_estop_all_requested = 0;
 void request_stop(int) { g_stop_requested = 1; }
+void request_estop_all(int) { g_estop_all_requested = 1; }
+
+// SIGUSR1 since the last call.
+bool take_estop_all_request() {
+  if (g_estop_all_requested == 0) return false;
+  g_estop_all_requested = 0;
+  return true;
+}
 
 double wall_now_s() { return 1e-9 * static_cast<double>(runtime::wall_since_epoch_ns()); }
 double steady_now_s() {
@@ -61,16 +77,23 @@ std::string utc_text() {
 
 class Launch {
  public:
-  Launch(const sim::Scenario& scenario, launcher::LauncherLink& link) : scenario_(scenario), link_(link) {}
+  Launch(const sim::Scenario& scenario, launcher::LauncherLink& link)
+      : scenario_(scenario), link_(link), console_(STDIN_FILENO, link) {}
 
-  // Takes every AgentStatus waiting into the roster.
+  // Takes every AgentStatus waiting into the roster and the e-stop confirmations.
   void drain() {
     dfcov_msg_AgentStatus status{};
     while (link_.take_status(status)) {
-      const std::string warning = roster_.heard(status.agent_id, status.mission_id, steady_now_s(), wall_now_s());
+      const bool estopped = (status.faults & agent::kFaultEStop) != 0;
+      const std::string warning =
+          roster_.heard(status.agent_id, status.mission_id, steady_now_s(), wall_now_s(), estopped);
       if (!warning.empty()) std::fprintf(stderr, "dflaunch: warning: %s\n", warning.c_str());
+      console_.heard(status.agent_id, status.faults);
     }
   }
+
+  // The operator's commands and SIGUSR1, after drain().
+  void serve_operator() { console_.serve(roster_, take_estop_all_request(), steady_now_s(), wall_now_s()); }
 
   // The roster's line, when it changed and the last one is at least kReportEvery_s old.
   void report() {
@@ -110,6 +133,7 @@ class Launch {
   const sim::Scenario& scenario_;
   launcher::LauncherLink& link_;
   launcher::RobotRoster roster_;
+  launcher::OperatorConsole console_;
   std::optional<std::uint32_t> last_issued_;
   std::string last_line_;
   double last_report_s_ = -1e9;
@@ -171,6 +195,10 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  std::signal(SIGUSR1, request_estop_all);
+  // Started in the background of a shell, reading the terminal would stop the launcher (and
+  // its retasks); ignored, the read fails instead and is tried again later (console_reader.hpp).
+  std::signal(SIGTTIN, SIG_IGN);
   const std::vector<launcher::PlannedMission> plan = launcher::mission_plan(scenario);
   std::printf("dflaunch: scenario %s (%s), domain %u%s: %zu mission(s); listening %.1f s for the robots' mission ids\n",
               scenario.name.c_str(), scenario_path.c_str(), domain_id, dds_env.pki_dir.empty() ? "" : ", secure",
@@ -181,6 +209,7 @@ int main(int argc, char** argv) {
   while (g_stop_requested == 0 && steady_now_s() < listen_until) {
     link.wait_for_status(std::min(kLookEvery_s, std::max(0.0, listen_until - steady_now_s())));
     launch.drain();
+    launch.serve_operator();
   }
 
   // Scenario time 0 is the first publish; retasks follow on the wall clock (steady, so a clock
@@ -207,6 +236,7 @@ int main(int argc, char** argv) {
     link.wait_for_status(std::clamp(until_next, 0.0, kLookEvery_s));
     launch.drain();
     launch.report();
+    launch.serve_operator();
   }
   link.stop();
   std::printf("dflaunch: stopped\n");

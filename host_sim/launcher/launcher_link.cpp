@@ -18,7 +18,7 @@ std::string LauncherLink::start(std::uint32_t domain_id) {
   dds::LinkConfig config;
   config.agent_id = 0;  // writes no agent-keyed topic
   config.domain_id = domain_id;
-  config.publishes = dds::topic_mask(Topic::mission, Topic::density_tile);
+  config.publishes = dds::topic_mask(Topic::mission, Topic::density_tile, Topic::estop);
   config.subscribes = dds::topic_mask(Topic::agent_status);
   config.own_sensor_data_only = false;  // reads no sensor topic; said for clarity
   config.wake_on = dds::topic_mask(Topic::agent_status);
@@ -46,6 +46,14 @@ std::string LauncherLink::publish(const sim::MissionMessages& messages) {
   if (!sim::publish_without_overwrite(*link_, messages.mission, kFlushTimeout_s) ||
       !sim::flush_topic(*link_, Topic::mission, kFlushTimeout_s)) {
     return "Mission not written";
+  }
+  return {};
+}
+
+std::string LauncherLink::publish(const dfcov_msg_EStop& stop) {
+  if (!sim::publish_without_overwrite(*link_, stop, kFlushTimeout_s) ||
+      !sim::flush_topic(*link_, Topic::estop, kFlushTimeout_s)) {
+    return "EStop not written";
   }
   return {};
 }

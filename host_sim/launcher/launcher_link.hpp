@@ -1,7 +1,7 @@
 #pragma once
-// dflaunch's side of DDS: a DdsLink that writes Mission and DensityTile (reliable,
-// transient-local: a robot that joins while this link lives still gets them) and reads
-// AgentStatus. Nothing agent-keyed is written, so the launcher takes agent id 0 like dfsim's
+// dflaunch's side of DDS: a DdsLink that writes Mission, DensityTile and the operator's EStop
+// (reliable, transient-local: a robot that joins while this link lives still gets them) and
+// reads AgentStatus. Nothing agent-keyed is written, so the launcher takes agent id 0 like dfsim's
 // world (WorldLink); the link reads AgentStatus in every robot's partition (docs/dds.md).
 // Under DDS Security the "launcher" identity may write exactly these topics (docs/security.md).
 #include <cstdint>
@@ -25,6 +25,9 @@ class LauncherLink {
   // The tiles, then the Mission, each waited for until written (wall clock, bounded). Empty on
   // success, else what was not written.
   std::string publish(const sim::MissionMessages& messages);
+
+  // One EStop (as dfestop sends it), waited for until written. Empty on success, else why not.
+  std::string publish(const dfcov_msg_EStop& stop);
 
   // The oldest AgentStatus heard; false when none is waiting.
   bool take_status(dfcov_msg_AgentStatus& status) { return link_->take(status); }

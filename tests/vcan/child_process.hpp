@@ -45,13 +45,16 @@ inline int kill_all_children(void** = nullptr) {
 
 class ChildProcess {
  public:
-  ChildProcess(const std::vector<std::string>& argv, const std::string& output_path)
+  // stdin_fd ≥ 0: the child's standard input (the caller keeps and closes its own copy);
+  // otherwise it inherits the test's.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& output_path, int stdin_fd = -1)
       : output_path_(output_path) {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
+    if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, 0);
     posix_spawn_file_actions_addopen(&actions, 1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
@@ -74,6 +77,7 @@ class ChildProcess {
   ChildProcess& operator=(ChildProcess&&) = delete;
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   void signal(int sig) const { kill(pid_, sig); }
   // Exit status, or 128 + signal number.
   int wait() {

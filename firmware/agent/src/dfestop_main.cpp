@@ -9,7 +9,7 @@
 #include <map>
 #include <thread>
 
-#include "dfcov/agent/fault_bits.hpp"
+#include "dfcov/agent/estop_confirmation.hpp"
 #include "dfcov/dds/dds_link.hpp"
 #include "dfcov/version.hpp"
 
@@ -78,22 +78,19 @@ int main(int argc, char** argv) {
   // clearing, which for --robot needs the every-robot stop released too.
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::map<std::uint16_t, bool> confirmed;  // robot → its latest status agrees
+  dfcov::agent::EStopConfirmation confirmation =
+      all ? dfcov::agent::EStopConfirmation::for_every_robot(!release, kListenForTeam_s)
+          : dfcov::agent::EStopConfirmation::for_robot(static_cast<std::uint16_t>(robot), !release);
   bool done = false;
   while (!done && elapsed_s() < timeout_s) {
     const std::uint64_t seen = link.arrivals();
     dfcov_msg_AgentStatus status{};
-    while (link.take(status)) {
-      if (!all && status.agent_id != robot) continue;
-      const bool stopped = (status.faults & dfcov::agent::kFaultEStop) != 0;
-      confirmed[status.agent_id] = stopped == !release;
-    }
-    bool every = !confirmed.empty();
-    for (const auto& [id, ok] : confirmed) every = every && ok;
-    done = every && (!all || elapsed_s() >= kListenForTeam_s);
+    while (link.take(status)) confirmation.heard(status.agent_id, status.faults);
+    done = confirmation.done(elapsed_s());
     if (!done) (void)link.wait_arrival(seen, 50'000'000);
   }
   link.stop();
+  const std::map<std::uint16_t, bool>& confirmed = confirmation.robots();
   const char* what = release ? "released" : "ENGAGED";
   if (done) {
     std::printf("dfestop: %s, confirmed by", what);
