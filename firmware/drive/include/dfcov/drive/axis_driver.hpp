@@ -102,7 +102,7 @@ struct AxisCounters {
   std::uint32_t brakes = 0;          // torque mode: stop sequences that began with a brake
   std::uint32_t brake_timeouts = 0;  // ... that idled after brake_timeout_s, not at rest
   std::uint32_t mode_switches = 0;   // torque mode: Set_Controller_Mode sent while running
-  std::uint32_t crowded_frames = 0;  // heartbeats / estimates beyond what one drive sends (node conflict)
+  std::uint32_t crowded_frames = 0;  // heartbeats / estimates received while the node-conflict rule held
 };
 
 // Counts the frames of one kind in consecutive windows of receive time, for the node-conflict
