@@ -1,8 +1,10 @@
 // The work area of a tick (work_area.hpp) against straightforward evaluation, cell by cell and
 // bit for bit:
-//  - neighbour_bound()/neighbour_count(), built a band of rows at a time from segments, equal
-//    the per-cell sums Σ_j b_j and Σ_j 1 over every covering neighbour whose window grown by
-//    its reach (and one cell) holds the cell, summed in neighbour order from 0;
+//  - bound_segments() over whole rows of the block and over random stretches of them tiles the
+//    stretch in column order, and each segment's bound and count equal the per-cell sums Σ_j b_j
+//    and Σ_j 1 over every covering neighbour whose window grown by its reach (and one cell)
+//    holds the cell, summed in neighbour order from 0; row_segments() (built once per tick, a
+//    band of rows at a time) equals bound_segments() over the whole row;
 //  - others() equals Σ_j d_j from AdfRaster::values(), and AdfRaster::add_row (the fused form
 //    add_adf uses) equals values() times the gain, for every ADF kind;
 //  - after coverage_term, own_now() holds the own ADF's values in its window and 0 on the rest
@@ -36,6 +38,7 @@ using dfcov::Status;
 using dfcov::ctrl::AdfKind;
 using dfcov::ctrl::AdfParams;
 using dfcov::ctrl::AdfRaster;
+using dfcov::ctrl::BoundSegment;
 using dfcov::ctrl::CoveringNeighbour;
 using dfcov::ctrl::kMaxNeighbours;
 using dfcov::ctrl::kMaxWindowSideCells;
@@ -138,15 +141,13 @@ void prepare(const Trial& t, bool weighted, std::array<float, dfcov::ctrl::kMaxM
 
 std::array<float, dfcov::ctrl::kMaxMapCells> g_weights;
 
-void neighbour_bound_is_the_per_cell_sum(void** /*state*/) {
+void bound_segments_are_the_per_cell_sums(void** /*state*/) {
   Rng rng(20261224);
   int cells_checked = 0;
   int cells_with_three_or_more = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Trial t = draw_trial(rng, trial);
     prepare(t, trial % 3 == 0, g_weights);
-    const double* bound = g_work.neighbour_bound();
-    const double* count = g_work.neighbour_count();
     const CellWindow& block = g_work.block();
     std::array<CellWindow, kMaxNeighbours> reach{};
     std::array<double, kMaxNeighbours> b{};
@@ -157,23 +158,50 @@ void neighbour_bound_is_the_per_cell_sum(void** /*state*/) {
       reach[j] = clipped(t.grid.window_of(Box{w.min_x_m - by, w.min_y_m - by, w.max_x_m + by, w.max_y_m + by}), block);
       b[j] = dfcov::ctrl::adf_period_bound(n.adf.params, n.reach_m, n.turn_rad);
     }
+    std::array<BoundSegment, dfcov::ctrl::kMaxBoundSegments> segments{};
     for (std::int32_t row = block.row_begin; row < block.row_end; ++row) {
-      for (std::int32_t col = block.col_begin; col < block.col_end; ++col) {
-        double sum = 0.0;
-        double many = 0.0;
-        for (std::size_t j = 0; j < t.count; ++j) {
-          if (!holds(reach[j], col, row)) continue;
-          sum += b[j];
-          many += 1.0;
+      // The whole row, then a random stretch of it.
+      const std::int32_t a = block.col_begin + static_cast<std::int32_t>(rng.uniform(0.0, 0.5) * (block.col_end - block.col_begin));
+      const std::int32_t e = block.col_end - static_cast<std::int32_t>(rng.uniform(0.0, 0.5) * (block.col_end - a));
+      for (int stretch = 0; stretch < 2; ++stretch) {
+        const std::int32_t col_begin = stretch == 0 ? block.col_begin : a;
+        const std::int32_t col_end = stretch == 0 ? block.col_end : e;
+        const std::size_t n = g_work.bound_segments(row, col_begin, col_end, segments.data());
+        assert_true(n >= 1 && n <= segments.size());
+        std::int32_t col = col_begin;
+        for (std::size_t k = 0; k < n; ++k) {
+          const BoundSegment& seg = segments[k];
+          if (seg.col_begin != col || seg.col_end <= seg.col_begin) {
+            print_error("trial %d row %d: segment %zu is [%d, %d), expected to start at %d\n", trial, row, k,
+                        seg.col_begin, seg.col_end, col);
+            fail();
+          }
+          for (; col < seg.col_end; ++col) {
+            double sum = 0.0;
+            double many = 0.0;
+            for (std::size_t j = 0; j < t.count; ++j) {
+              if (!holds(reach[j], col, row)) continue;
+              sum += b[j];
+              many += 1.0;
+            }
+            if (seg.bound != sum || seg.count != many) {
+              print_error("trial %d cell (%d, %d): bound %.17g count %g, per cell %.17g and %g\n", trial, col, row,
+                          seg.bound, seg.count, sum, many);
+              fail();
+            }
+            ++cells_checked;
+            if (many >= 3.0) ++cells_with_three_or_more;
+          }
         }
-        const std::size_t at = g_work.offset(col, row);
-        if (bound[at] != sum || count[at] != many) {
-          print_error("trial %d cell (%d, %d): bound %.17g count %g, per cell %.17g and %g\n", trial, col, row,
-                      bound[at], count[at], sum, many);
-          fail();
+        assert_int_equal(col, col_end);
+        if (stretch == 1) continue;
+        // What the descent pass reads: the same segments, from the bands built once per tick.
+        const Span<const BoundSegment> cached = g_work.row_segments(row);
+        assert_int_equal(cached.size(), n);
+        for (std::size_t k = 0; k < n; ++k) {
+          assert_true(cached[k].col_begin == segments[k].col_begin && cached[k].col_end == segments[k].col_end &&
+                      cached[k].bound == segments[k].bound && cached[k].count == segments[k].count);
         }
-        ++cells_checked;
-        if (many >= 3.0) ++cells_with_three_or_more;
       }
     }
   }
@@ -262,7 +290,7 @@ void add_row_is_values_times_the_gain(void** /*state*/) {
 
 int main() {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(neighbour_bound_is_the_per_cell_sum),
+      cmocka_unit_test(bound_segments_are_the_per_cell_sums),
       cmocka_unit_test(others_and_own_now_are_the_rasters),
       cmocka_unit_test(add_row_is_values_times_the_gain),
   };

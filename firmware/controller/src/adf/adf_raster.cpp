@@ -20,6 +20,10 @@ CellWindow intersect(const CellWindow& a, const CellWindow& b) {
   return w;
 }
 
+bool within_capacity(const CellWindow& cells) {
+  return cells.col_end - cells.col_begin <= kMaxWindowSideCells && cells.row_end - cells.row_begin <= kMaxWindowSideCells;
+}
+
 // out[i] = e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): three exps, not n. From the index
 // nearest the peak the ratio of neighbouring values is geometric (ratio e^(−a·h²)) in both
 // directions, so every value is a product of at most n/2 factors (relative error ≈ n·ulp).
@@ -62,10 +66,15 @@ double logistic(double u) {
 }
 }  // namespace
 
+CellWindow AdfRaster::cells_of(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region) {
+  const CellWindow cells = intersect(grid.window_of(adf.window), region);
+  return within_capacity(cells) ? cells : CellWindow{};
+}
+
 AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region)
     : adf_(adf), grid_(grid) {
   cells_ = intersect(grid.window_of(adf.window), region);
-  if (cells_.col_end - cells_.col_begin > kMaxWindowSideCells || cells_.row_end - cells_.row_begin > kMaxWindowSideCells) {
+  if (!within_capacity(cells_)) {
     fits_ = false;
     cells_ = CellWindow{};
     return;

@@ -27,21 +27,58 @@ struct CellChange {
   double charge = 0.0;  // ½ Σ σ·L·n·δ_i²
 };
 
+// Σ_c σ·(f(next) − f(now)) over columns [0, n) of one row, added to `own`.
+template <bool kUnitWeights, typename Penalty>
+void own_change(const Penalty& penalty, std::int32_t n, const double* desired, const double* weight,
+                const double* others, const double* now, const double* nx, double& own) {
+  double sum = 0.0;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double w = kUnitWeights ? 1.0 : weight[i];
+    const double base = others[i];
+    sum += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+  }
+  own += sum;
+}
+
+// The same, and Σ_c σ·L·n·δ_i² over cells that `count` neighbours can change by `bound`
+// together, added to `charge`.
+template <bool kUnitWeights, typename Penalty>
+void charged_change(const Penalty& penalty, std::int32_t n, const double* desired, const double* weight,
+                    const double* others, const double* now, const double* nx, double bound, double count,
+                    double& own, double& charge) {
+  double own_sum = 0.0;
+  double charge_sum = 0.0;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double w = kUnitWeights ? 1.0 : weight[i];
+    const double base = others[i];
+    const double delta = std::fabs(nx[i] - now[i]);
+    own_sum += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+    charge_sum += w * penalty.curvature(desired[i], base + now[i], delta + bound) * delta * delta;
+  }
+  own += own_sum;
+  charge += count * charge_sum;
+}
+
 // kCharged: some covering neighbour can act in the work area (otherwise there is no cross term
-// and the neighbour bounds are not even built). kUnitWeights: σ = 1 on every cell.
+// and no bound segments are built). kUnitWeights: σ = 1 on every cell. The neighbours' bound
+// is constant along a row between the edges of their reach windows, so each row is walked a
+// segment at a time, with the bound and the count as constants, and cells no neighbour can
+// change pay no charge at all.
 template <bool kCharged, bool kUnitWeights, typename Penalty>
 CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRaster& next, const CellWindow& now_cells) {
   const CellWindow span = hull(now_cells, next.cells());
-  const double* bound = kCharged ? work.neighbour_bound() : nullptr;
   std::array<double, kMaxWindowSideCells> next_row;  // written before read
   const std::int32_t width = span.col_end - span.col_begin;
   const std::int32_t lead = next.cells().col_begin - span.col_begin;
-  CellChange out;
   double own = 0.0;
   double charge = 0.0;
   for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
-    for (std::int32_t i = 0; i < width; ++i) next_row[static_cast<std::size_t>(i)] = 0.0;
+    // The moved ADF's values, 0 around its window.
     const bool next_row_inside = !next.empty() && row >= next.cells().row_begin && row < next.cells().row_end;
+    const std::int32_t values_begin = next_row_inside ? lead : width;
+    const std::int32_t values_end = next_row_inside ? lead + next.width() : width;
+    for (std::int32_t i = 0; i < values_begin; ++i) next_row[static_cast<std::size_t>(i)] = 0.0;
+    for (std::int32_t i = values_end; i < width; ++i) next_row[static_cast<std::size_t>(i)] = 0.0;
     if (next_row_inside) next.values(row, next_row.data() + lead);
     const std::size_t at = work.offset(span.col_begin, row);
     const double* desired = work.desired() + at;
@@ -50,23 +87,24 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
     const double* now = work.own_now() + at;
     const double* nx = next_row.data();
     if constexpr (kCharged) {
-      const double* b = bound + at;
-      const double* count = work.neighbour_count() + at;
-      for (std::int32_t i = 0; i < width; ++i) {
-        const double w = kUnitWeights ? 1.0 : weight[i];
-        const double base = others[i];
-        const double delta = std::fabs(nx[i] - now[i]);
-        own += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
-        charge += w * penalty.curvature(desired[i], base + now[i], delta + b[i]) * delta * delta * count[i];
+      for (const BoundSegment& seg : work.row_segments(row)) {
+        const std::int32_t begin = std::max(seg.col_begin, span.col_begin);
+        const std::int32_t end = std::min(seg.col_end, span.col_end);
+        if (begin >= end) continue;
+        const std::int32_t i = begin - span.col_begin;
+        const std::int32_t n = end - begin;
+        if (seg.count == 0.0) {
+          own_change<kUnitWeights>(penalty, n, desired + i, weight + i, others + i, now + i, nx + i, own);
+        } else {
+          charged_change<kUnitWeights>(penalty, n, desired + i, weight + i, others + i, now + i, nx + i, seg.bound,
+                                       seg.count, own, charge);
+        }
       }
     } else {
-      for (std::int32_t i = 0; i < width; ++i) {
-        const double w = kUnitWeights ? 1.0 : weight[i];
-        const double base = others[i];
-        own += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
-      }
+      own_change<kUnitWeights>(penalty, width, desired, weight, others, now, nx, own);
     }
   }
+  CellChange out;
   out.own = own;
   // |δ_i||δ_j| ≤ ½(δ_i² + δ_j²): each agent of a pair charges its own half, for every neighbour
   // that can change the cell at all. (Weighting the halves by the ratio of the two agents'
@@ -80,7 +118,7 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
 PotentialChange potential_change(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
                                  const Pose& next, Span<const Vec2> bodies, const DescentParams& params) {
   const GridSpec& grid = work.grid();
-  const CellWindow now_cells = AdfRaster(prepare_adf(own, now), grid, work.block()).cells();
+  const CellWindow now_cells = AdfRaster::cells_of(prepare_adf(own, now), grid, work.block());
   const AdfRaster next_raster(prepare_adf(own, next), grid, work.block());
   const bool charged = work.neighbours_in_reach() > 0;
   const bool unit = work.unit_weights();

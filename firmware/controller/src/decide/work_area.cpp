@@ -16,6 +16,18 @@ CellWindow clipped(const CellWindow& a, const CellWindow& b) {
                std::max(a.row_begin, b.row_begin), std::min(a.row_end, b.row_end)};
   return w.empty() ? CellWindow{} : w;
 }
+
+// Most blocks hold no obstacle and no weighted cell: there σ = 1 exactly, and the unit-weight
+// kernels give the same sums bit for bit (a product by 1 is exact) with less work.
+bool all_one(Span<const float> weights, const GridSpec& grid, const CellWindow& block) {
+  const auto width = static_cast<std::size_t>(block.col_end - block.col_begin);
+  std::int32_t others = 0;
+  for (std::int32_t row = block.row_begin; row < block.row_end; ++row) {
+    const float* w = weights.data() + grid.index(block.col_begin, row);
+    for (std::size_t i = 0; i < width; ++i) others += w[i] != 1.0f ? 1 : 0;
+  }
+  return others == 0;
+}
 }  // namespace
 
 bool WorkArea::fits(const GridSpec& grid, const AdfParams& own, double reach_m) {
@@ -45,10 +57,10 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
   }
   if (neighbours.size() > kMaxNeighbours) return Status::capacity_exceeded;
   overlapping_ = 0;
-  bound_ready_ = false;
-  unit_weights_ = weights.empty();
+  bands_ready_ = false;
   const std::int32_t n = stride();
   const std::size_t cells = block_.cell_count();
+  unit_weights_ = weights.empty() || all_one(weights, grid_, block_);
   for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
     const std::size_t at = offset(block_.col_begin, row);
     task.desired_row(row, block_.col_begin, n, desired_.data() + at);
@@ -116,41 +128,32 @@ void WorkArea::write_first(const AdfRaster& raster) {
   }
 }
 
-const double* WorkArea::neighbour_bound() {
-  if (bound_ready_) return bound_.data();
+Span<const BoundSegment> WorkArea::row_segments(std::int32_t row) {
+  if (!bands_ready_) build_bands();
+  const std::size_t band = band_of_row_[static_cast<std::size_t>(row - block_.row_begin)];
+  return Span<const BoundSegment>(band_segments_[band].data(), band_size_[band]);
+}
+
+void WorkArea::build_bands() {
   static_assert(kMaxNeighbours <= 64, "one bit per neighbour in a row's mask");
-  // Rows crossed by the same reach windows share their segments: only where the set of
-  // windows changes are they found again, so the cost is one write per cell whatever the
-  // number of neighbours.
-  std::array<BoundSegment, kMaxBoundSegments> segments;  // written before read
-  std::size_t n_segments = 0;
+  static_assert(kMaxBoundBands <= 256, "a band's index fits a byte");
+  std::size_t n_bands = 0;
   std::uint64_t last_mask = 0;
-  bool first = true;
   for (std::int32_t row = block_.row_begin; row < block_.row_end; ++row) {
     std::uint64_t mask = 0;
     for (std::size_t j = 0; j < in_reach_; ++j) {
       const CellWindow& w = reach_cells_[j];
       if (row >= w.row_begin && row < w.row_end) mask |= std::uint64_t{1} << j;
     }
-    if (first || mask != last_mask) {
-      n_segments = bound_segments(row, block_.col_begin, block_.col_end, segments.data());
+    // The mask changes only at a reach window's first or last row: at most kMaxBoundBands bands.
+    if (n_bands == 0 || mask != last_mask) {
+      band_size_[n_bands] = bound_segments(row, block_.col_begin, block_.col_end, band_segments_[n_bands].data());
       last_mask = mask;
-      first = false;
+      ++n_bands;
     }
-    const std::size_t at = offset(block_.col_begin, row);
-    for (std::size_t k = 0; k < n_segments; ++k) {
-      const BoundSegment& seg = segments[k];
-      double* bound = bound_.data() + at + static_cast<std::size_t>(seg.col_begin - block_.col_begin);
-      double* count = count_.data() + at + static_cast<std::size_t>(seg.col_begin - block_.col_begin);
-      const std::int32_t n = seg.col_end - seg.col_begin;
-      for (std::int32_t i = 0; i < n; ++i) {
-        bound[i] = seg.bound;
-        count[i] = seg.count;
-      }
-    }
+    band_of_row_[static_cast<std::size_t>(row - block_.row_begin)] = static_cast<std::uint8_t>(n_bands - 1);
   }
-  bound_ready_ = true;
-  return bound_.data();
+  bands_ready_ = true;
 }
 
 std::size_t WorkArea::bound_segments(std::int32_t row, std::int32_t col_begin, std::int32_t col_end,

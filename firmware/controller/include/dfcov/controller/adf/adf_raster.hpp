@@ -42,6 +42,8 @@ class AdfRaster {
   // own window inside it are evaluated. The window must be at most kMaxWindowSideCells wide:
   // fits() says whether it is.
   AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region);
+  // The cells such a raster would cover (cells()), without building its tables.
+  static CellWindow cells_of(const PreparedAdf& adf, const GridSpec& grid, const CellWindow& region);
 
   bool fits() const { return fits_; }
   bool empty() const { return cells_.empty(); }

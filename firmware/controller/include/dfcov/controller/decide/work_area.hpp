@@ -6,6 +6,7 @@
 // ADF at each trial pose.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "dfcov/common/grid.hpp"
 #include "dfcov/common/span.hpp"
@@ -39,8 +40,9 @@ struct BoundSegment {
   double bound = 0.0;
   double count = 0.0;
 };
-// Each neighbour's window splits a row at most twice.
+// Each neighbour's window splits a row at most twice, and the block's rows likewise.
 inline constexpr std::size_t kMaxBoundSegments = 2 * kMaxNeighbours + 1;
+inline constexpr std::size_t kMaxBoundBands = 2 * kMaxNeighbours + 1;
 
 class WorkArea {
  public:
@@ -51,22 +53,22 @@ class WorkArea {
   static Status block_for(const GridSpec& grid, const AdfParams& own, const Pose& pose, double reach_m,
                           CellWindow& block);
 
-  // Fills d*, σ (an empty span: 1) and Σ_j d_j of the covering neighbours over the block, and
+  // Fills d*, σ (an empty span, or 1 on every cell of the block: unit weights) and Σ_j d_j of the covering neighbours over the block, and
   // clears the own-ADF buffer.
   Status prepare(const TaskField& task, Span<const float> weights, const PlacedAdf& own, double reach_m,
                  Span<const CoveringNeighbour> neighbours);
 
-  // Σ_j b_j(c): a bound on how much the covering neighbours can change each cell in one
-  // period (docs/framework.md §9.2); computed on first use in a tick.
-  const double* neighbour_bound();
-  // How many neighbours' b_j make up neighbour_bound() at each cell (after neighbour_bound()).
-  const double* neighbour_count() const { return count_.data(); }
-  // The same bound over columns [col_begin, col_end) of `row`, as segments in column order
-  // that tile the range: it is constant between the edges of the neighbours' reach windows.
-  // Writes at most kMaxBoundSegments into `out`; returns how many. Each b_j is summed in
-  // neighbour order, as a per-cell sum would be.
+  // Σ_j b_j(c), a bound on how much the covering neighbours can change each cell in one
+  // period (docs/framework.md §9.2), over columns [col_begin, col_end) of `row`, as segments
+  // in column order that tile the range: it is constant between the edges of the neighbours'
+  // reach windows. Writes at most kMaxBoundSegments into `out`; returns how many. Each b_j is
+  // summed in neighbour order, as a per-cell sum would be.
   std::size_t bound_segments(std::int32_t row, std::int32_t col_begin, std::int32_t col_end, BoundSegment* out) const;
-  // Whether σ is 1 on every cell (prepare had no weights): the kernels skip the products.
+  // bound_segments over the whole width of the block at `row`. Rows crossed by the same reach
+  // windows share their segments, so they are found once per band of such rows, on first use
+  // in a tick, and every descent trial reuses them.
+  Span<const BoundSegment> row_segments(std::int32_t row);
+  // Whether σ is 1 on every cell of the block: the kernels skip the products.
   bool unit_weights() const { return unit_weights_; }
 
   const GridSpec& grid() const { return grid_; }
@@ -90,23 +92,26 @@ class WorkArea {
  private:
   // others_ = the raster's values over the block (0 outside its window).
   void write_first(const AdfRaster& raster);
+  void build_bands();
 
   GridSpec grid_{};
   CellWindow block_{};
   std::size_t overlapping_ = 0;
   bool unit_weights_ = true;
-  bool bound_ready_ = false;
   // The covering neighbours that can act on the block: where (their window grown by their
   // reach, clipped to the block) and by how much (b_j) in one period.
   std::size_t in_reach_ = 0;
   std::array<CellWindow, kMaxNeighbours> reach_cells_{};
   std::array<double, kMaxNeighbours> reach_bound_{};
+  // The bound's segments, a band of rows at a time (row_segments).
+  bool bands_ready_ = false;
+  std::array<std::uint8_t, kMaxWindowSideCells> band_of_row_{};
+  std::array<std::size_t, kMaxBoundBands> band_size_{};
+  std::array<std::array<BoundSegment, kMaxBoundSegments>, kMaxBoundBands> band_segments_{};
   std::array<double, kMaxWorkCells> desired_{};
   std::array<double, kMaxWorkCells> weight_{};
   std::array<double, kMaxWorkCells> others_{};
   std::array<double, kMaxWorkCells> own_now_{};
-  std::array<double, kMaxWorkCells> bound_{};
-  std::array<double, kMaxWorkCells> count_{};
 };
 
 }  // namespace dfcov::ctrl
