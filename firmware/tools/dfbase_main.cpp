@@ -43,6 +43,8 @@ struct Options {
   double period_s = 0.01;
   double report_period_s = 0.1;
   double heartbeat_timeout_s = 0.35;
+  double heartbeat_period_s = dfcov::drive::AxisConfig{}.heartbeat_period_s;
+  double encoder_period_s = dfcov::drive::AxisConfig{}.encoder_period_s;
   std::string watchdog = "verify";
   double drive_watchdog_timeout_s = dfcov::drive::AxisConfig{}.drive_watchdog_timeout_s;
   int watchdog_timeout_endpoint = dfcov::drive::kEndpointWatchdogTimeout;
@@ -74,7 +76,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", o.duration_s, "0: until SIGINT/SIGTERM");
   app.add_option("--period-s", o.period_s, "control period");
   app.add_option("--report-period-s", o.report_period_s, "0: no periodic report");
-  app.add_option("--heartbeat-timeout-s", o.heartbeat_timeout_s);
+  app.add_option("--heartbeat-timeout-s", o.heartbeat_timeout_s, "at least twice --heartbeat-period-s");
+  app.add_option("--heartbeat-period-s", o.heartbeat_period_s,
+                 "the drives' heartbeat_msg_rate_ms, in s (the node-conflict rule counts on it)");
+  app.add_option("--encoder-period-s", o.encoder_period_s,
+                 "the drives' encoder_msg_rate_ms, in s (the encoder timeouts are 5 and 10 of it)");
   app.add_option("--watchdog", o.watchdog,
                  "verify: configure the drives' watchdog and read it back before closed loop; "
                  "trust: leave it to the drives' saved configuration")
@@ -101,6 +107,7 @@ int main(int argc, char** argv) {
     axis.node_id = static_cast<std::uint8_t>(node < 0 || node > 63 ? 255 : node);
     axis.max_speed_revps = o.max_wheel_revps;
     axis.heartbeat_timeout_s = o.heartbeat_timeout_s;
+    drive::set_send_periods(axis, o.heartbeat_period_s, o.encoder_period_s);
     axis.watchdog_policy =
         o.watchdog == "trust" ? drive::WatchdogPolicy::trust_drive_config : drive::WatchdogPolicy::require_verified;
     axis.drive_watchdog_timeout_s = o.drive_watchdog_timeout_s;

@@ -39,6 +39,8 @@ half_wheelbase_m = 0.16
 half_track_m = 0.17
 max_wheel_revps = 12.0
 heartbeat_timeout_s = 0.4
+heartbeat_period_s = 0.2
+encoder_period_s = 0.005
 watchdog = "trust"
 drive_watchdog_timeout_s = 0.3
 watchdog_timeout_endpoint = 300
@@ -108,6 +110,8 @@ void every_key_is_read(void** /*state*/) {
   assert_close(s.can.half_track_m, 0.17, 0.0, 0.0);
   assert_close(s.can.max_wheel_revps, 12.0, 0.0, 0.0);
   assert_close(s.can.heartbeat_timeout_s, 0.4, 0.0, 0.0);
+  assert_close(s.can.heartbeat_period_s, 0.2, 0.0, 0.0);
+  assert_close(s.can.encoder_period_s, 0.005, 0.0, 0.0);
   assert_int_equal(static_cast<int>(s.can.watchdog), static_cast<int>(dfcov::drive::WatchdogPolicy::trust_drive_config));
   assert_close(s.can.drive_watchdog_timeout_s, 0.3, 0.0, 0.0);
   assert_int_equal(s.can.watchdog_timeout_endpoint, 300);
@@ -196,6 +200,13 @@ void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
   expect_error("agent_id = 1\n[can]\nwatchdog = \"off\"\n", "agent.toml:3:", "'can.watchdog' must be one of");
   expect_error("agent_id = 1\n[can]\nrecovery_max_attempts = 9\n", "agent.toml:3:", "must be in 0..8");
   expect_error("agent_id = 1\n[can]\ndrive_watchdog_timeout_s = 0\n", "agent.toml:3:", "must be > 0");
+  expect_error("agent_id = 1\n[can]\nencoder_period_s = 0\n", "agent.toml:3:", "'can.encoder_period_s' must be > 0");
+  expect_error("agent_id = 1\n[can]\nheartbeat_timeout_s = 2.0\nheartbeat_period_s = 0.6\n", "agent.toml:4:",
+               "'can.heartbeat_period_s' must be at most 0.5");
+  expect_error("agent_id = 1\n[can]\nheartbeat_period_s = 0.2\n", "agent.toml:3:",
+               "'can.heartbeat_timeout_s' must be at least twice 'can.heartbeat_period_s'");
+  expect_error("agent_id = 1\n[can]\nheartbeat_timeout_s = 0.15\n", "agent.toml:3:",
+               "'can.heartbeat_timeout_s' must be at least twice");
   expect_error("agent_id = 1\n[comms]\ntiles_per_tick = 1.5\n", "agent.toml:3:", "must be an integer");
   expect_error("agent_id = 1\n[comms]\nwait_for_neighbours = 33\n", "agent.toml:3:", "must be in 0..32");
   expect_error("agent_id = 1\n[loop]\nclock = \n", "agent.toml:3:", "");  // a TOML syntax error

@@ -1,19 +1,39 @@
 #pragma once
 // Shared by the DDS tests: a domain of their own and a bounded wait for something to arrive.
 //
-// Domain: 100 + pid mod 100, so two copies of a test (two people running ctest on the shared
-// machine) rarely meet, and none meets agents on the default domain 0. Waiting: discovery
+// Domain: one of 100..199 that no other test process on this machine holds (an flock on
+// /tmp/dfcov-test-dds-domain-N.lock, kept for the life of the process), tried from 100 + pid
+// mod 100: tests that ctest runs in parallel never share a domain (with the pid alone, two of
+// them met about once in a hundred runs and one timed out on the other's samples), and none
+// meets agents on the default domain 0. Waiting: discovery
 // takes tens of milliseconds on loopback; every wait gives up after kWaitLimit_s so a broken
 // link fails the test instead of hanging it (no assertion is made on how long it took).
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <thread>
 
 namespace dfcov::test {
 
-inline std::uint32_t private_domain_id() { return 100u + static_cast<std::uint32_t>(getpid()) % 100u; }
+inline std::uint32_t private_domain_id() {
+  static const std::uint32_t id = [] {
+    const auto first = static_cast<std::uint32_t>(getpid()) % 100u;
+    for (std::uint32_t k = 0; k < 100u; ++k) {
+      const std::uint32_t domain = 100u + (first + k) % 100u;
+      const std::string path = "/tmp/dfcov-test-dds-domain-" + std::to_string(domain) + ".lock";
+      const int fd = open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the lock is held
+      close(fd);
+    }
+    return 100u + first;  // every lock taken (or /tmp unwritable): the old rule
+  }();
+  return id;
+}
 
 inline constexpr double kWaitLimit_s = 8.0;
 

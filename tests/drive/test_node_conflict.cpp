@@ -287,7 +287,23 @@ void the_rule_is_validated(void** /*state*/) {
   assert_int_equal(drive::node_conflict_limit(1.0, 0.01), 150);
   AxisConfig bad = c;
   bad.heartbeat_period_s = 0.6;  // a window shorter than two periods
+  bad.heartbeat_timeout_s = 2.0;
   assert_status(drive::validate(bad), Status::invalid_argument);
+  bad = c;
+  bad.heartbeat_timeout_s = 0.19;  // one late heartbeat would be a silent drive
+  assert_status(drive::validate(bad), Status::invalid_argument);
+  bad.heartbeat_timeout_s = 0.2;
+  assert_status(drive::validate(bad), Status::ok);
+  // Other send rates: the periods, and the encoder timeouts scaled from the estimate period.
+  AxisConfig slow = c;
+  drive::set_send_periods(slow, 0.3, 0.08);
+  assert_close(slow.heartbeat_period_s, 0.3, 0.0, 0.0);
+  assert_close(slow.encoder_period_s, 0.08, 0.0, 0.0);
+  assert_close(slow.encoder_stale_timeout_s, 0.4, 1e-15, 0.0);
+  assert_close(slow.encoder_timeout_s, 0.8, 1e-15, 0.0);
+  AxisConfig same = c;
+  drive::set_send_periods(same, c.heartbeat_period_s, c.encoder_period_s);  // the defaults, exactly
+  assert_true(same.encoder_stale_timeout_s == c.encoder_stale_timeout_s && same.encoder_timeout_s == c.encoder_timeout_s);
   bad = c;
   bad.conflict_windows = 0;
   assert_status(drive::validate(bad), Status::invalid_argument);

@@ -24,7 +24,7 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent AND TARGET dfmonitor)
                  LIBS dfcov_common nlohmann_json::nlohmann_json LABELS security processes)
   set_property(TEST test_security_run APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
   set_tests_properties(test_security_run PROPERTIES TIMEOUT 600)
-  target_include_directories(test_security_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/processes)
+  target_include_directories(test_security_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/processes ${PROJECT_SOURCE_DIR}/tests/dds)
   target_compile_definitions(test_security_run PRIVATE
     DFCOV_DFSIM_PATH="$<TARGET_FILE:dfsim>"
     DFCOV_INTRUDER_PATH="$<TARGET_FILE:dfsec_intruder>"

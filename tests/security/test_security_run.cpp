@@ -20,6 +20,7 @@
 #include <map>
 #include <sstream>
 
+#include "dds_test_support.hpp"
 #include "process_test_support.hpp"
 #include "dfcov_test.hpp"  // last
 
@@ -30,7 +31,7 @@ using Fields = std::map<std::string, long long>;
 const std::string kScenario = "effective_coverage_small.toml";
 const std::vector<int> kAgentIds = {1, 2, 3};
 
-int domain_id() { return 100 + static_cast<int>(getpid() % 100); }
+int domain_id() { return static_cast<int>(dfcov::test::private_domain_id()); }
 
 const std::string& pki_dir() {
   static const std::string dir = [] {

@@ -28,7 +28,14 @@ struct Loop {
   double now_s = 0.0;
   bool firmware_alive = true;
 
-  explicit Loop(drive::WatchdogPolicy policy = drive::WatchdogPolicy::require_verified) {
+  // What the drives send at (EmulatedAxisConfig's periods) and what the firmware is told
+  // (drive::set_send_periods, with a heartbeat timeout of 3.5 periods), when not the defaults.
+  struct Rates {
+    double heartbeat_period_s = 0.1;
+    double encoder_period_s = 0.01;
+  };
+  explicit Loop(drive::WatchdogPolicy policy = drive::WatchdogPolicy::require_verified, const Rates* drives = nullptr,
+                const Rates* firmware = nullptr) {
     drive::BaseGeometry geometry;
     geometry.kind = drive::BaseKind::differential;
     geometry.wheel_radius_m = kWheelRadius_m;
@@ -40,6 +47,14 @@ struct Loop {
       axes[i].max_speed_revps = 10.0;
       axes[i].watchdog_policy = policy;
       emulated[i].node_id = axes[i].node_id;  // factory watchdog: off
+      if (drives != nullptr) {
+        emulated[i].heartbeat_period_s = drives->heartbeat_period_s;
+        emulated[i].encoder_period_s = drives->encoder_period_s;
+      }
+      if (firmware != nullptr) {
+        drive::set_send_periods(axes[i], firmware->heartbeat_period_s, firmware->encoder_period_s);
+        axes[i].heartbeat_timeout_s = 3.5 * firmware->heartbeat_period_s;
+      }
     }
     assert_int_equal(base.configure(geometry, Span<const drive::AxisConfig>(axes)), 0);
     assert_int_equal(bank.configure(Span<const sim::EmulatedAxisConfig>(emulated)), 0);
@@ -246,6 +261,44 @@ void two_drives_on_one_node_id_stop_the_robot(void**) {
   assert_int_equal(loop.bank.axis(0).axis_state(), can::kAxisStateIdle);
 }
 
+// Drives configured to send at other rates than ODrive's defaults. Told nothing, the firmware
+// takes twice the rates for a second drive on the node (node_conflict), and estimates at 12.5 Hz
+// for a stalled encoder (encoder_stale). Told the rates (agent file can.heartbeat_period_s and
+// encoder_period_s), it drives them for ten seconds without one crowded frame or fault.
+void drives_at_other_rates_run_once_the_firmware_knows_them(void**) {
+  struct Case {
+    Loop::Rates drives;
+    drive::FaultReason untold;
+  };
+  const Case cases[] = {{{0.05, 0.005}, drive::FaultReason::node_conflict},
+                        {{0.3, 0.08}, drive::FaultReason::encoder_stale}};
+  for (const Case& c : cases) {
+    {
+      Loop untold(drive::WatchdogPolicy::require_verified, &c.drives);
+      untold.base.start(untold.now_s);
+      assert_true(untold.run_until(6.0, 0.2, [&] {
+        return untold.base.axis(0).state() == drive::AxisState::faulted ||
+               untold.base.axis(1).state() == drive::AxisState::faulted;
+      }));
+      const drive::BaseHealth h = untold.base.health();
+      std::printf("drives at %.3f / %.3f s, firmware not told: %s at %.2f s\n", c.drives.heartbeat_period_s,
+                  c.drives.encoder_period_s, drive::fault_reason_name(h.reason), untold.now_s);
+      assert_int_equal(static_cast<int>(h.reason), static_cast<int>(c.untold));
+    }
+    Loop told(drive::WatchdogPolicy::require_verified, &c.drives, &c.drives);
+    told.base.start(told.now_s);
+    assert_true(told.run_until(3.0, 0.0, [&] { return told.base.health().ok; }));
+    told.run_for(10.0, 0.2);
+    assert_true(told.base.health().ok);
+    const double expected_revps = 0.2 / (2.0 * M_PI * kWheelRadius_m);
+    for (std::size_t i = 0; i < 2; ++i) {
+      assert_int_equal(told.base.axis(i).counters().crowded_frames, 0);
+      assert_int_equal(told.base.axis(i).counters().recoveries, 0);
+      assert_true(std::fabs(told.bank.axis(i).velocity_revps() - expected_revps) < 1e-3);
+    }
+  }
+}
+
 // A babbling drive (DriveFault::flood). With its own heartbeat id, which wins arbitration against
 // node 2's estimates: encoder_stale at the first heartbeat 50 ms after the last estimate, and
 // once the flood has crowded three windows, the recovery's bring-up meets a node conflict,
@@ -323,6 +376,7 @@ int main() {
       cmocka_unit_test(scheduled_faults_act_on_time),
       cmocka_unit_test(two_drives_on_one_node_id_stop_the_robot),
       cmocka_unit_test(a_flooding_drive_stops_the_robot),
+      cmocka_unit_test(drives_at_other_rates_run_once_the_firmware_knows_them),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "agent_file_connectivity.hpp"
@@ -18,10 +19,36 @@ namespace {
 using detail::Bound;
 using detail::Reader;
 
+// The drives' send rates, checked against what the drive layer builds on them
+// (drive::validate).
+void read_send_periods(Reader& r, const toml::table* can, CanSettings& out) {
+  r.number(can, "can", "heartbeat_period_s", Bound::positive, out.heartbeat_period_s);
+  r.number(can, "can", "encoder_period_s", Bound::positive, out.encoder_period_s);
+  const double longest_s = 0.5 * drive::AxisConfig{}.conflict_window_s;
+  const std::pair<const char*, double> periods[] = {{"heartbeat_period_s", out.heartbeat_period_s},
+                                                     {"encoder_period_s", out.encoder_period_s}};
+  for (const auto& [key, period_s] : periods) {
+    const toml::node* at = r.node_of(can, key);
+    if (at != nullptr && period_s > longest_s) {
+      r.error_at(at->source(), std::string("'can.") + key + "' must be at most " + std::to_string(longest_s) +
+                                   " s (the node-conflict window must hold two periods)");
+    }
+  }
+  if (out.heartbeat_timeout_s < 2.0 * out.heartbeat_period_s) {
+    const toml::node* at = r.node_of(can, "heartbeat_timeout_s");
+    if (at == nullptr) at = r.node_of(can, "heartbeat_period_s");
+    if (at != nullptr) {
+      r.error_at(at->source(), "'can.heartbeat_timeout_s' must be at least twice 'can.heartbeat_period_s' "
+                               "(one late heartbeat would make a healthy drive silent)");
+    }
+  }
+}
+
 void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   if (can == nullptr) return;
   r.check_keys(*can, "can", {"interface", "base", "nodes", "wheel_radius_m", "track_width_m", "half_wheelbase_m",
-                             "half_track_m", "max_wheel_revps", "heartbeat_timeout_s", "watchdog",
+                             "half_track_m", "max_wheel_revps", "heartbeat_timeout_s", "heartbeat_period_s",
+                             "encoder_period_s", "watchdog",
                              "drive_watchdog_timeout_s", "watchdog_timeout_endpoint", "enable_watchdog_endpoint",
                              "recovery_max_attempts", "control_mode", "max_wheel_torque_nm"});
   if (const toml::node* n = r.node_of(can, "interface")) {
@@ -63,6 +90,7 @@ void read_can(Reader& r, const toml::table* can, CanSettings& out) {
   r.number(can, "can", "half_track_m", Bound::positive, out.half_track_m);
   r.number(can, "can", "max_wheel_revps", Bound::positive, out.max_wheel_revps);
   r.number(can, "can", "heartbeat_timeout_s", Bound::positive, out.heartbeat_timeout_s);
+  read_send_periods(r, can, out);
   // The order of the choices is that of drive::WatchdogPolicy.
   const int watchdog = r.choice(can, "can", "watchdog", {"verify", "trust"});
   if (watchdog >= 0) out.watchdog = static_cast<drive::WatchdogPolicy>(watchdog);

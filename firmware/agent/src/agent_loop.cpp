@@ -81,6 +81,7 @@ Status AgentLoop::setup(const AgentSettings& settings) {
       axes[i].node_id = settings.can.nodes[i];
       axes[i].max_speed_revps = settings.can.max_wheel_revps;
       axes[i].heartbeat_timeout_s = settings.can.heartbeat_timeout_s;
+      drive::set_send_periods(axes[i], settings.can.heartbeat_period_s, settings.can.encoder_period_s);
       axes[i].watchdog_policy = settings.can.watchdog;
       axes[i].drive_watchdog_timeout_s = settings.can.drive_watchdog_timeout_s;
       axes[i].watchdog_timeout_endpoint = settings.can.watchdog_timeout_endpoint;

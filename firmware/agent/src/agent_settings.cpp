@@ -22,7 +22,11 @@ Status validate_can(const CanSettings& can) {
                                ? positive(can.half_wheelbase_m) && positive(can.half_track_m)
                                : positive(can.track_width_m);
   if (!geometry_ok || !positive(can.wheel_radius_m) || !positive(can.max_wheel_revps) ||
-      !positive(can.heartbeat_timeout_s)) {
+      !positive(can.heartbeat_timeout_s) || !positive(can.heartbeat_period_s) || !positive(can.encoder_period_s)) {
+    return Status::invalid_argument;
+  }
+  if (can.heartbeat_timeout_s < 2.0 * can.heartbeat_period_s ||
+      drive::AxisConfig{}.conflict_window_s < 2.0 * std::fmax(can.heartbeat_period_s, can.encoder_period_s)) {
     return Status::invalid_argument;
   }
   if (can.control_mode == drive::ControlMode::torque && !positive(can.max_wheel_torque_nm)) {

@@ -32,6 +32,13 @@ std::uint32_t node_conflict_limit(double window_s, double period_s) {
   return static_cast<std::uint32_t>(allowed);
 }
 
+void set_send_periods(AxisConfig& config, double heartbeat_period_s, double encoder_period_s) {
+  config.heartbeat_period_s = heartbeat_period_s;
+  config.encoder_period_s = encoder_period_s;
+  config.encoder_stale_timeout_s = kEncoderStalePeriods * encoder_period_s;
+  config.encoder_timeout_s = kEncoderFreshPeriods * encoder_period_s;
+}
+
 Status validate(const AxisConfig& config) {
   if (config.node_id > can::kMaxNodeId) return Status::invalid_argument;
   if (const Status s = validate_torque_mode(config); !is_ok(s)) return s;
@@ -63,6 +70,8 @@ Status validate(const AxisConfig& config) {
   if (config.conflict_window_s < 2.0 * std::fmax(config.heartbeat_period_s, config.encoder_period_s)) {
     return Status::invalid_argument;
   }
+  // Shorter, and one late heartbeat would make a healthy drive silent.
+  if (config.heartbeat_timeout_s < 2.0 * config.heartbeat_period_s) return Status::invalid_argument;
   if (config.conflict_windows < 1u || config.conflict_windows > kMaxConflictWindows) return Status::invalid_argument;
   return Status::ok;
 }

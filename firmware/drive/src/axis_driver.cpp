@@ -56,13 +56,15 @@ Status AxisDriver::configure(const AxisConfig& config) {
   if (!is_ok(valid)) return valid;
   *this = AxisDriver{};
   config_ = config;
+  // Fixed by the configuration: worked out once, not for every frame.
+  heartbeat_conflict_limit_ = node_conflict_limit(config.conflict_window_s, config.heartbeat_period_s);
+  encoder_conflict_limit_ = node_conflict_limit(config.conflict_window_s, config.encoder_period_s);
   configured_ = true;
   return Status::ok;
 }
 
-void AxisDriver::check_conflict(FrameRateWindows& windows, double period_s, double rx_time_s) {
-  const double window_s = config_.conflict_window_s;
-  if (!windows.record(rx_time_s, window_s, node_conflict_limit(window_s, period_s), config_.conflict_windows)) return;
+void AxisDriver::check_conflict(FrameRateWindows& windows, std::uint32_t limit, double rx_time_s) {
+  if (!windows.record(rx_time_s, config_.conflict_window_s, limit, config_.conflict_windows)) return;
   ++counters_.crowded_frames;
   // An axis that was never started, or was stopped or estopped, is the owner's to command; a
   // faulted one is already being stopped (its recovery's bring-up meets this rule again).
@@ -240,7 +242,7 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
   if (const Status s = accept_frame(message.node_id, rx_time_s); !is_ok(s)) return s;
   switch (message.command) {
     case can::CommandId::heartbeat:
-      check_conflict(heartbeat_windows_, config_.heartbeat_period_s, rx_time_s);
+      check_conflict(heartbeat_windows_, heartbeat_conflict_limit_, rx_time_s);
       on_heartbeat(message, rx_time_s);
       return Status::ok;
     case can::CommandId::get_encoder_estimates: {
@@ -250,7 +252,7 @@ Status AxisDriver::on_message(const can::Message& message, double rx_time_s) {
         ++counters_.rejected;
         return Status::not_finite;
       }
-      check_conflict(encoder_windows_, config_.encoder_period_s, rx_time_s);
+      check_conflict(encoder_windows_, encoder_conflict_limit_, rx_time_s);
       feedback_.position_rev = position_rev;
       feedback_.velocity_revps = velocity_revps;
       feedback_.rx_time_s = rx_time_s;

@@ -57,6 +57,10 @@ struct CanSettings {
   double half_track_m = 0.15;
   double max_wheel_revps = 20.0;
   double heartbeat_timeout_s = 0.35;
+  // The rates the drives are configured to send at (drive::set_send_periods): the node-conflict
+  // rule and the encoder timeouts are built on them.
+  double heartbeat_period_s = drive::AxisConfig{}.heartbeat_period_s;
+  double encoder_period_s = drive::AxisConfig{}.encoder_period_s;
   // The drives' own watchdog and the recovery from faults (docs/motor-drives.md); the defaults
   // are drive::AxisConfig's.
   drive::WatchdogPolicy watchdog = drive::AxisConfig{}.watchdog_policy;

@@ -104,13 +104,21 @@ struct AxisConfig {
 };
 
 // ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0,
-// a node-conflict window shorter than two periods, conflict_windows outside
-// 1..kMaxConflictWindows) / not_finite.
+// a node-conflict window shorter than two periods, a heartbeat timeout shorter than two
+// heartbeat periods, conflict_windows outside 1..kMaxConflictWindows) / not_finite.
 Status validate(const AxisConfig& config);
 
 // The most frames of one kind a window may hold and still be one drive's: 1.5 times what one
 // drive sending every period_s sends in window_s, rounded down.
 std::uint32_t node_conflict_limit(double window_s, double period_s);
+
+// For drives configured to send at other rates than ODrive's defaults: sets both periods, and
+// the encoder timeouts that follow from the estimate rate as the defaults do from 100 Hz
+// (encoder_stale_timeout_s 5 periods, encoder_timeout_s 10). heartbeat_timeout_s stays the
+// caller's; validate() wants it at least twice heartbeat_period_s.
+void set_send_periods(AxisConfig& config, double heartbeat_period_s, double encoder_period_s);
+inline constexpr double kEncoderStalePeriods = 5.0;
+inline constexpr double kEncoderFreshPeriods = 10.0;
 
 // The bring-up request is repeated at this period until the drive confirms it.
 inline constexpr double kBringupResendPeriod_s = 0.5;

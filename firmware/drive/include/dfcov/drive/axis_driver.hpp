@@ -223,8 +223,8 @@ class AxisDriver {
   // Whether a received frame is ours and usable at all (configured, our node, a finite time).
   Status accept_frame(std::uint8_t node_id, double rx_time_s);
   void on_heartbeat(const can::Message& message, double rx_time_s);
-  // The node-conflict rule for a frame of a kind sent every period_s, counted in `windows`.
-  void check_conflict(FrameRateWindows& windows, double period_s, double rx_time_s);
+  // The node-conflict rule for a frame of one kind, counted in `windows`: more than `limit` a window.
+  void check_conflict(FrameRateWindows& windows, std::uint32_t limit, double rx_time_s);
   Status send(FrameOutbox& outbox, const can::Message& message);
   Status send_velocity(FrameOutbox& outbox, double velocity_revps);
   Status send_torque(FrameOutbox& outbox, double torque_nm);
@@ -289,6 +289,8 @@ class AxisDriver {
   double brake_started_s_ = 0.0;
   FrameRateWindows heartbeat_windows_{};
   FrameRateWindows encoder_windows_{};
+  std::uint32_t heartbeat_conflict_limit_ = 0;  // node_conflict_limit of the configuration
+  std::uint32_t encoder_conflict_limit_ = 0;
   AxisFeedback feedback_{};
   TorqueFeedback torque_feedback_{};
   AxisCounters counters_{};
