@@ -32,7 +32,11 @@ struct RowSums {
   double xi = 0.0, r0 = 0.0, rx = 0.0, rxx = 0.0, r1 = 0.0, r1x = 0.0, r2 = 0.0, r2x = 0.0;
 };
 
-template <AdfKind kKind, bool kUnitWeights, typename Penalty>
+// Which moments a row must give: an isotropic Gaussian's gradient has no turning part
+// (κ = 0 in gradient_from), so it needs no dx² moment.
+enum class RowKind : std::uint8_t { gaussian_isotropic, gaussian, field_of_view, polynomial };
+
+template <RowKind kKind, bool kUnitWeights, typename Penalty>
 RowSums row_sums(const Penalty& penalty, std::int32_t n, const double* v, const double* f1, const double* f2,
                  const double* dx, const double* desired, const double* weight, const double* others) {
   RowSums r;
@@ -41,11 +45,11 @@ RowSums row_sums(const Penalty& penalty, std::int32_t n, const double* v, const 
     const double w = kUnitWeights ? 1.0 : weight[i];
     r.xi += w * penalty.cost(desired[i], d);
     // The polynomial's gradient factor is its own row (f1); the Gaussians' is the value.
-    const double h = w * penalty.slope(desired[i], d) * (kKind == AdfKind::polynomial ? f1[i] : v[i]);
+    const double h = w * penalty.slope(desired[i], d) * (kKind == RowKind::polynomial ? f1[i] : v[i]);
     r.r0 += h;
     r.rx += h * dx[i];
-    if constexpr (kKind == AdfKind::gaussian) r.rxx += h * dx[i] * dx[i];
-    if constexpr (kKind == AdfKind::field_of_view) {
+    if constexpr (kKind == RowKind::gaussian) r.rxx += h * dx[i] * dx[i];
+    if constexpr (kKind == RowKind::field_of_view) {
       r.r1 += h * f1[i];
       r.r1x += h * f1[i] * dx[i];
       r.r2 += h * f2[i];
@@ -61,7 +65,12 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
   const CellWindow& w = raster.cells();
   const std::int32_t n = raster.width();
   const double* dx = raster.dx_table();
-  const AdfKind kind = raster.adf().params.kind;
+  const PreparedAdf& adf = raster.adf();
+  const bool isotropic = adf.params.kind == AdfKind::gaussian && adf.inv_sigma_x2 == adf.inv_sigma_y2;
+  const RowKind kind = isotropic                                     ? RowKind::gaussian_isotropic
+                       : adf.params.kind == AdfKind::gaussian        ? RowKind::gaussian
+                       : adf.params.kind == AdfKind::field_of_view ? RowKind::field_of_view
+                                                                     : RowKind::polynomial;
   double xi = 0.0;
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
     double* f1 = rows.f1.data();
@@ -75,14 +84,17 @@ double window_pass(const Penalty& penalty, WorkArea& work, const AdfRaster& rast
     const double* others = work.others() + at;
     RowSums r;
     switch (kind) {
-      case AdfKind::field_of_view:
-        r = row_sums<AdfKind::field_of_view, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
+      case RowKind::field_of_view:
+        r = row_sums<RowKind::field_of_view, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
-      case AdfKind::polynomial:
-        r = row_sums<AdfKind::polynomial, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
+      case RowKind::polynomial:
+        r = row_sums<RowKind::polynomial, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
-      case AdfKind::gaussian:
-        r = row_sums<AdfKind::gaussian, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
+      case RowKind::gaussian:
+        r = row_sums<RowKind::gaussian, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
+        break;
+      case RowKind::gaussian_isotropic:
+        r = row_sums<RowKind::gaussian_isotropic, kUnitWeights>(penalty, n, v, f1, f2, dx, desired, weight, others);
         break;
     }
     const double dy = raster.dy(row);
