@@ -51,4 +51,11 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   set_tests_properties(test_dds_loss_drift PROPERTIES TIMEOUT 600)
   dfcov_campaign_uses_dfsim(test_dds_loss_drift)
   add_dependencies(test_dds_loss_drift dfsim dfagent)
+  # A crowded start with robots with mass over the same lossy DDS, drives on vcan likewise.
+  dfcov_add_test(NAME test_dds_loss_crowded_mass SOURCES test_dds_loss_crowded_mass.cpp LIBS dfcov_campaign
+                 dfcov_common LABELS campaign processes RUNNER ${PROJECT_SOURCE_DIR}/scripts/run-with-vcan.sh)
+  set_property(TEST test_dds_loss_crowded_mass APPEND PROPERTY ENVIRONMENT "DFCOV_VCAN_COUNT=6" "${DFCOV_CYCLONEDDS_ENV}")
+  set_tests_properties(test_dds_loss_crowded_mass PROPERTIES TIMEOUT 600)
+  dfcov_campaign_uses_dfsim(test_dds_loss_crowded_mass)
+  add_dependencies(test_dds_loss_crowded_mass dfsim dfagent)
 endif()
