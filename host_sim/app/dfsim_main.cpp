@@ -307,7 +307,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", options.quiet, "no progress line");
   run_cmd->add_flag("--realtime", options.realtime, "processes: wall-clock pace, agents on their own timers");
   run_cmd->add_option("--agent", options.agent_executable, "processes: the agent program (default: dfagent next to dfsim)");
-  run_cmd->add_option("--domain-id", options.domain_id, "processes: DDS domain (default: from the pid)");
+  run_cmd->add_option("--domain-id", options.domain_id, "processes: DDS domain (default: one of 1..99 that no other run on this machine holds)");
   run_cmd->add_option("--secure", options.secure_pki_dir,
                       "processes: DDS Security with this PKI folder (scripts/make-test-pki.sh, docs/security.md)");
   run_cmd->add_option("--secure-config", options.secure_config,

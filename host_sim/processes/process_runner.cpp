@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <thread>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include "processes/agent_file.hpp"
 #include "processes/agent_process.hpp"
 #include "processes/connectivity_watch.hpp"
+#include "processes/domain_claim.hpp"
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
 #include "processes/secure_setup.hpp"
@@ -164,6 +166,8 @@ class World {
   ctrl::Mission mission_{};
   std::vector<float> raster_;
   std::uint32_t mission_id_ = 1;
+  // Without --domain-id: the run's own domain, held until the agents are stopped.
+  std::optional<DomainClaim> domain_claim_;
   // The obstacles exist only here; each agent learns of them through its own sensor, which
   // the world plays from the true pose (scenario order, as agents_).
   ObstacleWorld obstacle_world_;
@@ -172,8 +176,9 @@ class World {
 };
 
 std::string World::prepare() {
-  const std::uint32_t domain = options_.domain_id >= 0 ? static_cast<std::uint32_t>(options_.domain_id)
-                                                        : 1U + static_cast<std::uint32_t>(getpid() % 99);
+  if (options_.domain_id < 0) domain_claim_.emplace(1U, 99U, static_cast<std::uint32_t>(getpid()));
+  const std::uint32_t domain =
+      options_.domain_id >= 0 ? static_cast<std::uint32_t>(options_.domain_id) : domain_claim_->domain();
   result_.domain_id = domain;
   std::error_code ec;
   std::filesystem::create_directories(options_.out_dir + "/agents", ec);

@@ -82,10 +82,10 @@ void no_pair_comes_closer_than_r(void** /*state*/) {
   }
 }
 
-// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.6625 uniform, 0.5921 static, 0.1785
+// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.6551 uniform, 0.5920 static, 0.1772
 // targets (thesis: ≈ 0.3, 0.2, 0.1; docs/design.md explains the difference).
 void final_cost_matches_recorded_results(void** /*state*/) {
-  const double bound[] = {0.67, 0.60, 0.185};
+  const double bound[] = {0.66, 0.60, 0.18};
   for (int i = 0; i < 3; ++i) {
     const Run& run = run_of(kScenarios[i]);
     const double final_norm = run.log.metrics.back().xi_norm;
@@ -133,10 +133,13 @@ void uniform_deployment_spreads(void** /*state*/) {
 }
 
 // What the descent check costs against the same law without it. Recorded ξ/ξ0 at 20 s with /
-// without: uniform 0.6625 / 0.6501, static 0.5921 / 0.5142, targets 0.1785 / 0.1776 (the
-// static team is still descending at 20 s with the check: docs/benchmarks.md).
+// without: uniform 0.6551 / 0.6501, static 0.5920 / 0.5142, targets 0.1772 / 0.1776. Uniform and
+// targets meet the 0.01 of docs/benchmarks.md. The static team with the check is at rest from
+// about 15 s (ξ/ξ0 0.5921 at 15 s, every agent slower than 0.01 m/s over the last second): it settles in
+// another configuration than the unchecked law, which gets to 0.514 through steps that raise ξ by
+// up to 0.136, so its allowance stays wide.
 void descent_check_costs_little_against_the_unchecked_law(void** /*state*/) {
-  const double allowed[] = {0.02, 0.09, 0.005};
+  const double allowed[] = {0.01, 0.09, 0.005};
   for (int i = 0; i < 3; ++i) {
     const double with = run_of(kScenarios[i]).log.metrics.back().xi_norm;
     const double without = run_of(kScenarios[i], true).log.metrics.back().xi_norm;
@@ -146,9 +149,9 @@ void descent_check_costs_little_against_the_unchecked_law(void** /*state*/) {
 }
 
 // The team moves: a crawling team (every step cut to a sliver) fails these floors. Recorded mean
-// path over the 20 s: uniform 12.7 m, static 9.6 m, targets 18.1 m.
+// path over the 20 s: uniform 15.0 m, static 9.9 m, targets 18.7 m.
 void teams_do_not_crawl(void** /*state*/) {
-  const double floor_m[] = {9.5, 7.0, 13.5};
+  const double floor_m[] = {11.0, 7.0, 14.0};
   for (int i = 0; i < 3; ++i) {
     const double path = mean_path_m(run_of(kScenarios[i]));
     if (path < floor_m[i]) fail_msg("%s: mean path %.2f m < %.1f m", kScenarios[i], path, floor_m[i]);

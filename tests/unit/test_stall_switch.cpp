@@ -1,8 +1,8 @@
 // The stall test of the switching policy reads the motion the guards let through
 // (docs/framework.md §7): an agent whose step the descent check cuts below the stall threshold
-// leaves coverage mode for a waypoint, although its raw gradient is far above the threshold;
-// an agent that is not held back (the same neighbours, but slow, so their possible moves cost it
-// little), with the same gradient, stays in coverage mode.
+// (32 fast neighbours around it) leaves coverage mode for a waypoint, although its raw gradient
+// is far above the threshold; an agent that is not held back (half as many neighbours, and slow,
+// so their possible moves cost it little), with a gradient as large, stays in coverage mode.
 #include <cmath>
 
 #include "dfcov/controller/agent_controller.hpp"
@@ -26,7 +26,8 @@ using dfcov::ctrl::TickInput;
 using dfcov::ctrl::TickReport;
 
 AgentController g_agent;  // large: static storage
-NeighbourState g_ring[16];
+constexpr int kRing = 32;
+NeighbourState g_ring[kRing];
 
 AgentConfig gaussian_agent() {
   AgentConfig c;
@@ -38,11 +39,11 @@ AgentConfig gaussian_agent() {
   return c;
 }
 
-// Sixteen fast field-of-view neighbours on rings 3–5 m around (30, 30), all beyond R, looking
-// inwards: their possible moves make the descent check charge the agent heavily.
-void place_ring(double speed_mps = 4.0) {
-  for (int k = 0; k < 16; ++k) {
-    const double angle = 2.0 * kPi * k / 16.0;
+// `count` field-of-view neighbours evenly on rings 3–5 m around (30, 30), all beyond R, looking
+// inwards: fast, their possible moves make the descent check charge the agent heavily.
+void place_ring(int count, double speed_mps) {
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2.0 * kPi * k / count;
     const double radius = 3.0 + (k % 3);
     NeighbourState& n = g_ring[k];
     n.id = static_cast<std::uint16_t>(10 + k);
@@ -75,28 +76,28 @@ void setup_effective() {
 }
 
 void held_back_agent_switches_to_a_waypoint(void** /*state*/) {
-  place_ring();
+  place_ring(kRing, 4.0);
   setup_effective();
   const Pose pose{31.0, 30.0, 0.0};
-  const TickReport first = tick_at(1.0, pose, 16);
+  const TickReport first = tick_at(1.0, pose, kRing);
   const double stall = gaussian_agent().switching.stall_gradient;
   assert_true(first.mode == Mode::coverage);
   assert_true(first.xi_gradient.norm() > 5.0 * stall);  // raw gradient far above the threshold
   assert_true(first.descent_scale > 0.0);
   assert_true(first.descent_scale * first.xi_gradient.norm() < stall);  // the allowed motion is not
   assert_true(first.neighbours_in_range == 0);                           // and nobody is within R
-  const TickReport second = tick_at(1.05, pose, 16);
+  const TickReport second = tick_at(1.05, pose, kRing);
   assert_true(second.mode == Mode::waypoint);
 }
 
 void free_agent_with_the_same_gradient_keeps_covering(void** /*state*/) {
-  place_ring(0.01);
+  place_ring(kRing / 2, 0.01);
   setup_effective();
   const Pose pose{31.0, 30.0, 0.0};
-  const TickReport first = tick_at(1.0, pose, 16);
+  const TickReport first = tick_at(1.0, pose, kRing / 2);
   assert_true(first.descent_scale == 1.0);
   assert_true(first.xi_gradient.norm() > 5.0 * gaussian_agent().switching.stall_gradient);
-  const TickReport second = tick_at(1.05, pose, 16);
+  const TickReport second = tick_at(1.05, pose, kRing / 2);
   assert_true(second.mode == Mode::coverage);
 }
 

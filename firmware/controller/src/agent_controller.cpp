@@ -18,6 +18,12 @@ constexpr double kSmallestDescentScale = 1.0 / 64.0;
 constexpr std::int32_t kMaxDescentAttempts = 4;
 constexpr double kMinDescentShrink = 0.05;
 constexpr double kMaxDescentShrink = 0.9;
+// The shortened step goes to this fraction of where the quadratic model's charged change comes
+// back to 0, not to the model's minimum (half of it): every accepted step is checked anyway, and
+// the charge is a worst case the team's true change rarely meets, so the longer step descends
+// faster (uniform deployment ξ/ξ0 at 20 s 0.6551 instead of 0.6625; docs/benchmarks.md). The
+// margin to 1 absorbs the model's error, so a second shortening is rare.
+constexpr double kDescentZeroFraction = 0.9;
 
 // The guard closes a share of the gap every step, so two agents pressing together approach its
 // radius geometrically; guarding 2% of (R − r) outside r keeps rounding from ever reaching r.
@@ -546,8 +552,8 @@ Command AgentController::decide_with_drift(const TickInput& input, const Vec3& t
 double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, const Vec2& unbounded,
                                          Command& command, TickReport& report) {
   // Shorten the step until the charged potential change is ≤ 0. A quadratic model through the
-  // linear prediction ∇Φ·Δp and the failed trial picks the next length, so a tick costs one or
-  // two extra own-ADF rows passes, not a long halving chain.
+  // linear prediction ∇Φ·Δp and the failed trial picks the next length (kDescentZeroFraction of
+  // its zero), so a tick costs one or two extra own-ADF rows passes, not a long halving chain.
   const DescentParams params{config_.gains.coverage, config_.gains.collision, config_.radii};
   double scale = 1.0;
   for (std::int32_t attempt = 0;; ++attempt) {
@@ -563,7 +569,7 @@ double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, co
     const double curvature = change.charged() - linear;
     double shrink = kMinDescentShrink;
     if (linear < 0.0 && curvature > 0.0 && std::isfinite(curvature)) {
-      shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, -linear / (2.0 * curvature)));
+      shrink = std::min(kMaxDescentShrink, std::max(kMinDescentShrink, kDescentZeroFraction * -linear / curvature));
     }
     scale *= shrink;
     if (attempt == kMaxDescentAttempts || scale < kSmallestDescentScale) {
