@@ -53,8 +53,8 @@ class WorkArea {
   static Status block_for(const GridSpec& grid, const AdfParams& own, const Pose& pose, double reach_m,
                           CellWindow& block);
 
-  // Fills d*, σ (an empty span, or 1 on every cell of the block: unit weights) and Σ_j d_j of the covering neighbours over the block, and
-  // clears the own-ADF buffer.
+  // Fills d*, σ (unit weights when the span is empty or 1 on every cell of the block) and Σ_j d_j
+  // of the covering neighbours over the block, and clears the own-ADF buffer.
   Status prepare(const TaskField& task, Span<const float> weights, const PlacedAdf& own, double reach_m,
                  Span<const CoveringNeighbour> neighbours);
 
