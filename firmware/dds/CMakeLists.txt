@@ -2,6 +2,7 @@
 # firmware. Never linked into the restricted controller library.
 add_library(dfcov_dds_link STATIC
   src/dds_link.cpp
+  src/domain_claim.cpp
   src/topic_qos.cpp
   src/topics.cpp
   src/partitions.cpp

@@ -5,7 +5,6 @@ add_library(dfcov_sim_processes STATIC
   agent_process.cpp
   can_runner.cpp
   connectivity_watch.cpp
-  domain_claim.cpp
   mission_message.cpp
   outbox_writes.cpp
   process_runner.cpp

@@ -17,10 +17,10 @@
 #include "dfcov/agent/agent_settings.hpp"
 #include "dfcov/agent/consensus_rounds.hpp"
 #include "dfcov/agent/scan_conversions.hpp"
+#include "dfcov/dds/domain_claim.hpp"
 #include "processes/agent_file.hpp"
 #include "processes/agent_process.hpp"
 #include "processes/connectivity_watch.hpp"
-#include "processes/domain_claim.hpp"
 #include "processes/mission_message.hpp"
 #include "processes/robot_plant.hpp"
 #include "processes/secure_setup.hpp"
@@ -167,7 +167,7 @@ class World {
   std::vector<float> raster_;
   std::uint32_t mission_id_ = 1;
   // Without --domain-id: the run's own domain, held until the agents are stopped.
-  std::optional<DomainClaim> domain_claim_;
+  std::optional<dds::DomainClaim> domain_claim_;
   // The obstacles exist only here; each agent learns of them through its own sensor, which
   // the world plays from the true pose (scenario order, as agents_).
   ObstacleWorld obstacle_world_;
@@ -176,7 +176,7 @@ class World {
 };
 
 std::string World::prepare() {
-  if (options_.domain_id < 0) domain_claim_.emplace(1U, 99U, static_cast<std::uint32_t>(getpid()));
+  if (options_.domain_id < 0) domain_claim_.emplace("/tmp/dfcov-domain-", 1U, 99U, static_cast<std::uint32_t>(getpid()));
   const std::uint32_t domain =
       options_.domain_id >= 0 ? static_cast<std::uint32_t>(options_.domain_id) : domain_claim_->domain();
   result_.domain_id = domain;

@@ -8,31 +8,20 @@
 // meets agents on the default domain 0. Waiting: discovery
 // takes tens of milliseconds on loopback; every wait gives up after kWaitLimit_s so a broken
 // link fails the test instead of hanging it (no assertion is made on how long it took).
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
-#include <string>
 #include <thread>
+
+#include "dfcov/dds/domain_claim.hpp"
 
 namespace dfcov::test {
 
 inline std::uint32_t private_domain_id() {
-  static const std::uint32_t id = [] {
-    const auto first = static_cast<std::uint32_t>(getpid()) % 100u;
-    for (std::uint32_t k = 0; k < 100u; ++k) {
-      const std::uint32_t domain = 100u + (first + k) % 100u;
-      const std::string path = "/tmp/dfcov-test-dds-domain-" + std::to_string(domain) + ".lock";
-      const int fd = open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
-      if (fd < 0) continue;
-      if (flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the lock is held
-      close(fd);
-    }
-    return 100u + first;  // every lock taken (or /tmp unwritable): the old rule
-  }();
-  return id;
+  // Held for the life of the process; every lock taken (or /tmp unwritable): 100 + pid mod 100.
+  static const dds::DomainClaim claim("/tmp/dfcov-test-dds-domain-", 100u, 100u, static_cast<std::uint32_t>(getpid()));
+  return claim.domain();
 }
 
 inline constexpr double kWaitLimit_s = 8.0;

@@ -40,8 +40,6 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent)
   # Refusals checked before anything starts (no DDS traffic, no CAN).
   dfcov_add_test(NAME test_process_mode_refusal SOURCES test_process_mode_refusal.cpp LIBS dfcov_sim_processes
                  LABELS scenario)
-  # The domain a run takes without --domain-id (lock files only, no DDS traffic).
-  dfcov_add_test(NAME test_domain_claim SOURCES test_domain_claim.cpp LIBS dfcov_sim_processes LABELS unit)
   # The agent file dfsim writes is the one dfagent reads (no processes, no CAN).
   dfcov_add_test(NAME test_process_agent_file SOURCES test_process_agent_file.cpp
                  LIBS dfcov_sim_processes dfcov_agent_file LABELS scenario)

@@ -21,7 +21,7 @@ if(TARGET dfcov_sim_processes AND TARGET dfagent AND TARGET dfmonitor)
   # `processes`: like test_processes_ideal it runs dfsim and its dfagents, which the sanitize
   # preset leaves to the host preset.
   dfcov_add_test(NAME test_security_run SOURCES test_security_run.cpp
-                 LIBS dfcov_common nlohmann_json::nlohmann_json LABELS security processes)
+                 LIBS dfcov_dds_link nlohmann_json::nlohmann_json LABELS security processes)
   set_property(TEST test_security_run APPEND PROPERTY ENVIRONMENT "${DFCOV_CYCLONEDDS_ENV}")
   set_tests_properties(test_security_run PROPERTIES TIMEOUT 600)
   target_include_directories(test_security_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/processes ${PROJECT_SOURCE_DIR}/tests/dds)

@@ -24,7 +24,7 @@ using detail::Reader;
 void read_send_periods(Reader& r, const toml::table* can, CanSettings& out) {
   r.number(can, "can", "heartbeat_period_s", Bound::positive, out.heartbeat_period_s);
   r.number(can, "can", "encoder_period_s", Bound::positive, out.encoder_period_s);
-  const double longest_s = 0.5 * drive::AxisConfig{}.conflict_window_s;
+  const double longest_s = drive::longest_send_period_s(drive::AxisConfig{}.conflict_window_s);
   const std::pair<const char*, double> periods[] = {{"heartbeat_period_s", out.heartbeat_period_s},
                                                      {"encoder_period_s", out.encoder_period_s}};
   for (const auto& [key, period_s] : periods) {
@@ -34,7 +34,7 @@ void read_send_periods(Reader& r, const toml::table* can, CanSettings& out) {
                                    " s (the node-conflict window must hold two periods)");
     }
   }
-  if (out.heartbeat_timeout_s < 2.0 * out.heartbeat_period_s) {
+  if (out.heartbeat_timeout_s < drive::shortest_heartbeat_timeout_s(out.heartbeat_period_s)) {
     const toml::node* at = r.node_of(can, "heartbeat_timeout_s");
     if (at == nullptr) at = r.node_of(can, "heartbeat_period_s");
     if (at != nullptr) {

@@ -25,8 +25,9 @@ Status validate_can(const CanSettings& can) {
       !positive(can.heartbeat_timeout_s) || !positive(can.heartbeat_period_s) || !positive(can.encoder_period_s)) {
     return Status::invalid_argument;
   }
-  if (can.heartbeat_timeout_s < 2.0 * can.heartbeat_period_s ||
-      drive::AxisConfig{}.conflict_window_s < 2.0 * std::fmax(can.heartbeat_period_s, can.encoder_period_s)) {
+  if (can.heartbeat_timeout_s < drive::shortest_heartbeat_timeout_s(can.heartbeat_period_s) ||
+      std::fmax(can.heartbeat_period_s, can.encoder_period_s) >
+          drive::longest_send_period_s(drive::AxisConfig{}.conflict_window_s)) {
     return Status::invalid_argument;
   }
   if (can.control_mode == drive::ControlMode::torque && !positive(can.max_wheel_torque_nm)) {

@@ -66,12 +66,10 @@ Status validate(const AxisConfig& config) {
   for (const double value : values) {
     if (const Status s = positive(value); !is_ok(s)) return s;
   }
-  // Shorter, and a window's count would hang on where the frames fall in it.
-  if (config.conflict_window_s < 2.0 * std::fmax(config.heartbeat_period_s, config.encoder_period_s)) {
+  if (std::fmax(config.heartbeat_period_s, config.encoder_period_s) > longest_send_period_s(config.conflict_window_s)) {
     return Status::invalid_argument;
   }
-  // Shorter, and one late heartbeat would make a healthy drive silent.
-  if (config.heartbeat_timeout_s < 2.0 * config.heartbeat_period_s) return Status::invalid_argument;
+  if (config.heartbeat_timeout_s < shortest_heartbeat_timeout_s(config.heartbeat_period_s)) return Status::invalid_argument;
   if (config.conflict_windows < 1u || config.conflict_windows > kMaxConflictWindows) return Status::invalid_argument;
   return Status::ok;
 }

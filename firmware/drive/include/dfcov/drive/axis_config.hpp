@@ -103,6 +103,13 @@ struct AxisConfig {
   double rest_speed_revps = 0.05;
 };
 
+// The two rules that bind the drives' send periods, for validate() and for the readers of the
+// settings they come from. A node-conflict window shorter than two periods would make its count
+// hang on where the frames fall in it; a heartbeat timeout shorter than two heartbeat periods
+// would make a healthy drive silent after one late heartbeat.
+constexpr double longest_send_period_s(double conflict_window_s) { return 0.5 * conflict_window_s; }
+constexpr double shortest_heartbeat_timeout_s(double heartbeat_period_s) { return 2.0 * heartbeat_period_s; }
+
 // ok, or invalid_argument (node id above 63, unknown mode, a ramp in torque mode, a limit ≤ 0,
 // a node-conflict window shorter than two periods, a heartbeat timeout shorter than two
 // heartbeat periods, conflict_windows outside 1..kMaxConflictWindows) / not_finite.
