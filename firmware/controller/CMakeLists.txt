@@ -26,7 +26,6 @@ add_library(dfcov_controller STATIC
   src/sense/proximity_scan.cpp
   src/sense/obstacle_memory.cpp
   src/estimate/coverage_estimate.cpp
-  src/estimate/coverage_tile.cpp
   src/connect/connectivity_params.cpp
   src/connect/connectivity_term.cpp
   src/connect/lambda2_estimator.cpp

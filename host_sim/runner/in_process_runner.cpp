@@ -108,6 +108,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   ConnectivityRounds rounds(scenario);
   std::vector<RoundAgent> round_agents;
   round_agents.reserve(agents.size());
+  std::vector<double> estimated(scenario.grid.cell_count());  // one agent's Î, at a metrics step
 
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
@@ -235,13 +236,14 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       const std::vector<double> information = recorder.information_map();
       const std::size_t first_row = log.agents.size() - agents.size();
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        const ctrl::CoverageEstimate& estimate = agents[i].controller->estimate();
+        agents[i].controller->estimate().values_row(0, static_cast<std::int32_t>(estimated.size()), estimated.data());
         double error = 0.0;
+        double excess = log.estimate_max_excess;
         for (std::size_t cell = 0; cell < information.size(); ++cell) {
-          const double estimated = estimate.value(cell);
-          log.estimate_max_excess = std::max(log.estimate_max_excess, estimated - information[cell]);
-          error = std::max(error, std::fabs(std::min(estimated, required) - std::min(information[cell], required)));
+          excess = std::max(excess, estimated[cell] - information[cell]);
+          error = std::max(error, std::fabs(std::min(estimated[cell], required) - std::min(information[cell], required)));
         }
+        log.estimate_max_excess = excess;
         log.agents[first_row + i].estimate_error = error / required;
       }
     }

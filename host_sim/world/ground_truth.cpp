@@ -33,7 +33,7 @@ std::vector<double> GroundTruth::information_map() const {
   std::vector<double> out;
   if (!information_) return out;
   out.resize(grid_.cell_count());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = information_->value(i);
+  information_->values_row(0, static_cast<std::int32_t>(out.size()), out.data());
   return out;
 }
 

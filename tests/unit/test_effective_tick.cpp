@@ -295,6 +295,35 @@ void bad_samples_are_rejected_and_repeats_change_nothing(void** /*state*/) {
   }
 }
 
+// A neighbour's tile marks cells occupied: exactly those cells get weight 0 (bit k of word k/64
+// is the k-th cell of the tile, row-major from its lower-left corner), every other stays 1, and
+// the same tile from the agent's own id changes nothing.
+void a_tiles_occupied_cells_get_weight_zero(void** /*state*/) {
+  setup(effective_mission());
+  TickReport report;
+  assert_status(tick_at(1.0, Pose{30.0, 30.0, 0.0}, report), Status::ok);
+  dfcov::ctrl::CoverageTile tile;
+  tile.source_id = kSitterId;
+  tile.time_s = 0.5;
+  tile.tile_col = 1;
+  tile.tile_row = 2;
+  tile.coverage_per_count = 1e-3;
+  // Cells 0, 63 (word 0), 64 (word 1) and 255 (word 3): tile corners and a word boundary.
+  tile.occupied[0] = (std::uint64_t{1} << 63) | 1u;
+  tile.occupied[1] = 1u;
+  tile.occupied[3] = std::uint64_t{1} << 63;
+  const std::int32_t marked[][2] = {{16, 32}, {16 + 15, 32 + 3}, {16, 32 + 4}, {16 + 15, 32 + 15}};
+  dfcov::ctrl::CoverageTile own = tile;
+  own.source_id = kOwnId;
+  assert_status(g_agent.receive_tile(own), Status::invalid_argument);
+  for (std::size_t i = 0; i < grid().cell_count(); ++i) assert_true(g_agent.weights()[i] == 1.0f);
+  assert_status(g_agent.receive_tile(tile), Status::ok);
+  std::size_t zeros = 0;
+  for (std::size_t i = 0; i < grid().cell_count(); ++i) zeros += g_agent.weights()[i] == 0.0f ? 1u : 0u;
+  assert_int_equal(zeros, 4);
+  for (const auto& cell : marked) assert_true(g_agent.weights()[grid().index(cell[0], cell[1])] == 0.0f);
+}
+
 void a_persistent_estimate_decays_between_ticks(void** /*state*/) {
   const double decay = -0.1;
   setup(persistent_mission(decay));
@@ -358,6 +387,7 @@ int main() {
       cmocka_unit_test(a_covered_map_makes_the_agent_idle),
       cmocka_unit_test(another_agent_within_r_prevents_the_switch),
       cmocka_unit_test(bad_samples_are_rejected_and_repeats_change_nothing),
+      cmocka_unit_test(a_tiles_occupied_cells_get_weight_zero),
       cmocka_unit_test(a_persistent_estimate_decays_between_ticks),
       cmocka_unit_test(a_mission_with_another_required_coverage_restarts_the_estimate),
   };

@@ -317,12 +317,14 @@ void occupied_cells_are_reported_once(void** /*state*/) {
   assert_int_equal(memory.newly_occupied_cells()[1], g.index(20, 18));
   assert_true(memory.occupied(g.index(23, 20)));
   assert_false(memory.occupied(g.index(22, 20)));
+  assert_int_equal(memory.occupied_count(), 2);
   memory.clear_newly_occupied_cells();
   assert_int_equal(memory.newly_occupied_cells().size(), 0);
   // Seen again (merged), and a new point at (3.09, 0.76) in the same cell: nothing new.
   assert_status(memory.add_scan(scan_at(0.1, origin, {{0.0, 2.52}, {0.1, 2.6}})), Status::ok);
   assert_int_equal(memory.points().size(), 3);
   assert_int_equal(memory.newly_occupied_cells().size(), 0);
+  assert_int_equal(memory.occupied_count(), 2);
   ObstacleMemory outside;
   configure(outside);
   assert_status(outside.add_scan(scan_at(0.0, Pose{19.5, 0.0, 0.0}, {{0.0, 1.0}})), Status::ok);

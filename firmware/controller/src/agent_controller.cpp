@@ -213,11 +213,16 @@ Status AgentController::receive_tile(const CoverageTile& tile) {
   const Status s = estimate_.merge_tile(tile);
   if (!is_ok(s)) return s;
   // merge_tile has checked the tile's place on the map; cells past the map's edge are skipped.
-  for (std::int32_t k = 0; k < kTileCells; ++k) {
-    if (((tile.occupied[static_cast<std::size_t>(k / 64)] >> (k % 64)) & 1u) == 0) continue;
-    const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
-    const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;
-    if (col < grid_.cols && row < grid_.rows) weights_[grid_.index(col, row)] = 0.0f;
+  // Set bits only: almost every word of almost every tile is zero.
+  for (std::size_t w = 0; w < tile.occupied.size(); ++w) {
+    std::uint64_t bits = tile.occupied[w];
+    while (bits != 0u) {
+      const auto k = static_cast<std::int32_t>(w * 64u) + __builtin_ctzll(bits);
+      bits &= bits - 1u;
+      const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
+      const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;
+      if (col < grid_.cols && row < grid_.rows) weights_[grid_.index(col, row)] = 0.0f;
+    }
   }
   return Status::ok;
 }
@@ -230,6 +235,7 @@ Status AgentController::next_tile(CoverageTile& tile) {
   const Status s = estimate_.make_tile(config_.id, index % estimate_.tile_cols(), index / estimate_.tile_cols(), tile);
   if (!is_ok(s)) return s;
   tile.occupied.fill(0);
+  if (obstacles_.occupied_count() == 0) return Status::ok;
   for (std::int32_t k = 0; k < kTileCells; ++k) {
     const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
     const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;

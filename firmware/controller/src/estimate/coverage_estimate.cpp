@@ -1,5 +1,6 @@
 #include "dfcov/controller/estimate/coverage_estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dfcov/controller/adf/adf_raster.hpp"
@@ -116,16 +117,25 @@ Status CoverageEstimate::merge_tile(const CoverageTile& tile) {
   }
   // A tile from the past is decayed to the present: what it says can only have faded since.
   const double age_factor = decay_rate_per_s_ < 0.0 ? std::exp(decay_rate_per_s_ * (time_s_ - tile.time_s)) : 1.0;
-  for (std::int32_t r = 0; r < kTileSideCells; ++r) {
-    const std::int32_t row = tile.tile_row * kTileSideCells + r;
-    if (row >= grid_.rows) break;
-    for (std::int32_t c = 0; c < kTileSideCells; ++c) {
-      const std::int32_t col = tile.tile_col * kTileSideCells + c;
-      if (col >= grid_.cols) break;
-      const double value = tile.counts[static_cast<std::size_t>(r * kTileSideCells + c)] *
-                           tile.coverage_per_count * age_factor / scale_;
-      double& merged = merged_[grid_.index(col, row)];
-      if (value > merged) merged = value;
+  const std::int32_t first_col = tile.tile_col * kTileSideCells;
+  const std::int32_t cols = std::min(kTileSideCells, grid_.cols - first_col);
+  const std::int32_t rows = std::min(kTileSideCells, grid_.rows - tile.tile_row * kTileSideCells);
+  // Without decay (effective coverage, or a persistent tile that is not old and a scale still
+  // at 1) both factors are 1 and drop out exactly, and the row is a plain maximum.
+  const bool unit = age_factor == 1.0 && scale_ == 1.0;
+  for (std::int32_t r = 0; r < rows; ++r) {
+    const std::uint16_t* counts = tile.counts.data() + r * kTileSideCells;
+    double* merged = merged_.data() + grid_.index(first_col, tile.tile_row * kTileSideCells + r);
+    if (unit) {
+      for (std::int32_t c = 0; c < cols; ++c) {
+        const double value = counts[c] * tile.coverage_per_count;
+        merged[c] = value > merged[c] ? value : merged[c];
+      }
+    } else {
+      for (std::int32_t c = 0; c < cols; ++c) {
+        const double value = counts[c] * tile.coverage_per_count * age_factor / scale_;
+        merged[c] = value > merged[c] ? value : merged[c];
+      }
     }
   }
   return Status::ok;
@@ -142,14 +152,15 @@ Status CoverageEstimate::make_tile(std::uint16_t source_id, std::int32_t tile_co
   tile.tile_col = tile_col;
   tile.tile_row = tile_row;
   tile.coverage_per_count = tile_step_;
-  for (std::int32_t r = 0; r < kTileSideCells; ++r) {
-    for (std::int32_t c = 0; c < kTileSideCells; ++c) {
-      const std::int32_t row = tile_row * kTileSideCells + r;
-      const std::int32_t col = tile_col * kTileSideCells + c;
-      const bool inside = row < grid_.rows && col < grid_.cols;
-      tile.counts[static_cast<std::size_t>(r * kTileSideCells + c)] =
-          inside ? quantise_down(value(grid_.index(col, row)), tile_step_) : 0;
-    }
+  tile.counts.fill(0);  // cells past the map's edge
+  const std::int32_t first_col = tile_col * kTileSideCells;
+  const std::int32_t cols = std::min(kTileSideCells, grid_.cols - first_col);
+  const std::int32_t rows = std::min(kTileSideCells, grid_.rows - tile_row * kTileSideCells);
+  double values[kTileSideCells];
+  for (std::int32_t r = 0; r < rows; ++r) {
+    values_row(grid_.index(first_col, tile_row * kTileSideCells + r), cols, values);
+    std::uint16_t* counts = tile.counts.data() + r * kTileSideCells;
+    for (std::int32_t c = 0; c < cols; ++c) counts[c] = quantise_down(values[c], tile_step_);
   }
   return Status::ok;
 }

@@ -48,6 +48,7 @@ Status ObstacleMemory::configure(const ObstacleMemoryParams& params, const GridS
   points_.clear();
   newly_occupied_.clear();
   occupied_.fill(0u);
+  occupied_count_ = 0;
   configured_ = true;
   return Status::ok;
 }
@@ -94,6 +95,7 @@ void ObstacleMemory::report_if_settled(const ObstaclePoint& point, ScanUpdate& u
     return;
   }
   word |= bit;
+  ++occupied_count_;
 }
 
 void ObstacleMemory::insert(const ProximityScan& scan, const Vec2& point, ScanUpdate& update) {

@@ -3,6 +3,7 @@
 // sender's estimate Î, quantised down to 16 bits so that the receiver never learns more
 // coverage than there was.
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace dfcov::ctrl {
@@ -32,6 +33,14 @@ constexpr double tile_step_for(double required_coverage) {
 
 // floor(value/step), clamped to [0, kTileMaxCount]: the decoded value never exceeds `value`,
 // and falls short of it by less than one step (below the clamp).
-std::uint16_t quantise_down(double value, double step);
+// Inline: make_tile calls it for every cell of a tile.
+inline std::uint16_t quantise_down(double value, double step) {
+  if (!(value > 0.0) || !(step > 0.0)) return 0;  // also NaN
+  const double counts = std::floor(value / step);
+  std::uint16_t q = counts >= kTileMaxCount ? kTileMaxCount : static_cast<std::uint16_t>(counts);
+  // value/step can round up across an integer; the decoded value must not exceed `value`.
+  while (q > 0 && q * step > value) --q;
+  return q;
+}
 
 }  // namespace dfcov::ctrl

@@ -85,6 +85,9 @@ class ObstacleMemory {
   void clear_newly_occupied_cells() { newly_occupied_.clear(); }
   // Whether the cell has ever been reported occupied.
   bool occupied(std::size_t cell) const;
+  // How many cells have been reported occupied since configure (the tile path skips its
+  // per-cell pass while there are none).
+  std::size_t occupied_count() const { return occupied_count_; }
 
  private:
   static constexpr std::size_t kWordBits = 64;
@@ -102,6 +105,7 @@ class ObstacleMemory {
   FixedVector<ObstaclePoint, kMaxObstaclePoints> points_{};
   FixedVector<std::uint32_t, kMaxObstaclePoints> newly_occupied_{};
   std::array<std::uint64_t, kOccupiedWords> occupied_{};
+  std::size_t occupied_count_ = 0;
 };
 
 }  // namespace dfcov::ctrl
