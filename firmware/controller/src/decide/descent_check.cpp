@@ -27,6 +27,12 @@ struct CellChange {
   double charge = 0.0;  // ½ Σ σ·L·n·δ_i²
 };
 
+// σ·(f(next) − f(now)) at one cell, where `base` is what the others give it.
+template <typename Penalty>
+inline double cell_change(const Penalty& penalty, double w, double desired, double base, double now, double nx) {
+  return w * (penalty.cost(desired, base + nx) - penalty.cost(desired, base + now));
+}
+
 // Σ_c σ·(f(next) − f(now)) over columns [0, n) of one row, added to `own`.
 template <bool kUnitWeights, typename Penalty>
 void own_change(const Penalty& penalty, std::int32_t n, const double* desired, const double* weight,
@@ -34,8 +40,7 @@ void own_change(const Penalty& penalty, std::int32_t n, const double* desired, c
   double sum = 0.0;
   for (std::int32_t i = 0; i < n; ++i) {
     const double w = kUnitWeights ? 1.0 : weight[i];
-    const double base = others[i];
-    sum += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+    sum += cell_change(penalty, w, desired[i], others[i], now[i], nx[i]);
   }
   own += sum;
 }
@@ -52,7 +57,7 @@ void charged_change(const Penalty& penalty, std::int32_t n, const double* desire
     const double w = kUnitWeights ? 1.0 : weight[i];
     const double base = others[i];
     const double delta = std::fabs(nx[i] - now[i]);
-    own_sum += w * (penalty.cost(desired[i], base + nx[i]) - penalty.cost(desired[i], base + now[i]));
+    own_sum += cell_change(penalty, w, desired[i], base, now[i], nx[i]);
     charge_sum += w * penalty.curvature(desired[i], base + now[i], delta + bound) * delta * delta;
   }
   own += own_sum;
