@@ -2,6 +2,6 @@
 find_package(CLI11 QUIET)
 if(CLI11_FOUND)
   add_executable(dfbase dfbase_main.cpp)
-  target_link_libraries(dfbase PRIVATE dfcov_socketcan dfcov_runtime CLI11::CLI11 dfcov_version)
+  target_link_libraries(dfbase PRIVATE dfcov_socketcan dfcov_agent_core dfcov_runtime CLI11::CLI11 dfcov_version)  # core: CanSettings, the one mapping to the drives
   dfcov_warnings(dfbase)
 endif()

@@ -17,6 +17,7 @@
 
 #include "dfcov/version.hpp"
 
+#include "dfcov/agent/agent_settings.hpp"
 #include "dfcov/can_bus/drive_bus_link.hpp"
 #include "dfcov/drive/robot_base.hpp"
 #include "dfcov/runtime/monotonic_clock.hpp"
@@ -27,29 +28,23 @@ namespace {
 volatile std::sig_atomic_t g_stop_requested = 0;
 void request_stop(int) { g_stop_requested = 1; }
 
+// The base and its drives are described as a robot's agent file describes them
+// (agent::CanSettings, with its defaults); the rest is this program's.
 struct Options {
   std::string interface_name = "vcan0";
   std::vector<int> nodes{1, 2};
   std::string kind = "differential";
-  double wheel_radius_m = 0.05;
-  double track_width_m = 0.30;
-  double half_wheelbase_m = 0.15;
-  double half_track_m = 0.15;
-  double max_wheel_revps = 10.0;
+  dfcov::agent::CanSettings can{};
   double forward_mps = 0.0;
   double sideways_mps = 0.0;
   double turn_radps = 0.0;
   double duration_s = 5.0;
   double period_s = 0.01;
   double report_period_s = 0.1;
-  double heartbeat_timeout_s = 0.35;
-  double heartbeat_period_s = dfcov::drive::AxisConfig{}.heartbeat_period_s;
-  double encoder_period_s = dfcov::drive::AxisConfig{}.encoder_period_s;
   std::string watchdog = "verify";
-  double drive_watchdog_timeout_s = dfcov::drive::AxisConfig{}.drive_watchdog_timeout_s;
-  int watchdog_timeout_endpoint = dfcov::drive::kEndpointWatchdogTimeout;
-  int enable_watchdog_endpoint = dfcov::drive::kEndpointEnableWatchdog;
-  int recovery_max_attempts = static_cast<int>(dfcov::drive::AxisConfig{}.recovery_max_attempts);
+  int watchdog_timeout_endpoint = dfcov::agent::CanSettings{}.watchdog_timeout_endpoint;
+  int enable_watchdog_endpoint = dfcov::agent::CanSettings{}.enable_watchdog_endpoint;
+  int recovery_max_attempts = static_cast<int>(dfcov::agent::CanSettings{}.recovery_max_attempts);
   bool estop_at_end = false;
 };
 
@@ -65,27 +60,27 @@ int main(int argc, char** argv) {
   app.add_option("--nodes", o.nodes, "drive node ids in wheel order (differential: left,right; "
                                      "mecanum: FL,FR,RL,RR)")->delimiter(',');
   app.add_option("--kind", o.kind, "differential or mecanum")->check(CLI::IsMember({"differential", "mecanum"}));
-  app.add_option("--wheel-radius-m", o.wheel_radius_m);
-  app.add_option("--track-width-m", o.track_width_m, "differential: distance between the wheels");
-  app.add_option("--half-wheelbase-m", o.half_wheelbase_m, "mecanum: centre to front axle");
-  app.add_option("--half-track-m", o.half_track_m, "mecanum: centre to a wheel, sideways");
-  app.add_option("--max-wheel-revps", o.max_wheel_revps);
+  app.add_option("--wheel-radius-m", o.can.wheel_radius_m);
+  app.add_option("--track-width-m", o.can.track_width_m, "differential: distance between the wheels");
+  app.add_option("--half-wheelbase-m", o.can.half_wheelbase_m, "mecanum: centre to front axle");
+  app.add_option("--half-track-m", o.can.half_track_m, "mecanum: centre to a wheel, sideways");
+  app.add_option("--max-wheel-revps", o.can.max_wheel_revps);
   app.add_option("--forward-mps", o.forward_mps);
   app.add_option("--sideways-mps", o.sideways_mps, "mecanum only");
   app.add_option("--turn-radps", o.turn_radps);
   app.add_option("--duration-s", o.duration_s, "0: until SIGINT/SIGTERM");
   app.add_option("--period-s", o.period_s, "control period");
   app.add_option("--report-period-s", o.report_period_s, "0: no periodic report");
-  app.add_option("--heartbeat-timeout-s", o.heartbeat_timeout_s, "at least twice --heartbeat-period-s");
-  app.add_option("--heartbeat-period-s", o.heartbeat_period_s,
+  app.add_option("--heartbeat-timeout-s", o.can.heartbeat_timeout_s, "at least twice --heartbeat-period-s");
+  app.add_option("--heartbeat-period-s", o.can.heartbeat_period_s,
                  "the drives' heartbeat_msg_rate_ms, in s (the node-conflict rule counts on it)");
-  app.add_option("--encoder-period-s", o.encoder_period_s,
+  app.add_option("--encoder-period-s", o.can.encoder_period_s,
                  "the drives' encoder_msg_rate_ms, in s (the encoder timeouts are 5 and 10 of it)");
   app.add_option("--watchdog", o.watchdog,
                  "verify: configure the drives' watchdog and read it back before closed loop; "
                  "trust: leave it to the drives' saved configuration")
       ->check(CLI::IsMember({"verify", "trust"}));
-  app.add_option("--drive-watchdog-timeout-s", o.drive_watchdog_timeout_s, "written to the drives at bring-up");
+  app.add_option("--drive-watchdog-timeout-s", o.can.drive_watchdog_timeout_s, "written to the drives at bring-up");
   app.add_option("--watchdog-timeout-endpoint", o.watchdog_timeout_endpoint,
                  "endpoint id of axis0.config.watchdog_timeout in the drives' flat_endpoints.json");
   app.add_option("--enable-watchdog-endpoint", o.enable_watchdog_endpoint,
@@ -95,30 +90,24 @@ int main(int argc, char** argv) {
   app.add_flag("--estop-at-end", o.estop_at_end, "send Estop instead of an orderly stop");
   CLI11_PARSE(app, argc, argv);
 
-  drive::BaseGeometry geometry;
-  geometry.kind = o.kind == "mecanum" ? drive::BaseKind::mecanum : drive::BaseKind::differential;
-  geometry.wheel_radius_m = o.wheel_radius_m;
-  geometry.track_width_m = o.track_width_m;
-  geometry.half_wheelbase_m = o.half_wheelbase_m;
-  geometry.half_track_m = o.half_track_m;
-  std::vector<drive::AxisConfig> axes;
+  agent::CanSettings& can = o.can;
+  can.base = o.kind == "mecanum" ? agent::BaseKindSetting::mecanum : agent::BaseKindSetting::differential;
   for (const int node : o.nodes) {
-    drive::AxisConfig axis;
-    axis.node_id = static_cast<std::uint8_t>(node < 0 || node > 63 ? 255 : node);
-    axis.max_speed_revps = o.max_wheel_revps;
-    axis.heartbeat_timeout_s = o.heartbeat_timeout_s;
-    drive::set_send_periods(axis, o.heartbeat_period_s, o.encoder_period_s);
-    axis.watchdog_policy =
-        o.watchdog == "trust" ? drive::WatchdogPolicy::trust_drive_config : drive::WatchdogPolicy::require_verified;
-    axis.drive_watchdog_timeout_s = o.drive_watchdog_timeout_s;
-    // Out-of-range ids become 0, which validate() refuses.
-    axis.watchdog_timeout_endpoint =
-        static_cast<std::uint16_t>(o.watchdog_timeout_endpoint > 0 && o.watchdog_timeout_endpoint < 65536 ? o.watchdog_timeout_endpoint : 0);
-    axis.enable_watchdog_endpoint =
-        static_cast<std::uint16_t>(o.enable_watchdog_endpoint > 0 && o.enable_watchdog_endpoint < 65536 ? o.enable_watchdog_endpoint : 0);
-    axis.recovery_max_attempts = static_cast<std::uint32_t>(o.recovery_max_attempts < 0 ? 1000 : o.recovery_max_attempts);
-    axes.push_back(axis);
+    // Out-of-range ids become 255, which the base refuses.
+    if (!is_ok(can.nodes.push_back(static_cast<std::uint8_t>(node < 0 || node > 63 ? 255 : node)))) {
+      std::fprintf(stderr, "dfbase: at most %zu nodes\n", can.nodes.capacity());
+      return 2;
+    }
   }
+  can.watchdog = o.watchdog == "trust" ? drive::WatchdogPolicy::trust_drive_config : drive::WatchdogPolicy::require_verified;
+  // Out-of-range ids become 0, which the base refuses.
+  const auto endpoint = [](int id) { return static_cast<std::uint16_t>(id > 0 && id < 65536 ? id : 0); };
+  can.watchdog_timeout_endpoint = endpoint(o.watchdog_timeout_endpoint);
+  can.enable_watchdog_endpoint = endpoint(o.enable_watchdog_endpoint);
+  can.recovery_max_attempts = static_cast<std::uint32_t>(o.recovery_max_attempts < 0 ? 1000 : o.recovery_max_attempts);
+  const drive::BaseGeometry geometry = agent::geometry_of(can);
+  std::vector<drive::AxisConfig> axes;
+  for (std::size_t i = 0; i < can.nodes.size(); ++i) axes.push_back(agent::axis_config_of(can, i));
   static drive::RobotBase base;  // fixed-size, allocation-free; static keeps it off the stack
   if (const Status s = base.configure(geometry, Span<const drive::AxisConfig>(axes.data(), axes.size()));
       !is_ok(s)) {

@@ -38,16 +38,6 @@ constexpr std::uint64_t kReadyRepeatPolls = 4;
 // cost nothing (one small reliable sample per second).
 constexpr double kDescriptorRepeat_s = 1.0;
 
-drive::BaseGeometry geometry_of(const CanSettings& can) {
-  drive::BaseGeometry g;
-  g.kind = can.base == BaseKindSetting::mecanum ? drive::BaseKind::mecanum : drive::BaseKind::differential;
-  g.wheel_radius_m = can.wheel_radius_m;
-  g.track_width_m = can.track_width_m;
-  g.half_wheelbase_m = can.half_wheelbase_m;
-  g.half_track_m = can.half_track_m;
-  return g;
-}
-
 }  // namespace
 
 Status AgentLoop::setup(const AgentSettings& settings) {
@@ -77,19 +67,7 @@ Status AgentLoop::setup(const AgentSettings& settings) {
 
   if (!settings.can.ideal()) {
     drive::AxisConfig axes[4];
-    for (std::size_t i = 0; i < settings.can.nodes.size(); ++i) {
-      axes[i].node_id = settings.can.nodes[i];
-      axes[i].max_speed_revps = settings.can.max_wheel_revps;
-      axes[i].heartbeat_timeout_s = settings.can.heartbeat_timeout_s;
-      drive::set_send_periods(axes[i], settings.can.heartbeat_period_s, settings.can.encoder_period_s);
-      axes[i].watchdog_policy = settings.can.watchdog;
-      axes[i].drive_watchdog_timeout_s = settings.can.drive_watchdog_timeout_s;
-      axes[i].watchdog_timeout_endpoint = settings.can.watchdog_timeout_endpoint;
-      axes[i].enable_watchdog_endpoint = settings.can.enable_watchdog_endpoint;
-      axes[i].recovery_max_attempts = settings.can.recovery_max_attempts;
-      axes[i].control_mode = settings.can.control_mode;
-      axes[i].max_torque_nm = settings.can.max_wheel_torque_nm;
-    }
+    for (std::size_t i = 0; i < settings.can.nodes.size(); ++i) axes[i] = axis_config_of(settings.can, i);
     s = base_.configure(geometry_of(settings.can), Span<const drive::AxisConfig>(axes, settings.can.nodes.size()));
     if (!is_ok(s)) return s;
     s = base_.reset_odometry(settings.start);

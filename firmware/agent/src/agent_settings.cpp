@@ -44,6 +44,32 @@ BaseKindSetting base_kind_for(ctrl::DynamicsKind dynamics) {
   return differential ? BaseKindSetting::differential : BaseKindSetting::mecanum;
 }
 
+drive::BaseGeometry geometry_of(const CanSettings& can) {
+  drive::BaseGeometry g;
+  g.kind = can.base == BaseKindSetting::mecanum ? drive::BaseKind::mecanum : drive::BaseKind::differential;
+  g.wheel_radius_m = can.wheel_radius_m;
+  g.track_width_m = can.track_width_m;
+  g.half_wheelbase_m = can.half_wheelbase_m;
+  g.half_track_m = can.half_track_m;
+  return g;
+}
+
+drive::AxisConfig axis_config_of(const CanSettings& can, std::size_t wheel) {
+  drive::AxisConfig axis;
+  axis.node_id = can.nodes[wheel];
+  axis.max_speed_revps = can.max_wheel_revps;
+  axis.heartbeat_timeout_s = can.heartbeat_timeout_s;
+  drive::set_send_periods(axis, can.heartbeat_period_s, can.encoder_period_s);
+  axis.watchdog_policy = can.watchdog;
+  axis.drive_watchdog_timeout_s = can.drive_watchdog_timeout_s;
+  axis.watchdog_timeout_endpoint = can.watchdog_timeout_endpoint;
+  axis.enable_watchdog_endpoint = can.enable_watchdog_endpoint;
+  axis.recovery_max_attempts = can.recovery_max_attempts;
+  axis.control_mode = can.control_mode;
+  axis.max_torque_nm = can.max_wheel_torque_nm;
+  return axis;
+}
+
 drive::ControlMode control_mode_for(ctrl::DynamicsKind dynamics) {
   return ctrl::is_second_order(dynamics) ? drive::ControlMode::torque : drive::ControlMode::velocity;
 }

@@ -8,6 +8,7 @@
 #include "dfcov/common/geometry.hpp"
 #include "dfcov/controller/agent_controller.hpp"
 #include "dfcov/drive/axis_config.hpp"
+#include "dfcov/drive/base_kinematics.hpp"
 #include "dfcov/runtime/realtime_settings.hpp"
 
 namespace dfcov::agent {
@@ -129,5 +130,11 @@ Status validate(const AgentSettings& settings);
 BaseKindSetting base_kind_for(ctrl::DynamicsKind dynamics);
 // A robot with drift commands torques; a first-order one velocities.
 drive::ControlMode control_mode_for(ctrl::DynamicsKind dynamics);
+
+// What the drive layer is configured with for these settings: the base's geometry, and the
+// drive of wheel `wheel` (< can.nodes.size()). The one mapping from the settings to the drives,
+// for dfagent and dfbase.
+drive::BaseGeometry geometry_of(const CanSettings& can);
+drive::AxisConfig axis_config_of(const CanSettings& can, std::size_t wheel);
 
 }  // namespace dfcov::agent
