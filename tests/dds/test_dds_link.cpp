@@ -1,7 +1,9 @@
 // Two DdsLinks over Cyclone on the loopback configuration (CYCLONEDDS_URI set by ctest):
 //  - what agent 1 publishes (pose, tile with its occupied bits, claim, descriptor, connectivity
 //    state) reaches agent 2 field by field;
-//  - a mission written reliable + transient-local before a late joiner starts still reaches it;
+//  - a mission written reliable + transient-local before a late joiner starts still reaches it,
+//    and 300 missions (more than any instance limit) all reach a live agent, a late one only
+//    the newest few, the last among them;
 //  - a full inbox drops its oldest sample and counts it;
 //  - wait_arrival() wakes for a `wake_on` topic and not for others, and a SimClock in the
 //    inbox always has the MocapPose written before it there too (the link's round order);
@@ -11,6 +13,7 @@
 //  - a flood of made-up agent ids from a foreign participant fills at most the reader's
 //    instance limit (resource_limits.hpp) and the rest is refused and counted.
 // Every wait is bounded (dds_test_support.hpp); nothing is asserted about wall-clock time.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -300,6 +303,49 @@ void late_joiner_receives_the_mission(void** /*state*/) {
   launcher->stop();
 }
 
+// A launcher that retasks for a long time: more missions than a keyed topic's reader could hold
+// instances for. A live agent hears every one and refuses none; a late joiner gets only the
+// writer's bounded history (Mission has no key), and its newest is the last mission.
+void missions_beyond_any_instance_limit_keep_flowing(void** /*state*/) {
+  constexpr std::uint32_t kMissions = 300;
+  auto live = started_link(5, 0, topic_mask(Topic::mission));
+  auto launcher = started_link(0, topic_mask(Topic::mission), 0);
+  dfcov_msg_Mission got{};
+  std::uint32_t newest = 0;
+  std::uint64_t taken = 0;
+  const auto drain = [&](DdsLink& link) {
+    while (link.take(got)) {
+      newest = std::max(newest, got.mission_id);
+      ++taken;
+    }
+  };
+  // A probe first, so that everything after it is delivered live.
+  assert_int_equal(static_cast<int>(launcher->publish(mission_with_id(1))), static_cast<int>(Status::ok));
+  assert_true(wait_until([&] { return live->take(got); }, [] {}));
+  for (std::uint32_t id = 2; id <= kMissions; ++id) {
+    const std::uint64_t received = live->counters(Topic::mission).received;
+    assert_int_equal(static_cast<int>(launcher->publish(mission_with_id(id))), static_cast<int>(Status::ok));
+    assert_true(wait_until([&] { return live->counters(Topic::mission).received == received + 1; }, [] {}));
+    drain(*live);
+  }
+  assert_int_equal(newest, kMissions);
+  assert_int_equal(live->counters(Topic::mission).limit_rejected, 0);
+
+  auto late = started_link(6, 0, topic_mask(Topic::mission));
+  newest = 0;
+  taken = 0;
+  assert_true(wait_until([&] { return late->counters(Topic::mission).received > 0; }, [] {}));
+  // Historical data arrives as one burst; give it a moment, then read what came.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  drain(*late);
+  assert_int_equal(newest, kMissions);
+  assert_true(late->counters(Topic::mission).received <= 16);
+  assert_int_equal(late->counters(Topic::mission).limit_rejected, 0);
+  late->stop();
+  launcher->stop();
+  live->stop();
+}
+
 void full_inbox_drops_the_oldest_and_counts(void** /*state*/) {
   using Inbox = dfcov::dds::MessageTraits<dfcov_msg_Mission>;
   constexpr std::uint32_t kSent = 10;
@@ -556,6 +602,7 @@ int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(published_messages_arrive_intact),
       cmocka_unit_test(late_joiner_receives_the_mission),
+      cmocka_unit_test(missions_beyond_any_instance_limit_keep_flowing),
       cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
       cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
       cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),

@@ -23,7 +23,9 @@ QosChoice choice_for(Topic topic) {
     case Topic::coverage_tile: return {true, false, 1};  // one instance per tile
     case Topic::waypoint_claim: return {true, true, 1};
     case Topic::step_done: return {true, false, 1};
-    case Topic::mission: return {true, true, 1};
+    // One instance (no key): the latest missions, more than an agent's inbox holds, so a burst
+    // of retasks reaches the inbox, which keeps the newest.
+    case Topic::mission: return {true, true, 16};
     case Topic::density_tile: return {true, true, 1};  // one instance per tile
     case Topic::sim_clock: return {true, true, 1};
     case Topic::mocap_pose: return {false, false, 1};
@@ -77,7 +79,7 @@ namespace dfcov::dds {
 std::int32_t max_reader_instances(Topic topic) {
   switch (topic) {
     case Topic::coverage_tile: return kMaxCoverageTileInstances;
-    case Topic::mission: return kMaxMissionInstances;
+    case Topic::mission: return 1;  // no key: one instance
     case Topic::density_tile: return kMaxDensityTileInstances;
     case Topic::sim_clock: return 1;  // no key: one instance
     default: return kMaxAgentInstances;

@@ -17,10 +17,9 @@ inline constexpr std::int32_t kMaxAgentInstances = 256;
 // CoverageTile, one instance per (sender, tile): 64 senders' full maps of 256 tiles (65,536
 // cells, the controller's default map capacity).
 inline constexpr std::int32_t kMaxCoverageTileInstances = 64 * 256;
-// Mission, one instance per id, and DensityTile, one per (mission, tile): the simulator and the
-// launcher keep every mission they published, so this is how many a run may issue.
-inline constexpr std::int32_t kMaxMissionInstances = 256;
-inline constexpr std::int32_t kMaxDensityTileInstances = 32 * 256;
+// Mission has no key (one instance); DensityTile one instance per place on the map: the 256
+// tiles of a full map (65,536 cells).
+inline constexpr std::int32_t kMaxDensityTileInstances = 256;
 
 std::int32_t max_reader_instances(Topic topic);
 

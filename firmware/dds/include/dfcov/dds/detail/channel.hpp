@@ -18,8 +18,9 @@ namespace dfcov::dds::detail {
 
 // The QoS of a topic (docs/dds.md); the caller owns the result (dds_delete_qos).
 dds_qos_t* make_topic_qos(Topic topic);
-// The topic's QoS and a reader's resource limits (resource_limits.hpp): readers only, since the
-// simulator's and the launcher's writers keep every mission and tile they published.
+// The topic's QoS and a reader's resource limits (resource_limits.hpp): readers only. The
+// simulator's and the launcher's writers are bounded by the keys: their latest missions (one
+// instance) and the latest tile at each place of the map.
 dds_qos_t* make_reader_qos(Topic topic);
 bool has_liveness_deadline(Topic topic);
 
