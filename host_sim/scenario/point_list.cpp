@@ -7,24 +7,17 @@ namespace dfcov::sim::scenario_read {
 Field<std::vector<Vec2>> get_points(const TableView& view, std::string_view key, std::size_t min_count,
                                     Need need, Diagnostics& diag) {
   Field<std::vector<Vec2>> field;
-  const TableView::Found found = view.find(key);
-  field.origin.path = found.path;
-  if (found.node == nullptr) {
-    field.origin.place = view.place();
-    field.origin.omitted = true;
-    if (need == Need::required) report_missing(view, key, diag);
-    return field;
-  }
-  field.present = true;
-  field.origin.place = place_of(*found.node);
+  const toml::node* node = locate(view, key, need, diag, field);
+  if (node == nullptr) return field;
+  const std::string& at = field.origin.path;
   const std::string shape = "an array of [x, y] points";
-  const toml::array* array = found.node->as_array();
+  const toml::array* array = node->as_array();
   if (array == nullptr) {
-    diag.error(field.origin.place, found.path + ": expected " + shape + ", got " + type_phrase(found.node->type()));
+    diag.error(field.origin.place, at + ": expected " + shape + ", got " + type_phrase(node->type()));
     return field;
   }
   if (array->size() < min_count) {
-    diag.error(field.origin.place, found.path + ": expected at least " + std::to_string(min_count) +
+    diag.error(field.origin.place, at + ": expected at least " + std::to_string(min_count) +
                                        " points, got " + std::to_string(array->size()));
     return field;
   }
@@ -32,7 +25,7 @@ Field<std::vector<Vec2>> get_points(const TableView& view, std::string_view key,
   bool ok = true;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::node& element = *array->get(i);
-    const std::string path = index_path(found.path, i);
+    const std::string path = index_path(at, i);
     const toml::array* pair = element.as_array();
     if (pair == nullptr || pair->size() != 2) {
       diag.error(place_of(element), path + ": expected [x, y], got " +

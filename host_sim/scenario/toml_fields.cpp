@@ -9,23 +9,6 @@ namespace dfcov::sim::scenario_read {
 
 namespace {
 
-// The node of `key` and its origin; reports a missing required key.
-template <typename T>
-const toml::node* locate(const TableView& view, std::string_view key, Need need,
-                         Diagnostics& diag, Field<T>& field) {
-  const TableView::Found found = view.find(key);
-  field.origin.path = found.path;
-  if (found.node == nullptr) {
-    field.origin.place = view.place();
-    field.origin.omitted = true;
-    if (need == Need::required) report_missing(view, key, diag);
-    return nullptr;
-  }
-  field.present = true;
-  field.origin.place = place_of(*found.node);
-  return found.node;
-}
-
 void report_type(const toml::node& node, const std::string& path, const char* expected,
                  Diagnostics& diag) {
   diag.error(place_of(node), path + ": expected " + expected + ", got " + type_phrase(node.type()));

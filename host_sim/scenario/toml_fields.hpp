@@ -45,6 +45,24 @@ Field<std::size_t> get_choice(const TableView& view, std::string_view key,
 void report_missing(const TableView& view, std::string_view key, Diagnostics& diag,
                     std::string_view why = {});
 
+// The node of `key` and its origin in `field` (for readers of their own shapes, as
+// point_list.hpp); reports a missing required key and returns nullptr.
+template <typename T>
+const toml::node* locate(const TableView& view, std::string_view key, Need need, Diagnostics& diag,
+                         Field<T>& field) {
+  const TableView::Found found = view.find(key);
+  field.origin.path = found.path;
+  if (found.node == nullptr) {
+    field.origin.place = view.place();
+    field.origin.omitted = true;
+    if (need == Need::required) report_missing(view, key, diag);
+    return nullptr;
+  }
+  field.present = true;
+  field.origin.place = place_of(*found.node);
+  return found.node;
+}
+
 // Reports every key of the view's own table that is not in `known`. A key listed in
 // `misplaced` is known elsewhere, so it gets `why` ("is not used when kind = ...") instead of
 // a typo suggestion.
