@@ -148,6 +148,7 @@ Status AgentController::configure(const AgentConfig& config, const GridSpec& gri
   waypoint_search_.reset();
   task_.attach_estimate(&estimate_);
   for (std::size_t i = 0; i < grid.cell_count(); ++i) weights_[i] = 1.0f;
+  weighted_cells_ = 0;
   configured_ = true;
   return Status::ok;
 }
@@ -191,8 +192,14 @@ Status AgentController::set_cell_weight(std::size_t cell, float weight) {
   if (cell >= grid_.cell_count()) return Status::out_of_range;
   if (!std::isfinite(weight)) return Status::not_finite;
   if (weight < 0.0f) return Status::invalid_argument;
-  weights_[cell] = weight;
+  set_weight(cell, weight);
   return Status::ok;
+}
+
+void AgentController::set_weight(std::size_t cell, float weight) {
+  weighted_cells_ -= weights_[cell] != 1.0f ? 1u : 0u;
+  weighted_cells_ += weight != 1.0f ? 1u : 0u;
+  weights_[cell] = weight;
 }
 
 Status AgentController::move_target(std::size_t index, double x_m, double y_m) {
@@ -221,7 +228,7 @@ Status AgentController::receive_tile(const CoverageTile& tile) {
       bits &= bits - 1u;
       const std::int32_t col = tile.tile_col * kTileSideCells + k % kTileSideCells;
       const std::int32_t row = tile.tile_row * kTileSideCells + k / kTileSideCells;
-      if (col < grid_.cols && row < grid_.rows) weights_[grid_.index(col, row)] = 0.0f;
+      if (col < grid_.cols && row < grid_.rows) set_weight(grid_.index(col, row), 0.0f);
     }
   }
   return Status::ok;
@@ -271,7 +278,7 @@ Status AgentController::receive_scan(const ProximityScan& scan) {
   const Status s = obstacles_.add_scan(scan);
   if (!is_ok(s)) return s;
   // An occupied cell carries no error: nobody should chase coverage it can never give.
-  for (const std::uint32_t cell : obstacles_.newly_occupied_cells()) weights_[cell] = 0.0f;
+  for (const std::uint32_t cell : obstacles_.newly_occupied_cells()) set_weight(cell, 0.0f);
   obstacles_.clear_newly_occupied_cells();
   return Status::ok;
 }
@@ -607,7 +614,8 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
   // Decide: weighted sum of the terms' pose gradients, mapped through the dynamics. The work
   // area (d*, σ and the neighbours' coverage around the agent) serves every pass of the tick.
   const PlacedAdf self{config_.adf, input.pose};
-  const Status prepared = work_.prepare(task_, weights(), self, reach_m(), covering_.view());
+  const Span<const float> sigma = weighted_cells_ == 0 ? Span<const float>() : weights();
+  const Status prepared = work_.prepare(task_, sigma, self, reach_m(), covering_.view());
   if (!is_ok(prepared)) return prepared;
   const CoverageTerm coverage = coverage_term(work_, mission_.cost, prepare_adf(config_.adf, input.pose));
   const bool switching = is_time_varying(mission_.task.kind);

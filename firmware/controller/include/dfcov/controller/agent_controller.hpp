@@ -238,6 +238,10 @@ class AgentController {
   FixedVector<WaypointClaim, kMaxNeighbours> claims_{};
   FixedVector<Vec2, kMaxNeighbours> claimed_points_{};
   std::array<float, kMaxMapCells> weights_{};
+  // Cells of weights_ other than 1. While there are none the tick hands the work area no σ map,
+  // and it runs its unit-weight kernels without scanning its block. set_weight keeps the count.
+  std::size_t weighted_cells_ = 0;
+  void set_weight(std::size_t cell, float weight);
   // Scratch of one tick, kept as members so a tick touches no stack arrays of unknown size.
   struct KeptNeighbour {
     NeighbourState state{};
