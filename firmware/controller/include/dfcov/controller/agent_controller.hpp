@@ -237,7 +237,7 @@ class AgentController {
   Vec2 allowed_at_ = Vec2::Zero();  // where it was measured
   FixedVector<WaypointClaim, kMaxNeighbours> claims_{};
   FixedVector<Vec2, kMaxNeighbours> claimed_points_{};
-  std::array<float, kMaxMapCells> weights_{};
+  alignas(kHotBufferAlign) std::array<float, kMaxMapCells> weights_{};
   // Cells of weights_ other than 1. While there are none the tick hands the work area no σ map,
   // and it runs its unit-weight kernels without scanning its block. set_weight keeps the count.
   std::size_t weighted_cells_ = 0;

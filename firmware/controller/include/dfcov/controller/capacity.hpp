@@ -27,4 +27,9 @@ inline constexpr std::size_t kMaxTargets = DFCOV_MAX_TARGETS;
 inline constexpr std::size_t kMaxObstaclePoints = DFCOV_MAX_OBSTACLE_POINTS;
 inline constexpr std::size_t kMaxScanBeams = DFCOV_MAX_SCAN_BEAMS;
 
+// The alignment of the large per-cell buffers that the row kernels stream through: a cache line
+// on the x86-64 and Arm cores we target, so their timing does not depend on what comes before
+// them in a class.
+inline constexpr std::size_t kHotBufferAlign = 64;
+
 }  // namespace dfcov::ctrl

@@ -108,10 +108,12 @@ class WorkArea {
   std::array<std::uint8_t, kMaxWindowSideCells> band_of_row_{};
   std::array<std::size_t, kMaxBoundBands> band_size_{};
   std::array<std::array<BoundSegment, kMaxBoundSegments>, kMaxBoundBands> band_segments_{};
-  std::array<double, kMaxWorkCells> desired_{};
-  std::array<double, kMaxWorkCells> weight_{};
-  std::array<double, kMaxWorkCells> others_{};
-  std::array<double, kMaxWorkCells> own_now_{};
+  // On cache lines (kHotBufferAlign), so that the packed loads of the row kernels do not move
+  // with the members before them: one counter added elsewhere once cost a tick 4–8 %.
+  alignas(kHotBufferAlign) std::array<double, kMaxWorkCells> desired_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxWorkCells> weight_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxWorkCells> others_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxWorkCells> own_now_{};
 };
 
 }  // namespace dfcov::ctrl

@@ -87,8 +87,8 @@ class CoverageEstimate {
   bool configured_ = false;
   FixedVector<SourceTrack, kMaxNeighbours + 1> sources_{};
   // Doubles: a float would round a long sum of small credits above the truth.
-  std::array<double, kMaxMapCells> direct_{};
-  std::array<double, kMaxMapCells> merged_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxMapCells> direct_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxMapCells> merged_{};
 };
 
 }  // namespace dfcov::ctrl

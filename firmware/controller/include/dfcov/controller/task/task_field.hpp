@@ -49,7 +49,7 @@ class TaskField {
   const CoverageEstimate* estimate_ = nullptr;
   // d* of the static density or of the targets. Doubles: the targets' sum is exact as the
   // straightforward evaluation would give it, and rasters read from files lose nothing.
-  std::array<double, kMaxMapCells> raster_{};
+  alignas(kHotBufferAlign) std::array<double, kMaxMapCells> raster_{};
 };
 
 }  // namespace dfcov::ctrl
