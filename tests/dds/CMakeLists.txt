@@ -17,6 +17,8 @@ if(DFCOV_BUILD_DDS)
   dfcov_add_dds_test(NAME test_dds_partition_binding SOURCES test_dds_partition_binding.cpp)
   # The domain a run or a test takes when none is given (lock files only, no DDS traffic).
   dfcov_add_test(NAME test_domain_claim SOURCES test_domain_claim.cpp LIBS dfcov_dds_link LABELS unit)
+  # The reader limits against the controller's map capacity (no DDS).
+  dfcov_add_test(NAME test_resource_limits SOURCES test_resource_limits.cpp LIBS dfcov_dds_link dfcov_controller LABELS unit)
   # The rules for two writers of one id, without DDS (header-only logic of the link).
   dfcov_add_test(NAME test_writer_claims SOURCES test_writer_claims.cpp LIBS dfcov_dds_link LABELS unit)
 

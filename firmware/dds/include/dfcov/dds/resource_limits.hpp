@@ -17,9 +17,11 @@ inline constexpr std::int32_t kMaxAgentInstances = 256;
 // CoverageTile, one instance per (sender, tile): 64 senders' full maps of 256 tiles (65,536
 // cells, the controller's default map capacity).
 inline constexpr std::int32_t kMaxCoverageTileInstances = 64 * 256;
-// Mission has no key (one instance); DensityTile one instance per place on the map: the 256
-// tiles of a full map (65,536 cells).
-inline constexpr std::int32_t kMaxDensityTileInstances = 256;
+// Mission has no key (one instance). DensityTile has one instance per place on the map, and an
+// instance stays while its writer lives: a map has at most 256 tiles, but maps of other shapes
+// put theirs at other places, and every place that some map of 65,536 cells can use is 9,602
+// (test_resource_limits), rounded up to 38 × 256.
+inline constexpr std::int32_t kMaxDensityTileInstances = 38 * 256;
 
 std::int32_t max_reader_instances(Topic topic);
 
