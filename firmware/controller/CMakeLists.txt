@@ -1,6 +1,7 @@
 # The DF controller library: pure computation, restricted C++ (see cmake/dfcov_flags.cmake).
 add_library(dfcov_controller STATIC
   src/adf/adf.cpp
+  src/adf/adf_distance_bound.cpp
   src/adf/adf_raster.cpp
   src/adf/field_of_view.cpp
   src/adf/gaussian.cpp

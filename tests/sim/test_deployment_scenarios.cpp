@@ -1,6 +1,7 @@
 // The three thesis deployment experiments (docs/framework.md §11), run in-process once each
 // (and once more with the descent check off) and checked against what the theory promises, what
 // the thesis reports, and what the unchecked law reaches.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -82,10 +83,10 @@ void no_pair_comes_closer_than_r(void** /*state*/) {
   }
 }
 
-// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.6551 uniform, 0.5920 static, 0.1772
+// Regression bounds on ξ/ξ0 at t = 20 s. Recorded: 0.6505 uniform, 0.5139 static, 0.1771
 // targets (thesis: ≈ 0.3, 0.2, 0.1; docs/design.md explains the difference).
 void final_cost_matches_recorded_results(void** /*state*/) {
-  const double bound[] = {0.66, 0.60, 0.18};
+  const double bound[] = {0.66, 0.52, 0.18};
   for (int i = 0; i < 3; ++i) {
     const Run& run = run_of(kScenarios[i]);
     const double final_norm = run.log.metrics.back().xi_norm;
@@ -132,14 +133,13 @@ void uniform_deployment_spreads(void** /*state*/) {
   assert_true(spread(run.log.agents.size() - n) > 3.0 * spread(0));
 }
 
-// What the descent check costs against the same law without it. Recorded ξ/ξ0 at 20 s with /
-// without: uniform 0.6551 / 0.6501, static 0.5920 / 0.5142, targets 0.1772 / 0.1776. Uniform and
-// targets meet the 0.01 of docs/benchmarks.md. The static team with the check is at rest from
-// about 15 s (ξ/ξ0 0.5921 at 15 s, every agent slower than 0.01 m/s over the last second): it settles in
-// another configuration than the unchecked law, which gets to 0.514 through steps that raise ξ by
-// up to 0.136, so its allowance stays wide.
+// What the descent check costs against the same law without it: at most 0.01 of ξ/ξ0 (the
+// target of docs/benchmarks.md). Recorded ξ/ξ0 at 20 s with / without: uniform 0.6505 / 0.6501,
+// static 0.5139 / 0.5142, targets 0.1771 / 0.1776. With the coarse charge alone the static team
+// ended at 0.5920: the check held two field-of-view agents' turns back while the team was
+// bunched, and the team came to rest elsewhere; the refined charge lets those turns through.
 void descent_check_costs_little_against_the_unchecked_law(void** /*state*/) {
-  const double allowed[] = {0.01, 0.09, 0.005};
+  const double allowed[] = {0.01, 0.01, 0.01};
   for (int i = 0; i < 3; ++i) {
     const double with = run_of(kScenarios[i]).log.metrics.back().xi_norm;
     const double without = run_of(kScenarios[i], true).log.metrics.back().xi_norm;
@@ -148,10 +148,45 @@ void descent_check_costs_little_against_the_unchecked_law(void** /*state*/) {
   }
 }
 
+// The static team with the check comes to rest where the unchecked law rests too: from its
+// final poses the law without the check moves no agent by more than 5 cm in 5 s and changes ξ
+// by less than 0.1 %. So the check did not stall the team short of an equilibrium (it would
+// then move off at once). It fails if the check freezes the team from 6 s on. Recorded: at most
+// 1.2 cm, ξ +0.06 %.
+void checked_static_team_rests_where_the_unchecked_law_rests(void** /*state*/) {
+  const Run& run = run_of("deployment_static.toml");
+  Scenario s = run.scenario;
+  const std::size_t n = s.agents.size();
+  for (std::size_t k = run.log.agents.size() - n; k < run.log.agents.size(); ++k) {
+    for (auto& agent : s.agents) {
+      if (agent.config.id == run.log.agents[k].id) agent.start = run.log.agents[k].pose;
+    }
+  }
+  for (auto& agent : s.agents) agent.config.descent_check = false;
+  s.duration_s = 5.0;
+  s.task_map_times_s.clear();
+  const RunLog log = dfcov::test::run_or_die(s);
+  const double xi_start = log.metrics.front().truth.xi;
+  assert_true(std::fabs(xi_start / run.log.metrics.back().truth.xi - 1.0) < 1e-9);
+  const double xi_change = log.metrics.back().truth.xi / xi_start - 1.0;
+  if (!(std::fabs(xi_change) < 1e-3)) fail_msg("the unchecked law changes xi by %.3g from the checked rest", xi_change);
+  double most_m = 0.0;
+  for (std::size_t k = log.agents.size() - n; k < log.agents.size(); ++k) {
+    const std::uint16_t id = log.agents[k].id;
+    for (const auto& agent : s.agents) {
+      if (agent.config.id != id) continue;
+      const double moved_m = (log.agents[k].pose.position() - agent.start.position()).norm();
+      if (!(moved_m < 0.05)) fail_msg("agent %u moves %.3f m from the checked rest", id, moved_m);
+      most_m = std::max(most_m, moved_m);
+    }
+  }
+  print_message("from the checked rest, the unchecked law: xi %+.2e, at most %.4f m\n", xi_change, most_m);
+}
+
 // The team moves: a crawling team (every step cut to a sliver) fails these floors. Recorded mean
-// path over the 20 s: uniform 15.0 m, static 9.9 m, targets 18.7 m.
+// path over the 20 s: uniform 15.5 m, static 11.4 m, targets 18.7 m.
 void teams_do_not_crawl(void** /*state*/) {
-  const double floor_m[] = {11.0, 7.0, 14.0};
+  const double floor_m[] = {11.0, 9.0, 14.0};
   for (int i = 0; i < 3; ++i) {
     const double path = mean_path_m(run_of(kScenarios[i]));
     if (path < floor_m[i]) fail_msg("%s: mean path %.2f m < %.1f m", kScenarios[i], path, floor_m[i]);
@@ -168,6 +203,7 @@ int main() {
       cmocka_unit_test(target_assignment_ends_on_targets),
       cmocka_unit_test(uniform_deployment_spreads),
       cmocka_unit_test(descent_check_costs_little_against_the_unchecked_law),
+      cmocka_unit_test(checked_static_team_rests_where_the_unchecked_law_rests),
       cmocka_unit_test(teams_do_not_crawl),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -7,6 +7,7 @@ dfcov_add_test(NAME test_adf_gradients SOURCES test_adf_gradients.cpp LIBS dfcov
 dfcov_add_test(NAME test_coverage_term SOURCES test_coverage_term.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_adf_raster SOURCES test_adf_raster.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_descent_bound SOURCES test_descent_bound.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_adf_distance_bound SOURCES test_adf_distance_bound.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_work_area SOURCES test_work_area.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_collision_term SOURCES test_collision_term.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_input_mapping SOURCES test_input_mapping.cpp LIBS dfcov_controller LABELS unit)

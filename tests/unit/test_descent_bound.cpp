@@ -211,9 +211,11 @@ double team_xi(const GridSpec& grid, const CostParams& cost, Span<const float> w
   return dfcov::ctrl::total_cost(g_task, cost, Span<const double>(g_coverage.data(), cells), weights);
 }
 
-// What agent i charges for its move to `next`, seeing every other agent as a covering neighbour.
+// What agent i charges for its move to `next`, seeing every other agent as a covering neighbour;
+// `refined`, when given, gets its refined charge for the cross terms (refined_interaction).
 PotentialChange agent_charge(const CostParams& cost, Span<const float> weights, const Agent* team, std::size_t n,
-                             std::size_t i, const Pose& next, Span<const Vec2> bodies, const DescentParams& params) {
+                             std::size_t i, const Pose& next, Span<const Vec2> bodies, const DescentParams& params,
+                             double* refined = nullptr) {
   std::array<CoveringNeighbour, kMaxTeam> neighbours{};
   std::size_t m = 0;
   for (std::size_t j = 0; j < n; ++j) {
@@ -224,7 +226,12 @@ PotentialChange agent_charge(const CostParams& cost, Span<const float> weights, 
   assert_status(g_work.prepare(g_task, weights, own.adf, own.reach_m, Span<const CoveringNeighbour>(neighbours.data(), m)),
                 Status::ok);
   (void)dfcov::ctrl::coverage_term(g_work, cost, dfcov::ctrl::prepare_adf(own.adf.params, own.adf.pose));
-  return dfcov::ctrl::potential_change(g_work, cost, own.adf.params, own.adf.pose, next, bodies, params);
+  const PotentialChange change =
+      dfcov::ctrl::potential_change(g_work, cost, own.adf.params, own.adf.pose, next, bodies, params);
+  if (refined != nullptr) {
+    *refined = dfcov::ctrl::refined_interaction(g_work, cost, own.adf.params, own.adf.pose, next, params.coverage_gain);
+  }
+  return change;
 }
 
 struct BoundStats {
@@ -233,6 +240,9 @@ struct BoundStats {
   int own_only_violated = 0;   // trials where Δξ > Σ own/β (beyond the rounding allowance)
   double max_ratio = -std::numeric_limits<double>::infinity();  // max (Δξ − Σown)/Σinteraction
   double max_slack_used = -std::numeric_limits<double>::infinity();  // max (Δξ − Σcharged)/|ξ|
+  // The same with the refined charge, and how much of the coarse charge it keeps.
+  double max_refined_ratio = -std::numeric_limits<double>::infinity();  // max (Δξ − Σown)/Σrefined
+  double refined_share_sum = 0.0;  // Σ over trials with a charge of Σrefined/Σinteraction
 };
 
 struct CoverageCase {
@@ -272,13 +282,22 @@ void check_coverage_bound(const CoverageCase& c, std::uint64_t seed, int trials,
     const DescentParams params{beta, 0.0, CollisionRadii{}};
     double own = 0.0;
     double interaction = 0.0;
+    double refined = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const PotentialChange change = agent_charge(cost, weights, team, n, i, next[i], Span<const Vec2>(), params);
+      double refined_i = 0.0;
+      const PotentialChange change =
+          agent_charge(cost, weights, team, n, i, next[i], Span<const Vec2>(), params, &refined_i);
       assert_true(std::isfinite(change.own) && std::isfinite(change.interaction));
       assert_true(change.interaction >= 0.0);
       assert_true(change.barrier == 0.0);
+      // The refined charge is a tightening: never negative, never above the coarse one.
+      assert_true(refined_i >= 0.0);
+      if (!(refined_i <= change.interaction * (1.0 + 1e-12) + 1e-300)) {
+        fail_msg("refined charge %.17g > coarse %.17g", refined_i, change.interaction);
+      }
       own += change.own / beta;
       interaction += change.interaction / beta;
+      refined += refined_i / beta;
     }
     const double xi_now = team_xi(grid, cost, weights, team, now, n);
     const double xi_next = team_xi(grid, cost, weights, team, next, n);
@@ -289,7 +308,16 @@ void check_coverage_bound(const CoverageCase& c, std::uint64_t seed, int trials,
     if (interaction > 0.0) ++stats.with_interaction;
     // The ratio means something only where the charge is above the rounding allowance.
     if (interaction > slack) stats.max_ratio = std::max(stats.max_ratio, (truth - own) / interaction);
+    if (refined > slack) stats.max_refined_ratio = std::max(stats.max_refined_ratio, (truth - own) / refined);
+    if (interaction > 0.0) stats.refined_share_sum += refined / interaction;
     if (truth > own + slack) ++stats.own_only_violated;
+    if (!(truth <= own + refined + slack)) {
+      print_error("REFINED BOUND VIOLATED: task %d error %d p %d, grid cell %.17g, mode %d, %zu agents: Δξ %.17g > "
+                  "Σown %.17g + Σrefined %.17g (coarse %.17g)\n",
+                  static_cast<int>(c.task), static_cast<int>(c.error), c.exponent, grid.cell_m,
+                  static_cast<int>(mode), n, truth, own, refined, interaction);
+      fail();
+    }
     if (!(truth <= own + interaction + slack)) {
       print_error("BOUND VIOLATED: task %d error %d p %d offset %.17g weights %d, grid cell %.17g, β %.17g, mode %d, "
                   "%zu agents: Δξ %.17g > Σown %.17g + Σinteraction %.17g (ξ %.17g)\n",
@@ -311,8 +339,10 @@ void check_coverage_bound(const CoverageCase& c, std::uint64_t seed, int trials,
 
 void report(const char* what, const BoundStats& s) {
   print_message("%-34s %4d trials (%d with an interaction charge): max (Δξ − Σown)/Σinteraction %.6f, "
-                "own-only bound violated in %d, max (Δξ − Σcharged)/ξ %.3g\n",
-                what, s.trials, s.with_interaction, s.max_ratio, s.own_only_violated, s.max_slack_used);
+                "own-only bound violated in %d, max (Δξ − Σcharged)/ξ %.3g; refined: max (Δξ − Σown)/Σrefined "
+                "%.6f, mean Σrefined/Σinteraction %.3f\n",
+                what, s.trials, s.with_interaction, s.max_ratio, s.own_only_violated, s.max_slack_used,
+                s.max_refined_ratio, s.with_interaction > 0 ? s.refined_share_sum / s.with_interaction : 0.0);
 }
 
 BoundStats g_all;
@@ -323,6 +353,8 @@ void accumulate(BoundStats& all, const BoundStats& s) {
   all.own_only_violated += s.own_only_violated;
   all.max_ratio = std::max(all.max_ratio, s.max_ratio);
   all.max_slack_used = std::max(all.max_slack_used, s.max_slack_used);
+  all.max_refined_ratio = std::max(all.max_refined_ratio, s.max_refined_ratio);
+  all.refined_share_sum += s.refined_share_sum;
 }
 
 void run_case(const char* name, const CoverageCase& c, std::uint64_t seed, int trials) {
@@ -369,6 +401,10 @@ void own_terms_alone_do_not_bound_the_team(void** /*state*/) {
   assert_true(g_all.own_only_violated >= 1);
   assert_true(g_all.max_ratio > 0.0);
   assert_true(g_all.max_ratio <= 1.0 + 1e-6);
+  assert_true(g_all.max_refined_ratio > 0.0);
+  assert_true(g_all.max_refined_ratio <= 1.0 + 1e-6);
+  // The refined charge must actually be tighter on these teams, or it would not be worth its pass.
+  assert_true(g_all.refined_share_sum / g_all.with_interaction < 0.8);
 }
 
 // A deterministic instance of the negative control: two identical isotropic Gaussians side by
@@ -438,11 +474,18 @@ void charge_is_tight_for_identical_agents(void** /*state*/) {
     const DescentParams params{1.0, 0.0, CollisionRadii{}};
     double own = 0.0;
     double interaction = 0.0;
+    double refined = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const PotentialChange c = agent_charge(cost, Span<const float>(), team, n, i, next[i], Span<const Vec2>(), params);
+      double refined_i = 0.0;
+      const PotentialChange c =
+          agent_charge(cost, Span<const float>(), team, n, i, next[i], Span<const Vec2>(), params, &refined_i);
       own += c.own;
       interaction += c.interaction;
+      refined += refined_i;
     }
+    // Every neighbour can change each cell by as much as this agent does, so the refined
+    // charge keeps all of it.
+    assert_close(refined, interaction, 1e-12 * interaction, 0.0);
     const double xi_now = team_xi(grid, cost, Span<const float>(), team, now, n);
     const double truth = team_xi(grid, cost, Span<const float>(), team, next, n) - xi_now;
     // The charge is well above the rounding allowance 1e-9·ξ, so equality means something.

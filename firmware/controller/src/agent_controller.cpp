@@ -24,6 +24,11 @@ constexpr double kMaxDescentShrink = 0.9;
 // faster (uniform deployment ξ/ξ0 at 20 s 0.6551 instead of 0.6625; docs/benchmarks.md). The
 // margin to 1 absorbs the model's error, so a second shortening is rare.
 constexpr double kDescentZeroFraction = 0.9;
+// The refined charge (descent_check.hpp) on the first trials of a tick only: on the deployment
+// teams two give the same ξ as every trial (docs/benchmarks.md).
+constexpr std::int32_t kMaxRefinedTrials = 2;
+constexpr std::int32_t kMaxRefineMisses = 4;
+constexpr std::int32_t kMaxRefineSkipTicks = 15;
 
 // The guard closes a share of the gap every step, so two agents pressing together approach its
 // radius geometrically; guarding 2% of (R − r) outside r keeps rounding from ever reaching r.
@@ -552,6 +557,7 @@ Command AgentController::decide_with_drift(const TickInput& input, const Vec3& t
       change.first_order = unbounded_change(input.pose, next.pose, unbounded) +
                            0.5 * (next.velocity.linear_mps.squaredNorm() + next.velocity.turn_radps * next.velocity.turn_radps) -
                            kinetic_now;
+      refine_if_rising(change, input.pose, next.pose);
       ++report.descent_passes;
       report.descent = change;
       if (change.charged() <= 0.0) break;
@@ -560,6 +566,36 @@ Command AgentController::decide_with_drift(const TickInput& input, const Vec3& t
     chosen = k;
   }
   return to_command(dynamics, blend(kBlends[chosen]), body);
+}
+
+void AgentController::refine_if_rising(PotentialChange& change, const Pose& now, const Pose& next) {
+  // The coarse charge settles most steps; the refined one costs about a pass per neighbour,
+  // so it is tried on at most kMaxRefinedTrials trials of a tick, not on a step whose other
+  // terms do not descend (no charge could let it through), and not in the ticks it has to
+  // skip after failing to let any trial through (refine_backoff). Leaving it out is always
+  // sound.
+  if (refine_skip_ticks_ > 0 || refined_trials_ >= kMaxRefinedTrials) return;
+  if (!(change.charged() > 0.0) || !(change.interaction > 0.0)) return;
+  if (change.own + change.barrier + change.first_order >= 0.0) return;
+  ++refined_trials_;
+  change.interaction = refined_interaction(work_, mission_.cost, config_.adf, now, next, config_.gains.coverage);
+  if (change.charged() <= 0.0) refine_helped_ = true;
+}
+
+void AgentController::refine_backoff() {
+  // A team bunched so tightly that the refinement lets nothing through stays so for a while:
+  // after n such ticks in a row it skips 2ⁿ − 1 ticks (at most kMaxRefineSkipTicks), and the
+  // first tick it lets a step through ends the backoff.
+  if (refine_skip_ticks_ > 0) {
+    --refine_skip_ticks_;
+  } else if (refined_trials_ > 0 && !refine_helped_) {
+    refine_misses_ = std::min(refine_misses_ + 1, kMaxRefineMisses);
+    refine_skip_ticks_ = std::min((std::int32_t{1} << refine_misses_) - 1, kMaxRefineSkipTicks);
+  } else if (refine_helped_) {
+    refine_misses_ = 0;
+  }
+  refined_trials_ = 0;
+  refine_helped_ = false;
 }
 
 double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, const Vec2& unbounded,
@@ -574,6 +610,7 @@ double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, co
     PotentialChange change =
         potential_change(work_, mission_.cost, config_.adf, pose, next, barrier_bodies_.view(), params);
     change.first_order = unbounded_change(pose, next, unbounded);
+    refine_if_rising(change, pose, next);
     ++report.descent_passes;
     report.descent = change;
     if (change.charged() <= 0.0) return scale;
@@ -595,6 +632,7 @@ double AgentController::limit_to_descent(const Pose& pose, const Vec3& total, co
 
 Status AgentController::tick(const TickInput& input, TickReport& report) {
   report = TickReport{};
+  refine_backoff();
   report.command = Command::stop(config_.dynamics);
   if (!configured_ || !has_mission_ || !task_.ready()) return Status::not_configured;
   if (!is_finite(input.pose) || !std::isfinite(input.time_s)) return Status::not_finite;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dfcov/controller/adf/adf_distance_bound.hpp"
 #include "dfcov/controller/adf/adf_raster.hpp"
 #include "dfcov/controller/decide/work_area.hpp"
 #include "dfcov/controller/task/penalty_kernel.hpp"
@@ -14,6 +15,9 @@ namespace dfcov::ctrl {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// refined_interaction corrects the cells whose own change is above this share of the step's
+// largest possible change at a cell.
+constexpr double kCorrectedShare = 0.1;
 
 CellWindow hull(const CellWindow& a, const CellWindow& b) {
   if (a.empty()) return b;
@@ -64,6 +68,18 @@ void charged_change(const Penalty& penalty, std::int32_t n, const double* desire
   charge += count * charge_sum;
 }
 
+// The moved ADF's values along `row` over the columns of `span`, 0 around its window.
+void moved_row(const AdfRaster& next, const CellWindow& span, std::int32_t row, double* out) {
+  const std::int32_t width = span.col_end - span.col_begin;
+  const std::int32_t lead = next.cells().col_begin - span.col_begin;
+  const bool inside = !next.empty() && row >= next.cells().row_begin && row < next.cells().row_end;
+  const std::int32_t values_begin = inside ? lead : width;
+  const std::int32_t values_end = inside ? lead + next.width() : width;
+  for (std::int32_t i = 0; i < values_begin; ++i) out[i] = 0.0;
+  for (std::int32_t i = values_end; i < width; ++i) out[i] = 0.0;
+  if (inside) next.values(row, out + lead);
+}
+
 // kCharged: some covering neighbour can act in the work area (otherwise there is no cross term
 // and no bound segments are built). kUnitWeights: σ = 1 on every cell. The neighbours' bound
 // is constant along a row between the edges of their reach windows, so each row is walked a
@@ -74,17 +90,10 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
   const CellWindow span = hull(now_cells, next.cells());
   std::array<double, kMaxWindowSideCells> next_row;  // written before read
   const std::int32_t width = span.col_end - span.col_begin;
-  const std::int32_t lead = next.cells().col_begin - span.col_begin;
   double own = 0.0;
   double charge = 0.0;
   for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
-    // The moved ADF's values, 0 around its window.
-    const bool next_row_inside = !next.empty() && row >= next.cells().row_begin && row < next.cells().row_end;
-    const std::int32_t values_begin = next_row_inside ? lead : width;
-    const std::int32_t values_end = next_row_inside ? lead + next.width() : width;
-    for (std::int32_t i = 0; i < values_begin; ++i) next_row[static_cast<std::size_t>(i)] = 0.0;
-    for (std::int32_t i = values_end; i < width; ++i) next_row[static_cast<std::size_t>(i)] = 0.0;
-    if (next_row_inside) next.values(row, next_row.data() + lead);
+    moved_row(next, span, row, next_row.data());
     const std::size_t at = work.offset(span.col_begin, row);
     const double* desired = work.desired() + at;
     const double* weight = work.weight() + at;
@@ -118,7 +127,93 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
   return out;
 }
 
+// The refined charge (refined_interaction). At a cell that `count` neighbours can reach and
+// the own step changes by a = δ_i, the pair shares Σ_j ½L·[a² − max(0, a − b_j(c))²], with L
+// over the coverages Σ_j b_j(c) allows. Σ_j b_j(c) is taken from the cell's square of
+// WorkArea::block_bound (an upper bound, like the segment's); the corrections max(0, a − b_j)²
+// need each neighbour's own bound at the cell, so they are taken only where a > `correct_from`:
+// leaving one out only makes the charge larger.
+template <bool kUnitWeights, typename Penalty>
+double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& next, const CellWindow& now_cells,
+                      double correct_from) {
+  const CellWindow span = hull(now_cells, next.cells());
+  const GridSpec& grid = work.grid();
+  const std::size_t n_reach = work.neighbours_in_reach();
+  constexpr std::int32_t kSquare = WorkArea::kBoundBlockCells;
+  std::array<double, kMaxWindowSideCells> next_row;  // written before read
+  double charge = 0.0;
+  for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
+    moved_row(next, span, row, next_row.data());
+    const std::size_t at = work.offset(span.col_begin, row);
+    const double* desired = work.desired() + at;
+    const double* weight = work.weight() + at;
+    const double* others = work.others() + at;
+    const double* now = work.own_now() + at;
+    const double* nx = next_row.data();
+    const double y = grid.cell_centre(0, row).y();
+    for (const BoundSegment& seg : work.row_segments(row)) {
+      if (seg.count == 0.0) continue;
+      const std::int32_t seg_begin = std::max(seg.col_begin, span.col_begin);
+      const std::int32_t seg_end = std::min(seg.col_end, span.col_end);
+      // count·a² with L over a + Σ_j b_j, a stretch at a time over which the square (and so
+      // the bound) is one.
+      double share_sum = 0.0;
+      for (std::int32_t begin = seg_begin; begin < seg_end;) {
+        const std::int32_t square_end = work.block().col_begin + ((begin - work.block().col_begin) / kSquare + 1) * kSquare;
+        const std::int32_t end = std::min(seg_end, square_end);
+        const double extra = std::min(seg.bound, work.block_bound(begin, row));
+        for (std::int32_t col = begin; col < end; ++col) {
+          const auto i = static_cast<std::size_t>(col - span.col_begin);
+          const double w = kUnitWeights ? 1.0 : weight[i];
+          const double a = std::fabs(nx[i] - now[i]);
+          share_sum += w * penalty.curvature(desired[i], others[i] + now[i], a + extra) * a * a;
+        }
+        begin = end;
+      }
+      charge += seg.count * share_sum;
+      // The corrections, where the own change is large enough for them to matter.
+      for (std::int32_t col = seg_begin; col < seg_end; ++col) {
+        const auto i = static_cast<std::size_t>(col - span.col_begin);
+        const double a = std::fabs(nx[i] - now[i]);
+        if (!(a > correct_from)) continue;
+        const double x = grid.cell_centre(col, 0).x();
+        double taken = 0.0;
+        for (std::size_t j = 0; j < n_reach; ++j) {
+          const CellWindow& w = work.reach_cells(j);
+          if (row < w.row_begin || row >= w.row_end || col < w.col_begin || col >= w.col_end) continue;
+          const Vec2& centre = work.reach_centre(j);
+          const double over = a - work.distance_bound(j).at(x - centre.x(), y - centre.y());
+          if (over > 0.0) taken += over * over;
+        }
+        if (taken == 0.0) continue;
+        const double w = kUnitWeights ? 1.0 : weight[i];
+        const double extra = std::min(seg.bound, work.block_bound(col, row));
+        charge -= w * penalty.curvature(desired[i], others[i] + now[i], a + extra) * taken;
+      }
+    }
+  }
+  return 0.5 * charge;
+}
+
 }  // namespace
+
+double refined_interaction(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
+                           const Pose& next, double coverage_gain) {
+  if (work.neighbours_in_reach() == 0) return 0.0;
+  work.prepare_refinement();
+  const CellWindow now_cells = AdfRaster::cells_of(prepare_adf(own, now), work.grid(), work.block());
+  const AdfRaster next_raster(prepare_adf(own, next), work.grid(), work.block());
+  // The corrections are worth their cost where the own change is more than a small share of
+  // the most this step can change any cell.
+  const double step_m = (next.position() - now.position()).norm();
+  const double turn_rad = std::fabs(wrap_angle_rad(next.theta_rad - now.theta_rad));
+  const double correct_from = kCorrectedShare * adf_period_bound(own, step_m, turn_rad);
+  const double charge = dispatch_penalty(cost, [&](const auto& penalty) {
+    return work.unit_weights() ? refined_charge<true>(penalty, work, next_raster, now_cells, correct_from)
+                               : refined_charge<false>(penalty, work, next_raster, now_cells, correct_from);
+  });
+  return coverage_gain * charge * work.grid().cell_area_m2();
+}
 
 PotentialChange potential_change(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
                                  const Pose& next, Span<const Vec2> bodies, const DescentParams& params) {

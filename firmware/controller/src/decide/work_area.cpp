@@ -1,6 +1,7 @@
 #include "dfcov/controller/decide/work_area.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dfcov/controller/task/task_field.hpp"
 
@@ -58,6 +59,7 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
   if (neighbours.size() > kMaxNeighbours) return Status::capacity_exceeded;
   overlapping_ = 0;
   bands_ready_ = false;
+  refinement_ready_ = false;
   const std::int32_t n = stride();
   const std::size_t cells = block_.cell_count();
   unit_weights_ = weights.empty() || all_one(weights, grid_, block_);
@@ -89,6 +91,8 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
     if (w.empty()) continue;
     reach_cells_[in_reach_] = w;
     reach_bound_[in_reach_] = adf_period_bound(n_j.adf.params, n_j.reach_m, n_j.turn_rad);
+    reach_centre_[in_reach_] = n_j.adf.pose.position();
+    reach_neighbour_[in_reach_] = n_j;
     ++in_reach_;
   }
   // The first overlapping neighbour is written, not added, so the block is cleared only
@@ -154,6 +158,67 @@ void WorkArea::build_bands() {
     band_of_row_[static_cast<std::size_t>(row - block_.row_begin)] = static_cast<std::uint8_t>(n_bands - 1);
   }
   bands_ready_ = true;
+}
+
+void WorkArea::prepare_refinement() {
+  if (refinement_ready_) return;
+  refinement_ready_ = true;
+  // A slot per neighbour in reach: a cached bound made for the same inputs, or a new one in
+  // an entry that no neighbour of this tick uses (there are as many entries as neighbours).
+  std::uint64_t used = 0;
+  static_assert(kMaxNeighbours <= 64, "the used-entry mask is 64 bits");
+  for (std::size_t j = 0; j < in_reach_; ++j) {
+    const CoveringNeighbour& n_j = reach_neighbour_[j];
+    std::size_t slot = bound_cache_size_;
+    for (std::size_t e = 0; e < bound_cache_size_; ++e) {
+      if (bound_cache_[e].made_for(n_j.adf.params, n_j.reach_m, n_j.turn_rad, grid_.cell_m)) {
+        slot = e;
+        break;
+      }
+    }
+    if (slot == bound_cache_size_) {
+      if (bound_cache_size_ < kMaxNeighbours) {
+        ++bound_cache_size_;
+      } else {
+        while ((used >> bound_cache_next_ & 1u) != 0) bound_cache_next_ = (bound_cache_next_ + 1) % kMaxNeighbours;
+        slot = bound_cache_next_;
+        bound_cache_next_ = (bound_cache_next_ + 1) % kMaxNeighbours;
+      }
+      bound_cache_[slot].set(n_j.adf.params, n_j.reach_m, n_j.turn_rad, grid_.cell_m);
+    }
+    used |= std::uint64_t{1} << slot;
+    bound_slot_[j] = static_cast<std::uint8_t>(slot);
+  }
+  // Σ_j b_j over each square: each neighbour's largest bound over the square's cell centres.
+  const std::int32_t side = kBoundBlockCells;
+  const std::int32_t across = (block_.col_end - block_.col_begin + side - 1) / side;
+  const std::int32_t down = (block_.row_end - block_.row_begin + side - 1) / side;
+  blocks_across_ = static_cast<std::size_t>(across);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(across * down); ++k) block_bound_[k] = 0.0;
+  for (std::size_t j = 0; j < in_reach_; ++j) {
+    const CellWindow& w = reach_cells_[j];
+    const AdfDistanceBound& bound = distance_bound(j);
+    const Vec2 centre = reach_centre_[j];
+    for (std::int32_t by = (w.row_begin - block_.row_begin) / side; by * side + block_.row_begin < w.row_end; ++by) {
+      const std::int32_t row0 = block_.row_begin + by * side;
+      const std::int32_t row1 = std::min(row0 + side, block_.row_end) - 1;
+      const double y0 = grid_.cell_centre(0, row0).y() - centre.y();
+      const double y1 = grid_.cell_centre(0, row1).y() - centre.y();
+      const double near_y = y0 > 0.0 ? y0 : (y1 < 0.0 ? -y1 : 0.0);
+      const double far_y = std::max(std::fabs(y0), std::fabs(y1));
+      for (std::int32_t bx = (w.col_begin - block_.col_begin) / side; bx * side + block_.col_begin < w.col_end; ++bx) {
+        const std::int32_t col0 = block_.col_begin + bx * side;
+        const std::int32_t col1 = std::min(col0 + side, block_.col_end) - 1;
+        const double x0 = grid_.cell_centre(col0, 0).x() - centre.x();
+        const double x1 = grid_.cell_centre(col1, 0).x() - centre.x();
+        const double near_x = x0 > 0.0 ? x0 : (x1 < 0.0 ? -x1 : 0.0);
+        const double far_x = std::max(std::fabs(x0), std::fabs(x1));
+        block_bound_[static_cast<std::size_t>(by * across + bx)] +=
+            bound.over(std::sqrt(near_x * near_x + near_y * near_y), std::sqrt(far_x * far_x + far_y * far_y),
+                       std::max(far_x, far_y));
+      }
+    }
+  }
 }
 
 std::size_t WorkArea::bound_segments(std::int32_t row, std::int32_t col_begin, std::int32_t col_end,

@@ -198,6 +198,10 @@ class AgentController {
   // Fills the tick's neighbour scratch (cTDF candidates, guarded and barrier bodies), keeping
   // the nearest when there are more than the capacity; counts rejections and drops.
   void sense_neighbours(const TickInput& input, TickReport& report);
+  // A trial step whose coarse charged change is > 0 gets the refined charge (descent_check.hpp).
+  void refine_if_rising(PotentialChange& change, const Pose& now, const Pose& next);
+  // At the start of a tick: how the last tick's refinements went sets this tick's.
+  void refine_backoff();
   // Discrete-time descent (descent_check.hpp): shortens `command` until the agent's charged
   // potential change is ≤ 0; returns the factor applied (0: the agent waits this tick).
   // `unbounded`: the position gradient of the terms the check can only predict to first order
@@ -231,6 +235,11 @@ class AgentController {
   Vec2 waypoint_ = Vec2::Zero();
   double last_search_s_ = 0.0;
   double last_time_s_ = 0.0;
+  // refine_if_rising: trials refined in this tick, whether one got through, and the backoff.
+  std::int32_t refined_trials_ = 0;
+  bool refine_helped_ = false;
+  std::int32_t refine_misses_ = 0;
+  std::int32_t refine_skip_ticks_ = 0;
   // The part of the law's step the guards let through last tick: the stall test of the
   // switching policy reads the motion actually allowed, not the raw gradient.
   double allowed_fraction_ = 1.0;

@@ -44,4 +44,11 @@ struct PotentialChange {
 PotentialChange potential_change(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
                                  const Pose& next, Span<const Vec2> bodies, const DescentParams& params);
 
+// A tighter charge for the same cross terms, for a step whose coarse charged change is > 0
+// (it costs a pass over the work area per neighbour in reach): each neighbour's bound follows
+// its distance from the cell (AdfDistanceBound), and a pair's share is ½L·[δ_i² − max(0, δ_i −
+// b_j)²] on each side (docs/framework.md §9.2). Never above potential_change's `interaction`.
+double refined_interaction(WorkArea& work, const CostParams& cost, const AdfParams& own, const Pose& now,
+                           const Pose& next, double coverage_gain);
+
 }  // namespace dfcov::ctrl

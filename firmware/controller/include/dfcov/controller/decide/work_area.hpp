@@ -12,6 +12,7 @@
 #include "dfcov/common/span.hpp"
 #include "dfcov/common/status.hpp"
 #include "dfcov/controller/adf/adf.hpp"
+#include "dfcov/controller/adf/adf_distance_bound.hpp"
 #include "dfcov/controller/adf/adf_raster.hpp"
 #include "dfcov/controller/capacity.hpp"
 
@@ -81,6 +82,21 @@ class WorkArea {
   std::size_t neighbours_overlapping() const { return overlapping_; }
   // Covering neighbours whose window, grown by their reach, reaches the block.
   std::size_t neighbours_in_reach() const { return in_reach_; }
+  // The j-th of them: its cells (its window grown by its reach, clipped to the block) and its
+  // position.
+  const CellWindow& reach_cells(std::size_t j) const { return reach_cells_[j]; }
+  const Vec2& reach_centre(std::size_t j) const { return reach_centre_[j]; }
+
+  // For the refined charge (descent_check.hpp), set up by prepare_refinement on first use in
+  // a tick: each neighbour's bound by distance, and Σ_j b_j(c) at most over each square of
+  // kBoundBlockCells × kBoundBlockCells cells (every neighbour that can reach the square).
+  void prepare_refinement();
+  const AdfDistanceBound& distance_bound(std::size_t j) const { return bound_cache_[bound_slot_[j]]; }
+  double block_bound(std::int32_t col, std::int32_t row) const {
+    return block_bound_[static_cast<std::size_t>((row - block_.row_begin) / kBoundBlockCells) * blocks_across_ +
+                        static_cast<std::size_t>((col - block_.col_begin) / kBoundBlockCells)];
+  }
+  static constexpr std::int32_t kBoundBlockCells = 4;
 
   const double* desired() const { return desired_.data(); }
   const double* weight() const { return weight_.data(); }
@@ -103,6 +119,18 @@ class WorkArea {
   std::size_t in_reach_ = 0;
   std::array<CellWindow, kMaxNeighbours> reach_cells_{};
   std::array<double, kMaxNeighbours> reach_bound_{};
+  std::array<Vec2, kMaxNeighbours> reach_centre_{};
+  std::array<CoveringNeighbour, kMaxNeighbours> reach_neighbour_{};
+  // Distance bounds kept from tick to tick: they depend on a neighbour's ADF and limits only.
+  bool refinement_ready_ = false;
+  std::array<AdfDistanceBound, kMaxNeighbours> bound_cache_{};
+  std::size_t bound_cache_size_ = 0;
+  std::size_t bound_cache_next_ = 0;
+  std::array<std::uint8_t, kMaxNeighbours> bound_slot_{};
+  static constexpr std::size_t kMaxBoundBlocksAcross =
+      static_cast<std::size_t>((kMaxWindowSideCells + kBoundBlockCells - 1) / kBoundBlockCells);
+  std::size_t blocks_across_ = 0;
+  std::array<double, kMaxBoundBlocksAcross * kMaxBoundBlocksAcross> block_bound_{};
   // The bound's segments, a band of rows at a time (row_segments).
   bool bands_ready_ = false;
   std::array<std::uint8_t, kMaxWindowSideCells> band_of_row_{};
