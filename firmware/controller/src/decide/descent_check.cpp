@@ -80,6 +80,18 @@ void moved_row(const AdfRaster& next, const CellWindow& span, std::int32_t row, 
   if (inside) next.values(row, out + lead);
 }
 
+// The work area's buffers along `row`, from the first column of `span`.
+struct WorkRow {
+  const double* desired;
+  const double* weight;
+  const double* others;
+  const double* now;  // the own ADF at the current pose
+};
+WorkRow work_row(WorkArea& work, const CellWindow& span, std::int32_t row) {
+  const std::size_t at = work.offset(span.col_begin, row);
+  return WorkRow{work.desired() + at, work.weight() + at, work.others() + at, work.own_now() + at};
+}
+
 // kCharged: some covering neighbour can act in the work area (otherwise there is no cross term
 // and no bound segments are built). kUnitWeights: σ = 1 on every cell. The neighbours' bound
 // is constant along a row between the edges of their reach windows, so each row is walked a
@@ -94,11 +106,11 @@ CellChange coverage_change(const Penalty& penalty, WorkArea& work, const AdfRast
   double charge = 0.0;
   for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
     moved_row(next, span, row, next_row.data());
-    const std::size_t at = work.offset(span.col_begin, row);
-    const double* desired = work.desired() + at;
-    const double* weight = work.weight() + at;
-    const double* others = work.others() + at;
-    const double* now = work.own_now() + at;
+    const WorkRow r = work_row(work, span, row);
+    const double* desired = r.desired;
+    const double* weight = r.weight;
+    const double* others = r.others;
+    const double* now = r.now;
     const double* nx = next_row.data();
     if constexpr (kCharged) {
       for (const BoundSegment& seg : work.row_segments(row)) {
@@ -144,11 +156,11 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
   double charge = 0.0;
   for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
     moved_row(next, span, row, next_row.data());
-    const std::size_t at = work.offset(span.col_begin, row);
-    const double* desired = work.desired() + at;
-    const double* weight = work.weight() + at;
-    const double* others = work.others() + at;
-    const double* now = work.own_now() + at;
+    const WorkRow r = work_row(work, span, row);
+    const double* desired = r.desired;
+    const double* weight = r.weight;
+    const double* others = r.others;
+    const double* now = r.now;
     const double* nx = next_row.data();
     const double y = grid.cell_centre(0, row).y();
     for (const BoundSegment& seg : work.row_segments(row)) {
