@@ -157,10 +157,6 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
   for (std::int32_t row = span.row_begin; row < span.row_end; ++row) {
     moved_row(next, span, row, next_row.data());
     const WorkRow r = work_row(work, span, row);
-    const double* desired = r.desired;
-    const double* weight = r.weight;
-    const double* others = r.others;
-    const double* now = r.now;
     const double* nx = next_row.data();
     const double y = grid.cell_centre(0, row).y();
     for (const BoundSegment& seg : work.row_segments(row)) {
@@ -176,9 +172,9 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
         const double extra = std::min(seg.bound, work.block_bound(begin, row));
         for (std::int32_t col = begin; col < end; ++col) {
           const auto i = static_cast<std::size_t>(col - span.col_begin);
-          const double w = kUnitWeights ? 1.0 : weight[i];
-          const double a = std::fabs(nx[i] - now[i]);
-          share_sum += w * penalty.curvature(desired[i], others[i] + now[i], a + extra) * a * a;
+          const double w = kUnitWeights ? 1.0 : r.weight[i];
+          const double a = std::fabs(nx[i] - r.now[i]);
+          share_sum += w * penalty.curvature(r.desired[i], r.others[i] + r.now[i], a + extra) * a * a;
         }
         begin = end;
       }
@@ -186,7 +182,7 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
       // The corrections, where the own change is large enough for them to matter.
       for (std::int32_t col = seg_begin; col < seg_end; ++col) {
         const auto i = static_cast<std::size_t>(col - span.col_begin);
-        const double a = std::fabs(nx[i] - now[i]);
+        const double a = std::fabs(nx[i] - r.now[i]);
         if (!(a > correct_from)) continue;
         const double x = grid.cell_centre(col, 0).x();
         double taken = 0.0;
@@ -198,9 +194,9 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
           if (over > 0.0) taken += over * over;
         }
         if (taken == 0.0) continue;
-        const double w = kUnitWeights ? 1.0 : weight[i];
+        const double w = kUnitWeights ? 1.0 : r.weight[i];
         const double extra = std::min(seg.bound, work.block_bound(col, row));
-        charge -= w * penalty.curvature(desired[i], others[i] + now[i], a + extra) * taken;
+        charge -= w * penalty.curvature(r.desired[i], r.others[i] + r.now[i], a + extra) * taken;
       }
     }
   }
