@@ -189,7 +189,7 @@ double refined_charge(const Penalty& penalty, WorkArea& work, const AdfRaster& n
         for (std::size_t j = 0; j < n_reach; ++j) {
           const CellWindow& w = work.reach_cells(j);
           if (row < w.row_begin || row >= w.row_end || col < w.col_begin || col >= w.col_end) continue;
-          const Vec2& centre = work.reach_centre(j);
+          const Vec2 centre = work.reach_centre(j);
           const double over = a - work.distance_bound(j).at(x - centre.x(), y - centre.y());
           if (over > 0.0) taken += over * over;
         }

@@ -91,7 +91,6 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
     if (w.empty()) continue;
     reach_cells_[in_reach_] = w;
     reach_bound_[in_reach_] = adf_period_bound(n_j.adf.params, n_j.reach_m, n_j.turn_rad);
-    reach_centre_[in_reach_] = n_j.adf.pose.position();
     reach_neighbour_[in_reach_] = n_j;
     ++in_reach_;
   }
@@ -198,7 +197,7 @@ void WorkArea::prepare_refinement() {
   for (std::size_t j = 0; j < in_reach_; ++j) {
     const CellWindow& w = reach_cells_[j];
     const AdfDistanceBound& bound = distance_bound(j);
-    const Vec2 centre = reach_centre_[j];
+    const Vec2 centre = reach_centre(j);
     for (std::int32_t by = (w.row_begin - block_.row_begin) / side; by * side + block_.row_begin < w.row_end; ++by) {
       const std::int32_t row0 = block_.row_begin + by * side;
       const std::int32_t row1 = std::min(row0 + side, block_.row_end) - 1;

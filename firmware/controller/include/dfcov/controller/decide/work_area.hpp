@@ -85,7 +85,7 @@ class WorkArea {
   // The j-th of them: its cells (its window grown by its reach, clipped to the block) and its
   // position.
   const CellWindow& reach_cells(std::size_t j) const { return reach_cells_[j]; }
-  const Vec2& reach_centre(std::size_t j) const { return reach_centre_[j]; }
+  Vec2 reach_centre(std::size_t j) const { return reach_neighbour_[j].adf.pose.position(); }
 
   // For the refined charge (descent_check.hpp), set up by prepare_refinement on first use in
   // a tick: each neighbour's bound by distance, and Σ_j b_j(c) at most over each square of
@@ -119,7 +119,6 @@ class WorkArea {
   std::size_t in_reach_ = 0;
   std::array<CellWindow, kMaxNeighbours> reach_cells_{};
   std::array<double, kMaxNeighbours> reach_bound_{};
-  std::array<Vec2, kMaxNeighbours> reach_centre_{};
   std::array<CoveringNeighbour, kMaxNeighbours> reach_neighbour_{};
   // Distance bounds kept from tick to tick: they depend on a neighbour's ADF and limits only.
   bool refinement_ready_ = false;
