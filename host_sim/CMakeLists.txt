@@ -26,6 +26,8 @@ foreach(part html:kHtml css:kStyle js:kScript)
     COMMENT "Embedding report/page/page.${extension}")
   list(APPEND DFCOV_REPORT_PAGE_SOURCES ${output})
 endforeach()
+# estimate_gap.cpp's maxima are taken in any order (OpenMP's simd pragma only, no runtime).
+set_source_files_properties(runner/estimate_gap.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
 # A page file may be longer than the smallest string literal the standard promises (-Wpedantic).
 set_source_files_properties(${DFCOV_REPORT_PAGE_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
@@ -33,6 +35,7 @@ add_library(dfcov_sim STATIC
   world/ground_truth.cpp
   world/true_connectivity.cpp
   runner/connectivity_rounds.cpp
+  runner/estimate_gap.cpp
   runner/in_process_runner.cpp
   runner/message_bus.cpp
   runner/step_recorder.cpp

@@ -22,8 +22,8 @@ void ConnectivityRounds::run(std::int64_t step, const std::vector<RoundAgent>& a
     // Times from the global round index: every round lies on one grid, whatever the step.
     const std::int64_t round = step * rounds_per_period_ + k;
     const double t_s = static_cast<double>(round) * timing_.round_s;
-    bus.deliver_round_due(round, [&](const Message& m) {
-      if (agents[m.receiver].alive) (void)agents[m.receiver].controller->receive_connectivity(m.connectivity);
+    bus.deliver_round_due(round, [&](std::size_t receiver, const Message& m) {
+      if (agents[receiver].alive) (void)agents[receiver].controller->receive_connectivity(m.connectivity);
     });
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (!agents[i].alive) continue;

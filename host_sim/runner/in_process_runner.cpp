@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "runner/connectivity_rounds.hpp"
+#include "runner/estimate_gap.hpp"
 #include "runner/message_bus.hpp"
 #include "runner/step_recorder.hpp"
 #include "world/drift_plant.hpp"
@@ -109,6 +110,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   std::vector<RoundAgent> round_agents;
   round_agents.reserve(agents.size());
   std::vector<double> estimated(scenario.grid.cell_count());  // one agent's Î, at a metrics step
+  std::vector<double> information(scenario.grid.cell_count());  // the true I, at a metrics step
 
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
@@ -204,9 +206,9 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         positions[i] = agents[i].pose.position();
         alive[i] = !agents[i].dead;
       }
+      Message m;  // one buffer for every message of the step: a Message holds a whole tile
       for (std::size_t i = 0; i < agents.size(); ++i) {
         if (agents[i].dead) continue;
-        Message m;
         m.kind = Message::Kind::sample;
         m.sample = agents[i].controller->own_sample();
         bus.broadcast(m, i, t_s, positions, alive);
@@ -218,33 +220,26 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
           if (is_ok(agents[i].controller->next_tile(m.tile))) bus.broadcast(m, i, t_s, positions, alive);
         }
       }
-      bus.deliver_due(t_s, [&](const Message& m) {
-        ctrl::AgentController& to = *agents[m.receiver].controller;
-        if (agents[m.receiver].dead) return;
-        if (m.kind == Message::Kind::sample) (void)to.receive_sample(m.sample);
-        if (m.kind == Message::Kind::claim) (void)to.receive_claim(m.claim);
-        if (m.kind == Message::Kind::tile) (void)to.receive_tile(m.tile);
+      bus.deliver_due(t_s, [&](std::size_t receiver, const Message& message) {
+        ctrl::AgentController& to = *agents[receiver].controller;
+        if (agents[receiver].dead) return;
+        if (message.kind == Message::Kind::sample) (void)to.receive_sample(message.sample);
+        if (message.kind == Message::Kind::claim) (void)to.receive_claim(message.claim);
+        if (message.kind == Message::Kind::tile) (void)to.receive_tile(message.tile);
       });
     }
 
     // Each estimate against the truth, both at t: after the tick (which brings an estimate to
     // t) and after the deliveries (which complete what it can know of t).
     if (recorder.coverage_task() && recorder.logged()) {
-      // The error that matters is in the task map the agent works from, d̂* = max(0, C* − Î):
-      // coverage beyond C* changes nothing, so both sides are clipped at C* for the error.
-      const double required = scenario.mission.task.required_coverage;
-      const std::vector<double> information = recorder.information_map();
+      recorder.information_map(information);
       const std::size_t first_row = log.agents.size() - agents.size();
       for (std::size_t i = 0; i < agents.size(); ++i) {
         agents[i].controller->estimate().values_row(0, static_cast<std::int32_t>(estimated.size()), estimated.data());
-        double error = 0.0;
-        double excess = log.estimate_max_excess;
-        for (std::size_t cell = 0; cell < information.size(); ++cell) {
-          excess = std::max(excess, estimated[cell] - information[cell]);
-          error = std::max(error, std::fabs(std::min(estimated[cell], required) - std::min(information[cell], required)));
-        }
-        log.estimate_max_excess = excess;
-        log.agents[first_row + i].estimate_error = error / required;
+        const EstimateGap gap = estimate_gap(estimated.data(), information.data(), information.size(),
+                                             scenario.mission.task.required_coverage, log.estimate_max_excess);
+        log.estimate_max_excess = gap.excess;
+        log.agents[first_row + i].estimate_error = gap.task_error / scenario.mission.task.required_coverage;
       }
     }
     if (recorder.coverage_task() && recorder.mapped()) keep_estimates(agents, log.maps.back());

@@ -41,8 +41,8 @@ class StepRecorder {
   bool logged() const { return logged_; }
   // Whether the last record() took a map snapshot (it is then log.maps.back()).
   bool mapped() const { return mapped_; }
-  // The true I per cell (time-varying tasks; empty otherwise).
-  std::vector<double> information_map() const { return truth_.information_map(); }
+  // The true I per cell into `out` (time-varying tasks; emptied otherwise).
+  void information_map(std::vector<double>& out) const { truth_.information_map(out); }
 
  private:
   const Scenario& scenario_;

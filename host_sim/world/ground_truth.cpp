@@ -29,12 +29,19 @@ void GroundTruth::integrate(double t_s, const std::vector<ctrl::CoverageSample>&
   for (const ctrl::CoverageSample& sample : samples) (void)information_->add_sample(sample);
 }
 
-std::vector<double> GroundTruth::information_map() const {
-  std::vector<double> out;
-  if (!information_) return out;
+void GroundTruth::set_reachable(std::vector<bool> reachable) {
+  // Every cell reachable is kept as none listed, so that update() skips the per-cell look-up.
+  const bool every_cell = std::find(reachable.begin(), reachable.end(), false) == reachable.end();
+  reachable_ = every_cell ? std::vector<bool>{} : std::move(reachable);
+}
+
+void GroundTruth::information_map(std::vector<double>& out) const {
+  if (!information_) {
+    out.clear();
+    return;
+  }
   out.resize(grid_.cell_count());
   information_->values_row(0, static_cast<std::int32_t>(out.size()), out.data());
-  return out;
 }
 
 TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
@@ -49,6 +56,7 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
   std::size_t met_reachable = 0;
   // A row at a time with the controller's own penalty kernels (the same f, bit for bit, as
   // cell_cost), since this pass covers the whole map at every metrics sample.
+  const bool every_cell_reachable = reachable_.empty();
   ctrl::dispatch_penalty(cost_, [&](const auto& penalty) {
     for (std::int32_t row = 0; row < grid_.rows; ++row) {
       task_->desired_row(row, 0, grid_.cols, desired_row_.data());
@@ -61,7 +69,7 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
         // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
         const bool cell_met = information_ ? desired == 0.0 : cost == 0.0;
         if (cell_met) ++met;
-        if (!reachable_.empty() && !reachable_[cell]) continue;
+        if (every_cell_reachable || !reachable_[cell]) continue;
         ++reachable;
         m.xi_reachable += cost;
         if (cell_met) ++met_reachable;
@@ -69,6 +77,11 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
     }
     return 0;
   });
+  if (every_cell_reachable) {  // the same sums, in the same order
+    m.xi_reachable = m.xi;
+    reachable = grid_.cell_count();
+    met_reachable = met;
+  }
   m.xi *= grid_.cell_area_m2();
   m.xi_reachable *= grid_.cell_area_m2();
   m.covered_fraction = static_cast<double>(met) / static_cast<double>(grid_.cell_count());

@@ -33,8 +33,8 @@ class GroundTruth {
   // Time-varying tasks: advances the true information I to t_s and credits every covering
   // agent's sample (its pose at t_s held since the last step), exactly as (1.10)/(1.13).
   void integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples);
-  // The true I per cell (time-varying tasks; empty otherwise).
-  std::vector<double> information_map() const;
+  // The true I per cell into `out` (time-varying tasks; emptied otherwise). Reuses out's storage.
+  void information_map(std::vector<double>& out) const;
   bool time_varying() const { return information_ != nullptr; }
 
   // Recomputes the cTDF from the ADFs that cover and the metrics from every body.
@@ -44,7 +44,7 @@ class GroundTruth {
   const GridSpec& grid() const { return grid_; }
   const std::vector<double>& coverage() const { return coverage_; }  // d per cell
   // Which cells count for the reachable metrics (map order); empty: every cell.
-  void set_reachable(std::vector<bool> reachable) { reachable_ = std::move(reachable); }
+  void set_reachable(std::vector<bool> reachable);
   // d* per cell at the last update.
   std::vector<double> desired_map() const;
 
