@@ -60,6 +60,7 @@ std::string RobotPlant::open(const RobotPlantConfig& config) {
   bus_.measure_ages(false);
   // Power-up at t = 0: the first heartbeats are due one period later.
   (void)bank_.advance(0.0, sink_);
+  sink_.release();
   return {};
 }
 
@@ -92,6 +93,7 @@ void RobotPlant::advance(double until_s) {
       (void)bank_.advance(clock_s_, sink_);
     }
   }
+  sink_.release();
   bus_.flush();
 }
 

@@ -37,7 +37,7 @@ struct RobotPlantConfig {
 
 class RobotPlant {
  public:
-  RobotPlant() : sink_(bus_) {}
+  RobotPlant() : sink_(bus_, /*batched=*/true) {}
   RobotPlant(const RobotPlant&) = delete;
   RobotPlant& operator=(const RobotPlant&) = delete;
 

@@ -149,8 +149,14 @@ void flooding_keeps_the_newest_set_point_per_axis(void**) {
   };
   constexpr int kSetPoints = 3000;
   for (int i = 1; i <= kSetPoints; ++i) {
-    assert_int_equal(robot.send(set_input_vel(4, static_cast<float>(i))), 0);
-    assert_int_equal(robot.send(set_input_vel(5, static_cast<float>(-i))), 0);
+    // Every other pair as one batch: send_all queues exactly as send() does once the kernel refuses.
+    if (i % 2 == 0) {
+      const Frame pair[] = {set_input_vel(4, static_cast<float>(i)), set_input_vel(5, static_cast<float>(-i))};
+      assert_int_equal(robot.send_all(Span<const Frame>(pair)), 0);
+    } else {
+      assert_int_equal(robot.send(set_input_vel(4, static_cast<float>(i))), 0);
+      assert_int_equal(robot.send(set_input_vel(5, static_cast<float>(-i))), 0);
+    }
     assert_true(robot.queue().size() <= 2);  // one slot per axis, however long the burst
     if (i % 32 == 0) drain(0);
   }
@@ -169,6 +175,34 @@ void flooding_keeps_the_newest_set_point_per_axis(void**) {
   std::system(("tc qdisc del dev " + interface + " root 2>/dev/null").c_str());
 }
 
+void batches_keep_their_order_both_ways(void**) {
+  const std::string interface = dfcov::test::vcan_interface(0);
+  SocketCanBus sender;
+  SocketCanBus receiver;
+  assert_int_equal(sender.open(interface.c_str(), {}), 0);
+  assert_int_equal(receiver.open(interface.c_str(), {}), 0);
+  // 40 frames, more than two batches each way, with one the bus must refuse in the middle.
+  Frame frames[40];
+  for (int i = 0; i < 40; ++i) frames[i] = set_input_vel(1, static_cast<float>(i));
+  frames[17].id = 0x800;  // beyond 11 bits
+  assert_int_equal(sender.send_all(Span<const Frame>(frames)), 1);
+  assert_int_equal(sender.counters().frames_sent, 39);
+  assert_int_equal(sender.counters().send_errors, 0);
+
+  ReceivedFrame received;
+  int next = 0;
+  while (receive_within(receiver, received, 200)) {
+    if (next == 17) ++next;
+    Message m;
+    assert_int_equal(dfcov::can::decode(received.frame, m), 0);
+    assert_true(m.input_velocity_revps == static_cast<float>(next));
+    assert_true(received.age_s >= 0.0 && received.age_s < 1.0);
+    ++next;
+  }
+  assert_int_equal(next, 40);
+  assert_int_equal(receiver.counters().frames_received, 39);
+}
+
 }  // namespace
 
 int main() {
@@ -177,6 +211,7 @@ int main() {
       cmocka_unit_test(filters_pass_only_owned_nodes),
       cmocka_unit_test(error_frames_drive_the_bus_state),
       cmocka_unit_test(flooding_keeps_the_newest_set_point_per_axis),
+      cmocka_unit_test(batches_keep_their_order_both_ways),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

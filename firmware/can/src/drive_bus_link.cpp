@@ -45,9 +45,7 @@ Status DriveBusLink::transmit(double now_s) {
   if (base_ == nullptr || !bus_.is_open()) return Status::not_configured;
   const Status polled = base_->poll(now_s, outbox_);
   if (bus_.health().can_transmit()) {
-    for (const can::Frame& frame : outbox_) {
-      if (!is_ok(bus_.send(frame))) ++counters_.send_failures;
-    }
+    counters_.send_failures += static_cast<std::uint32_t>(bus_.send_all(outbox_.frames()));
     bus_.flush();
   }
   outbox_.clear();

@@ -30,6 +30,8 @@ void SocketCanBus::close() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   queue_.clear();
+  received_.count = 0;
+  received_.next = 0;
 }
 
 Status SocketCanBus::open(const char* interface_name, Span<const std::uint8_t> node_ids) {
@@ -90,6 +92,35 @@ Status SocketCanBus::open(const char* interface_name, Span<const std::uint8_t> n
   return Status::ok;
 }
 
+ReceiveOutcome SocketCanBus::refill() {
+  ReceiveBatch& b = received_;
+  b.count = 0;
+  b.next = 0;
+  for (std::size_t i = 0; i < kReceiveBatchFrames; ++i) {
+    b.io[i] = iovec{&b.frames[i], sizeof(can_frame)};
+    msghdr& m = b.headers[i].msg_hdr;
+    m = msghdr{};
+    m.msg_iov = &b.io[i];
+    m.msg_iovlen = 1;
+    m.msg_control = b.control[i].data();
+    m.msg_controllen = b.control[i].size();
+    b.headers[i].msg_len = 0;
+  }
+  const int n = ::recvmmsg(fd_, b.headers.data(), static_cast<unsigned int>(kReceiveBatchFrames), MSG_DONTWAIT,
+                           nullptr);
+  if (n < 0) {
+    if (errno == EAGAIN || errno == EWOULDBLOCK) {
+      clock_valid_ = false;  // drained: the next frame starts a new burst
+      return ReceiveOutcome::nothing;
+    }
+    last_errno_ = errno;
+    ++counters_.receive_errors;
+    return ReceiveOutcome::error;
+  }
+  b.count = static_cast<std::size_t>(n);
+  return b.count > 0 ? ReceiveOutcome::frame : ReceiveOutcome::nothing;
+}
+
 ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
   if (fd_ < 0) return ReceiveOutcome::error;
   for (std::size_t skipped = 0;; ++skipped) {
@@ -97,25 +128,14 @@ ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
       ++counters_.skip_limit_hits;
       return ReceiveOutcome::nothing;  // the rest waits for the next call
     }
-    can_frame raw{};
-    iovec io{&raw, sizeof(raw)};
-    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t))];
-    msghdr message{};
-    message.msg_iov = &io;
-    message.msg_iovlen = 1;
-    message.msg_control = control;
-    message.msg_controllen = sizeof(control);
-    const ssize_t n = ::recvmsg(fd_, &message, MSG_DONTWAIT);
-    if (n < 0) {
-      if (errno == EAGAIN || errno == EWOULDBLOCK) {
-        clock_valid_ = false;  // drained: the next frame starts a new burst
-        return ReceiveOutcome::nothing;
-      }
-      last_errno_ = errno;
-      ++counters_.receive_errors;
-      return ReceiveOutcome::error;
+    if (received_.next == received_.count) {
+      const ReceiveOutcome filled = refill();
+      if (filled != ReceiveOutcome::frame) return filled;
     }
-    if (static_cast<std::size_t>(n) != sizeof(raw)) {
+    const std::size_t i = received_.next++;
+    const can_frame& raw = received_.frames[i];
+    msghdr& message = received_.headers[i].msg_hdr;
+    if (received_.headers[i].msg_len != sizeof(raw)) {
       ++counters_.frames_rejected;
       continue;
     }
@@ -193,6 +213,52 @@ Status SocketCanBus::send(const can::Frame& frame) {
   }
   ++counters_.send_errors;
   return Status::invalid_argument;
+}
+
+bool SocketCanBus::can_go_now(const can::Frame& frame) const {
+  return fd_ >= 0 && queue_.empty() && health_.can_transmit() && frame.id <= CAN_SFF_MASK &&
+         frame.length <= CAN_MAX_DLEN;
+}
+
+std::size_t SocketCanBus::send_all(Span<const can::Frame> frames) {
+  std::size_t refused = 0;
+  std::size_t next = 0;
+  while (next < frames.size()) {
+    // A frame that cannot go at once (refused, or behind a queue) takes send()'s own path.
+    if (!can_go_now(frames[next])) {
+      if (!is_ok(send(frames[next]))) ++refused;
+      ++next;
+      continue;
+    }
+    std::size_t run = 1;
+    while (next + run < frames.size() && run < kSendBatchFrames && can_go_now(frames[next + run])) ++run;
+    const std::size_t sent = write_batch(Span<const can::Frame>(frames.data() + next, run));
+    next += sent;
+    if (sent == run) continue;
+    // The kernel took the first `sent`; the next one goes by send(), which queues it on a full
+    // buffer (the frames after it then queue behind it) or drops it on any other error.
+    if (!is_ok(send(frames[next]))) ++refused;
+    ++next;
+  }
+  return refused;
+}
+
+std::size_t SocketCanBus::write_batch(Span<const can::Frame> frames) {
+  std::array<can_frame, kSendBatchFrames> raw{};
+  std::array<iovec, kSendBatchFrames> io{};
+  std::array<mmsghdr, kSendBatchFrames> headers{};
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    raw[i].can_id = frames[i].id & CAN_SFF_MASK;
+    raw[i].len = frames[i].length;
+    std::memcpy(raw[i].data, frames[i].data.data(), sizeof(raw[i].data));
+    io[i] = iovec{&raw[i], sizeof(can_frame)};
+    headers[i].msg_hdr.msg_iov = &io[i];
+    headers[i].msg_hdr.msg_iovlen = 1;
+  }
+  const int n = ::sendmmsg(fd_, headers.data(), static_cast<unsigned int>(frames.size()), 0);
+  if (n <= 0) return 0;
+  counters_.frames_sent += static_cast<std::uint32_t>(n);
+  return static_cast<std::size_t>(n);
 }
 
 std::size_t SocketCanBus::flush() {

@@ -3,6 +3,11 @@
 // loop drains what has arrived and sends what it must, then goes on. Kernel filters pass only
 // the frames of the drive nodes this robot owns (and error frames), so another robot's traffic
 // on a shared bus costs nothing here.
+#include <linux/can.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -19,6 +24,11 @@ inline constexpr std::size_t kMaxFilteredNodes = 16;
 // frame, at most this many per call (then it answers nothing), so a flood of them cannot hold
 // the loop either.
 inline constexpr std::size_t kMaxSkippedPerReceive = 64;
+// Frames asked of the kernel in one system call: a robot's drives send a few per axis and period.
+inline constexpr std::size_t kReceiveBatchFrames = 16;
+inline constexpr std::size_t kSendBatchFrames = 16;
+// A receive time stamp and the kernel's drop count, as ancillary data of one frame.
+inline constexpr std::size_t kReceiveControlBytes = CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t));
 
 // A received data frame and how old it was when read, from the kernel's receive time stamp.
 struct ReceivedFrame {
@@ -59,6 +69,8 @@ class SocketCanBus {
 
   // Reads at most one frame; never blocks. Error frames are consumed into health() and do not
   // come out as frames (the call goes on to the next one, at most kMaxSkippedPerReceive times).
+  // The kernel is asked for up to kReceiveBatchFrames frames at once (one recvmmsg): under
+  // user-mode Linux every system call costs ~30 µs, and a period's frames come in bursts.
   ReceiveOutcome receive(ReceivedFrame& out);
 
   // true (default): ReceivedFrame::age_s is measured from the kernel's time stamp, which costs
@@ -75,6 +87,9 @@ class SocketCanBus {
   // Sends now or queues (newest frame per id wins). Never blocks. A bus-off controller takes
   // nothing: the frame is dropped and Status::not_configured returned.
   Status send(const can::Frame& frame);
+  // send() for each frame, in order, with the frames that can go at once handed to the kernel
+  // together (one sendmmsg per kSendBatchFrames). Returns how many send() would have refused.
+  std::size_t send_all(Span<const can::Frame> frames);
   // Retries the queue; call once per loop. Returns how many frames are still waiting.
   std::size_t flush();
 
@@ -90,6 +105,19 @@ class SocketCanBus {
 
  private:
   bool write_now(const can::Frame& frame);
+  bool can_go_now(const can::Frame& frame) const;
+  std::size_t write_batch(Span<const can::Frame> frames);
+  ReceiveOutcome refill();
+
+  // The frames of the last recvmmsg not yet handed out, each with its own ancillary data.
+  struct ReceiveBatch {
+    std::array<can_frame, kReceiveBatchFrames> frames{};
+    std::array<iovec, kReceiveBatchFrames> io{};
+    std::array<mmsghdr, kReceiveBatchFrames> headers{};
+    alignas(cmsghdr) std::array<std::array<char, kReceiveControlBytes>, kReceiveBatchFrames> control{};
+    std::size_t count = 0;
+    std::size_t next = 0;
+  };
 
   int fd_ = -1;
   int last_errno_ = 0;
@@ -99,6 +127,7 @@ class SocketCanBus {
   BusHealth health_{};
   TxQueue queue_{};
   BusCounters counters_{};
+  ReceiveBatch received_{};
 };
 
 }  // namespace dfcov::can_bus
