@@ -143,6 +143,10 @@ void AdfRaster::add_row(std::int32_t row, double gain, double* out) const {
     for (std::int32_t i = 0; i < n; ++i) out[i] += gain * (gy * gx_[static_cast<std::size_t>(i)]);
     return;
   }
+  if (!direct_ && adf_.params.kind == AdfKind::field_of_view) {
+    fov_row<false, true>(row, out, RowFactors{}, gain);  // every other agent's sample, each tick
+    return;
+  }
   std::array<double, kMaxWindowSideCells> row_values;  // written before read
   evaluate_row<false>(row, row_values.data(), RowFactors{});
   for (std::int32_t i = 0; i < n; ++i) out[i] += gain * row_values[static_cast<std::size_t>(i)];
@@ -157,7 +161,7 @@ void AdfRaster::evaluate_row(std::int32_t row, double* out, RowFactors factors) 
     return;
   }
   if (adf_.params.kind == AdfKind::field_of_view) {
-    fov_row<kFactors>(row, out, factors);
+    fov_row<kFactors, false>(row, out, factors, 0.0);
     return;
   }
   if (quad_b_ != 0.0) {
@@ -195,8 +199,8 @@ void AdfRaster::anisotropic_row(double y, double* out) const {
   }
 }
 
-template <bool kFactors>
-void AdfRaster::fov_row(std::int32_t row, double* out, RowFactors factors) const {
+template <bool kFactors, bool kAdd>
+void AdfRaster::fov_row(std::int32_t row, double* out, RowFactors factors, double gain) const {
   const std::int32_t n = width();
   const auto r = static_cast<std::size_t>(row - cells_.row_begin);
   const double gy = gy_[r];
@@ -207,7 +211,12 @@ void AdfRaster::fov_row(std::int32_t row, double* out, RowFactors factors) const
     const double e1 = x1_[u] * y1;  // e^(−u1)
     const double e2 = x2_[u] * y2;
     const double inverse = 1.0 / ((1.0 + e1) * (1.0 + e2));
-    out[i] = gy * gx_[u] * inverse;
+    const double value = gy * gx_[u] * inverse;
+    if constexpr (kAdd) {
+      out[i] += gain * value;
+    } else {
+      out[i] = value;
+    }
     if constexpr (kFactors) {
       factors.f1[i] = e1 * (1.0 + e2) * inverse;  // 1 − s1 = e1/(1 + e1)
       factors.f2[i] = e2 * (1.0 + e1) * inverse;

@@ -67,8 +67,9 @@ class AdfRaster {
   template <bool kFactors>
   void evaluate_row(std::int32_t row, double* out, RowFactors factors) const;
   void anisotropic_row(double dy, double* out) const;
-  template <bool kFactors>
-  void fov_row(std::int32_t row, double* out, RowFactors factors) const;
+  // kAdd: out[i] += gain·value, in the same pass (add_row), else out[i] = value.
+  template <bool kFactors, bool kAdd>
+  void fov_row(std::int32_t row, double* out, RowFactors factors, double gain) const;
   template <bool kFactors>
   void direct_row(double dy, double* out, RowFactors factors) const;
 
