@@ -166,7 +166,8 @@ void the_console_stops_and_releases_real_robots(void** /*state*/) {
   if (!wait_for_output(wire, launcher, "2 robots heard", kRobotWait_s)) {
     fail_msg("the launcher did not hear both robots:\n%s", launcher.output().c_str());
   }
-  assert_true(wire.bit_is(1, false) && wire.bit_is(2, false));
+  // The launcher hearing both says nothing of this reader's own discovery, which can be later (under TSan).
+  assert_true(wire.within(kRobotWait_s, [&] { return wire.bit_is(1, false) && wire.bit_is(2, false); }));
 
   // One robot, and one that is not there.
   wire.clear_stopped();
