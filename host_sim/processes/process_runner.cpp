@@ -395,9 +395,11 @@ void World::publish_scans(double t_s) {
 }
 
 // Rounds 1 .. R − 1 of the step (round 0 ran in the agents' ticks). The world is the rounds'
-// barrier: it announces round r only when every live agent's state of round r − 1 is in, and
-// the link delivers a clock after what was sent before it, so every agent's round r combines
-// its neighbours' states of round r − 1 — the same synchronous rounds in every run.
+// barrier: it announces round r only when it holds every live agent's state of round r − 1.
+// Most agents then hold them too, but DDS orders samples per writer, not across writers, so a
+// neighbour's state can reach an agent after the world's clock: that round uses the
+// neighbour's state one round older (the agent counts it, consensus_states_late), and the
+// rounds are not bit-for-bit those of another run.
 void World::run_rounds(std::int64_t step, double t_s) {
   const double period_s = scenario_.period_s;
   for (std::int32_t r = 1; r < rounds_ && g_interrupted == 0; ++r) {

@@ -3,7 +3,7 @@
 // runs natively, so the thesis-sized experiments run here in full:
 //  (a) effective_coverage_small against the in-process mode (the tolerances of the drive path);
 //  (b) the connectivity experiment (effective_coverage_connected.toml, 600 s): the true λ2 stays
-//      > 0 for the whole run, ξ/ξ0 ≤ 0.01 at the end, no consensus round missed;
+//      > 0.8 for the whole run, ξ/ξ0 ≤ 0.01 at the end, no consensus round missed;
 //  (c) the obstacle experiments, static and moving (400 s): no agent ever within r_o of an
 //      obstacle, no pair within r, ≥ 99 % of the reachable cells covered;
 //  (d) the randomised obstacle campaign of tests/sim/test_obstacle_campaign.cpp in process mode:
@@ -99,7 +99,9 @@ void connectivity_holds_over_dds_for_the_whole_run(void** /*state*/) {
               min_lambda2, graph.size(), xi_norm, s["run"]["min_pair_distance"].get<double>());
   assert_true(graph.size() > 1000);
   assert_false(s["connectivity"]["disconnected"].get<bool>());
-  assert_true(min_lambda2 > 0.1);
+  // Measured 1.19–1.27 in nine runs. With the estimator's gains and rounds before 2026-12-25
+  // it was 0.35–0.82 in five, and one run in five split the graph (docs/faults.md).
+  assert_true(min_lambda2 > 0.8);
   assert_true(xi_norm <= 0.01);
   assert_true(s["run"]["min_pair_distance"].get<double>() > 0.5);
   for (const auto& [id, agent] : s["processes"]["agents"].items()) {

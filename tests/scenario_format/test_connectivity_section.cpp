@@ -65,10 +65,10 @@ void assert_same_params(const ctrl::ConnectivityParams& a, const ctrl::Connectiv
 void every_key_of_the_table_is_read(void** /*state*/) {
   // A distinct valid value per row, written from the table itself: a row the loader does not
   // read would keep its default and fail below.
-  std::string tail = "[connectivity]\nenabled = true\nrounds_per_period = 8\n";
+  std::string tail = "[connectivity]\nenabled = true\nrounds_per_period = 6\n";
   ctrl::ConnectivityParams expected;
   expected.enabled = true;
-  expected.rounds_per_period = 8;
+  expected.rounds_per_period = 6;
   expected.team_size = 2;
   int index = 0;
   for (const ctrl::ConnectivityRealField& row : ctrl::kConnectivityRealFields) {
@@ -255,17 +255,17 @@ void the_table_must_fit_the_team_and_the_radio(void** /*state*/) {
   assert_scenario_valid(load("[comms]\nrange_m = 20.0\n[connectivity]\nenabled = true\nrange_m = 20.0\n"));
 
   // A state older on arrival than message_timeout_s would never be used: period 0.05 s,
-  // 4 rounds of 0.0125 s, a 0.2 s delay is 16 rounds, plus the next round: 0.2125 s.
+  // 8 rounds of 0.00625 s, a 0.2 s delay is 32 rounds, plus the next round: 0.20625 s.
   l = load("[comms]\ndelay_s = 0.2\n[connectivity]\nenabled = true\nmessage_timeout_s = 0.2\n");
   assert_scenario_error_count(l, 1);
   assert_scenario_error(l, kInline, 23, 21,
-                        "connectivity.message_timeout_s: must be ≥ 0.2125 s, the age of a neighbour's state when it "
-                        "arrives (17 round(s) of period_s / rounds_per_period = 0.0125 s");
-  assert_scenario_valid(load("[comms]\ndelay_s = 0.2\n[connectivity]\nenabled = true\nmessage_timeout_s = 0.2125\n"));
+                        "connectivity.message_timeout_s: must be ≥ 0.20625 s, the age of a neighbour's state when it "
+                        "arrives (33 round(s) of period_s / rounds_per_period = 0.00625 s");
+  assert_scenario_valid(load("[comms]\ndelay_s = 0.2\n[connectivity]\nenabled = true\nmessage_timeout_s = 0.20625\n"));
   // The default is named at the table when it is the one that does not fit.
   l = load("[comms]\ndelay_s = 0.6\n[connectivity]\nenabled = true\n");
   assert_scenario_error_count(l, 1);
-  assert_scenario_error(l, kInline, 21, 1, "connectivity.message_timeout_s: must be ≥ 0.6125 s");
+  assert_scenario_error(l, kInline, 21, 1, "connectivity.message_timeout_s: must be ≥ 0.60625 s");
   assert_scenario_error(l, kInline, 21, 1, "got 0.5 (the default)");
 
   // One agent has no graph to keep connected.

@@ -15,14 +15,14 @@ struct ConnectivityParams {
   // connectivity term: it explores, and the followers keep the graph connected around it.
   bool leader = false;
   std::uint16_t team_size = 0;  // N, for the Fiedler vector's normalisation; ≥ 2 when enabled
-  std::int32_t rounds_per_period = 4;  // consensus rounds (message exchanges) per control period
+  std::int32_t rounds_per_period = 8;  // consensus rounds (message exchanges) per control period
 
   double range_m = 30.0;          // R_com: no link beyond it
   double weight_sigma_m = 15.0;   // σ_c of a_ij = exp(−ρ²/2σ_c²)·fade(ρ)
   double fade_share = 0.8;        // the C¹ fade to 0 at R_com starts at fade_share·R_com
-  double k1 = 4.0;                // deflation gain: pushes Ave(x) to 0; λ̂2 saturates at k1/k2
-  double k2 = 1.0;                // power-iteration gain on −L x
-  double k3 = 10.0;               // normalisation gain, > k1
+  double k1 = 8.0;                // deflation gain: pushes Ave(x) to 0; λ̂2 saturates at k1/k2
+  double k2 = 2.0;                // power-iteration gain on −L x
+  double k3 = 20.0;               // normalisation gain, > k1
   double consensus_gamma = 10.0;  // γ of the PI average consensus
   double consensus_kp = 40.0;     // K_P
   double consensus_ki = 40.0;     // K_I
