@@ -22,6 +22,15 @@ double realtime_now_s() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
+// The kernel's frame from a checked can::Frame (send() has refused extended ids and long DLCs).
+can_frame to_raw(const can::Frame& frame) {
+  can_frame raw{};
+  raw.can_id = frame.id & CAN_SFF_MASK;
+  raw.len = frame.length;
+  std::memcpy(raw.data, frame.data.data(), sizeof(raw.data));
+  return raw;
+}
+
 }  // namespace
 
 SocketCanBus::~SocketCanBus() { close(); }
@@ -180,10 +189,7 @@ ReceiveOutcome SocketCanBus::receive(ReceivedFrame& out) {
 }
 
 bool SocketCanBus::write_now(const can::Frame& frame) {
-  can_frame raw{};
-  raw.can_id = frame.id & CAN_SFF_MASK;
-  raw.len = frame.length;
-  std::memcpy(raw.data, frame.data.data(), sizeof(raw.data));
+  const can_frame raw = to_raw(frame);
   const ssize_t n = ::write(fd_, &raw, sizeof(raw));
   if (n == static_cast<ssize_t>(sizeof(raw))) {
     ++counters_.frames_sent;
@@ -248,9 +254,7 @@ std::size_t SocketCanBus::write_batch(Span<const can::Frame> frames) {
   std::array<iovec, kSendBatchFrames> io{};
   std::array<mmsghdr, kSendBatchFrames> headers{};
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    raw[i].can_id = frames[i].id & CAN_SFF_MASK;
-    raw[i].len = frames[i].length;
-    std::memcpy(raw[i].data, frames[i].data.data(), sizeof(raw[i].data));
+    raw[i] = to_raw(frames[i]);
     io[i] = iovec{&raw[i], sizeof(can_frame)};
     headers[i].msg_hdr.msg_iov = &io[i];
     headers[i].msg_hdr.msg_iovlen = 1;
