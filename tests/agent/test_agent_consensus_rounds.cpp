@@ -103,6 +103,7 @@ struct Played {
 struct PlayProgress {
   std::atomic<std::uint64_t> steps{0};
   std::atomic<bool> stuck{false};
+  std::atomic<std::uint64_t> clocks_ignored{0};  // the agent's count, copied by the thread that serves it
 };
 
 // The peer: one estimator round with agent 1's newest state, then its own state out.
@@ -180,12 +181,12 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
         return;
       }
     }
-    // A round the period does not have: ignored, no state comes back for it. Written before
-    // the next step's clock can replace it in the one-deep clock outbox.
+    // A round the period does not have: ignored, no state comes back for it. The agent must
+    // have taken it before the next step's clock, which would replace it in its one-deep
+    // history (a load that delays the agent did so).
     if (k == kSteps / 2) {
-      const std::uint64_t written = link.counters(Topic::sim_clock).written;
       (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, kRounds});
-      (void)dfcov::test::wait_until([&] { return link.counters(Topic::sim_clock).written > written; }, [] {}, 0.001);
+      (void)dfcov::test::wait_until([&] { return progress.clocks_ignored.load() >= 1; }, [] {}, 0.001);
     }
     newest = played.agent_states.back();
     has_newest = true;
@@ -215,11 +216,13 @@ LockstepRun run_lockstep() {
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (loop->counters().last_step < kSteps && !progress.stuck.load() && std::chrono::steady_clock::now() < give_up) {
     (void)loop->serve_lockstep();
+    progress.clocks_ignored.store(loop->counters().clock_ignored);
   }
   // The last rounds of the last step.
   const auto settle = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (progress.steps.load() < kSteps && !progress.stuck.load() && std::chrono::steady_clock::now() < settle) {
     (void)loop->serve_lockstep();
+    progress.clocks_ignored.store(loop->counters().clock_ignored);
   }
   stop.store(true);
   world.join();

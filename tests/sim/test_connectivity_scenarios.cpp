@@ -11,8 +11,8 @@
 
 namespace {
 
-// The shipped scenarios keep the default gains; λ̂2 reads at most k1/k2.
-constexpr double kSaturation = dfcov::ctrl::ConnectivityParams{}.k1 / dfcov::ctrl::ConnectivityParams{}.k2;
+// The shipped scenarios keep the default gains: the estimate is faithful below k1/k2.
+constexpr double kFaithfulBelow = dfcov::ctrl::ConnectivityParams{}.k1 / dfcov::ctrl::ConnectivityParams{}.k2;
 
 using dfcov::test::load_shipped;
 using dfcov::test::run_or_die;
@@ -56,9 +56,9 @@ void with_control_the_graph_holds_and_the_task_completes(void** /*state*/) {
     bool tracked = true;
     for (const double estimate : row.lambda2_estimates) {
       tracked = tracked && std::fabs(estimate - row.truth.lambda2) <= 0.1 * row.truth.lambda2;
-      // Near k1/k2 the estimate bends below the truth and saturates there, by design (the safe
-      // side; docs/framework.md §12.2); measured 0.25 below at λ2 = 3.9.
-      if (row.truth.lambda2 < 0.875 * kSaturation) most_below = std::fmin(most_below, estimate - row.truth.lambda2);
+      // Near k1/k2, where its faithful range ends, the estimate bends below the truth
+      // (docs/framework.md §12.2): measured 0.25 below at λ2 = 3.9.
+      if (row.truth.lambda2 < 0.875 * kFaithfulBelow) most_below = std::fmin(most_below, estimate - row.truth.lambda2);
       most_above = std::fmax(most_above, estimate - row.truth.lambda2);
     }
     rows_tracked += tracked ? 1 : 0;

@@ -171,6 +171,40 @@ void estimates_settle_within_one_percent_of_the_true_lambda2(void** /*state*/) {
   std::printf("worst relative λ̂2 error over 12 teams after 60 s: %.4f\n", worst);
 }
 
+// Five agents (the shipped teams' size) gathered so closely that λ2 exceeds k1/k2, beyond what
+// the estimate can report: the reading may then be anything above the barrier, but not near
+// it, or the term would hold together a team that is as connected as a team can be. At the
+// default rounds the readings stay within 3.3–7.0; at 4 rounds a period they settled at −1.35
+// (docs/framework.md §12.2, with the same grid for larger teams).
+void a_gathered_team_never_reads_near_the_barrier(void** /*state*/) {
+  constexpr int kTeam = 5;
+  for (const double spacing_m : {1.5, 3.0, 6.0}) {
+    static Team team;
+    team = Team{};
+    team.n = kTeam;
+    const ConnectivityParams p = params_for(kTeam);
+    for (int i = 0; i < kTeam; ++i) {
+      team.q[i] = Vec2(spacing_m * (i % 3), spacing_m * (i / 3));
+      assert_int_equal(static_cast<int>(team.estimator[i].configure(p, static_cast<std::uint16_t>(1 + i))), 0);
+    }
+    assert_true(true_lambda2(p, team.q, kTeam) > 0.95 * p.k1 / p.k2);
+    run_rounds(team, 40.0, p.rounds_per_period);
+    double lowest = INFINITY;
+    double highest = -INFINITY;
+    for (int look = 0; look < 40; ++look) {  // every 0.5 s for 20 s: a swing shows between looks
+      run_rounds(team, 0.5, p.rounds_per_period);
+      for (int i = 0; i < kTeam; ++i) {
+        lowest = std::fmin(lowest, team.estimator[i].lambda2());
+        highest = std::fmax(highest, team.estimator[i].lambda2());
+      }
+    }
+    std::printf("five agents %.1f m apart: true λ2 %.3f, estimates %.3f .. %.3f\n", spacing_m,
+                true_lambda2(p, team.q, kTeam), lowest, highest);
+    assert_true(lowest > 2.0);
+    assert_true(highest < 10.0);
+  }
+}
+
 void gradient_matches_finite_differences_of_the_true_lambda2(void** /*state*/) {
   Rng rng(29);
   int teams = 0;
@@ -348,6 +382,7 @@ int main() {
       cmocka_unit_test(barrier_slope_is_the_derivative_of_coth_with_a_floor),
       cmocka_unit_test(estimates_settle_within_one_percent_of_the_true_lambda2),
       cmocka_unit_test(gradient_matches_finite_differences_of_the_true_lambda2),
+      cmocka_unit_test(a_gathered_team_never_reads_near_the_barrier),
       cmocka_unit_test(bad_messages_are_refused_and_lose_nothing),
       cmocka_unit_test(a_full_table_takes_a_new_source_only_in_place_of_a_stale_one),
       cmocka_unit_test(validation_reads_the_table),

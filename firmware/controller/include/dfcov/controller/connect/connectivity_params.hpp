@@ -73,8 +73,8 @@ inline constexpr ConnectivityRealField kConnectivityRealFields[] = {
 inline constexpr std::int32_t kMaxConsensusRounds = 32;
 
 // not_finite for a NaN; invalid_argument for a value outside its row's range, k1 ≥ k3, or
-// rounds outside [1, kMaxConsensusRounds]. The estimate is faithful for λ2 < k1/k2; a team
-// connected more strongly than that reads λ̂2 ≈ k1/k2, below the truth, which is the safe side.
+// rounds outside [1, kMaxConsensusRounds]. The estimate is faithful for λ2 < k1/k2; what a team
+// connected more strongly reads depends on R and the team (docs/framework.md §12.2).
 // Disabled parameters are checked too: a file that sets them wrong is wrong either way.
 Status validate(const ConnectivityParams& params);
 
