@@ -59,13 +59,14 @@ struct Team {
   Lambda2Estimator estimator[kMaxTeam];
 };
 
-// Runs `seconds` of rounds at `rounds` per 0.05 s period, each round on the previous round's messages.
-void run_rounds(Team& team, double seconds, int rounds) {
+// Runs `seconds` of rounds from start_s at `rounds` per 0.05 s period, each round on the previous
+// round's messages.
+void run_rounds(Team& team, double seconds, int rounds, double start_s = 0.0) {
   const double dt = 0.05 / rounds;
   const int total = static_cast<int>(std::lround(seconds / dt));
   ConnectivityMessage sent[kMaxTeam];
   for (int k = 0; k < total; ++k) {
-    const double t = k * dt;
+    const double t = start_s + k * dt;
     for (int i = 0; i < team.n; ++i) sent[i] = team.estimator[i].message(t, team.q[i]);
     for (int i = 0; i < team.n; ++i) {
       for (int j = 0; j < team.n; ++j) {
@@ -171,13 +172,13 @@ void estimates_settle_within_one_percent_of_the_true_lambda2(void** /*state*/) {
   std::printf("worst relative λ̂2 error over 12 teams after 60 s: %.4f\n", worst);
 }
 
-// Five agents (the shipped teams' size) gathered so closely that λ2 exceeds k1/k2, beyond what
-// the estimate can report: the reading may then be anything above the barrier, but not near
-// it, or the term would hold together a team that is as connected as a team can be. At the
-// default rounds the readings stay within 3.3–7.0; at 4 rounds a period they settled at −1.35
-// (docs/framework.md §12.2, with the same grid for larger teams).
-void a_gathered_team_never_reads_near_the_barrier(void** /*state*/) {
+// Five agents (the shipped teams' size) that stay gathered: beyond k1/k2 the estimate reads
+// k1/k2, below it the truth. This holds at 16 rounds a period; at the default 8 the exchange of
+// held values oscillates in such a team (−1.8 to 7.2 within 3 m; docs/framework.md §12.2, "A
+// gathered team"), so a team that stays this close must run 16.
+void a_gathered_team_of_five_reads_k1_over_k2_at_16_rounds(void** /*state*/) {
   constexpr int kTeam = 5;
+  constexpr int kRounds = 16;
   for (const double spacing_m : {1.5, 3.0, 6.0}) {
     static Team team;
     team = Team{};
@@ -187,21 +188,21 @@ void a_gathered_team_never_reads_near_the_barrier(void** /*state*/) {
       team.q[i] = Vec2(spacing_m * (i % 3), spacing_m * (i / 3));
       assert_int_equal(static_cast<int>(team.estimator[i].configure(p, static_cast<std::uint16_t>(1 + i))), 0);
     }
-    assert_true(true_lambda2(p, team.q, kTeam) > 0.95 * p.k1 / p.k2);
-    run_rounds(team, 40.0, p.rounds_per_period);
+    const double truth = true_lambda2(p, team.q, kTeam);
+    const double expected = std::fmin(truth, p.k1 / p.k2);
+    run_rounds(team, 40.0, kRounds);
     double lowest = INFINITY;
     double highest = -INFINITY;
     for (int look = 0; look < 40; ++look) {  // every 0.5 s for 20 s: a swing shows between looks
-      run_rounds(team, 0.5, p.rounds_per_period);
+      run_rounds(team, 0.5, kRounds, 40.0 + 0.5 * look);
       for (int i = 0; i < kTeam; ++i) {
         lowest = std::fmin(lowest, team.estimator[i].lambda2());
         highest = std::fmax(highest, team.estimator[i].lambda2());
       }
     }
-    std::printf("five agents %.1f m apart: true λ2 %.3f, estimates %.3f .. %.3f\n", spacing_m,
-                true_lambda2(p, team.q, kTeam), lowest, highest);
-    assert_true(lowest > 2.0);
-    assert_true(highest < 10.0);
+    std::printf("five agents %.1f m apart: true λ2 %.3f, estimates %.4f .. %.4f\n", spacing_m, truth, lowest, highest);
+    assert_true(truth > 0.95 * p.k1 / p.k2);  // every spacing is beyond or at the faithful range's end
+    assert_true(std::fabs(lowest - expected) < 0.01 && std::fabs(highest - expected) < 0.01);  // measured 0.004
   }
 }
 
@@ -382,7 +383,7 @@ int main() {
       cmocka_unit_test(barrier_slope_is_the_derivative_of_coth_with_a_floor),
       cmocka_unit_test(estimates_settle_within_one_percent_of_the_true_lambda2),
       cmocka_unit_test(gradient_matches_finite_differences_of_the_true_lambda2),
-      cmocka_unit_test(a_gathered_team_never_reads_near_the_barrier),
+      cmocka_unit_test(a_gathered_team_of_five_reads_k1_over_k2_at_16_rounds),
       cmocka_unit_test(bad_messages_are_refused_and_lose_nothing),
       cmocka_unit_test(a_full_table_takes_a_new_source_only_in_place_of_a_stale_one),
       cmocka_unit_test(validation_reads_the_table),
