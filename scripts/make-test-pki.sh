@@ -104,11 +104,13 @@ XML
 sign "$out/governance.xml" "$out/governance.p7s"
 
 # Topic groups (firmware/dds topics.hpp, partitions.hpp). Agent-keyed topics travel in the
-# writer's partition dfcov.agent.<id>; the rest in the default partition ("").
+# writer's partition dfcov.agent.<id>, sensor data in its robot's dfcov.sensor.<id>, the rest in
+# the default partition ("").
 agent_keyed=(AgentPose AgentDescriptor AgentStatus CoverageSample CoverageTile WaypointClaim StepDone ConnectivityState)
+sensor_topics=(MocapPose ProximityScan)
 launcher_topics=(Mission DensityTile EStop)
-sim_topics=(Mission DensityTile EStop SimClock MocapPose ProximityScan)
-default_partition_topics=(Mission DensityTile EStop SimClock MocapPose ProximityScan)
+sim_topics=(Mission DensityTile EStop SimClock)
+default_partition_topics=(Mission DensityTile EStop SimClock)
 
 topics_xml() { local t; for t in "$@"; do printf '<topic>dfcov/%s</topic>' "$t"; done; }
 rule() {  # publish|subscribe partition topics...
@@ -122,6 +124,7 @@ rule() {  # publish|subscribe partition topics...
 read_all() {
   rule subscribe 'dfcov.agent.*' "${agent_keyed[@]}"
   rule subscribe '' "${default_partition_topics[@]}"
+  rule subscribe 'dfcov.sensor.*' "${sensor_topics[@]}"
 }
 
 write_permissions() {  # name publish-rules
@@ -153,7 +156,8 @@ for id in "${ids[@]}"; do
   write_permissions "agent-$id" "$(rule publish "dfcov.agent.$id" "${agent_keyed[@]}")"
 done
 make_identity sim
-write_permissions sim "$(rule publish '' "${sim_topics[@]}")"
+write_permissions sim "$(rule publish '' "${sim_topics[@]}")
+$(rule publish 'dfcov.sensor.*' "${sensor_topics[@]}")"
 make_identity launcher
 write_permissions launcher "$(rule publish '' "${launcher_topics[@]}")"
 

@@ -197,7 +197,9 @@ std::string World::prepare() {
     }
   }
   result_.run_id = draw_run_id();
-  if (const std::string e = link_.start(domain, result_.run_id); !e.empty()) return e;
+  std::vector<std::uint16_t> agent_ids;
+  for (const AgentSpec& spec : scenario_.agents) agent_ids.push_back(spec.config.id);
+  if (const std::string e = link_.start(domain, result_.run_id, agent_ids); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;
   if (const std::string e = publish_mission(mission_id_, mission_, raster_); !e.empty()) return e;

@@ -14,7 +14,7 @@ constexpr double kFlushTimeout_s = 1.0;
 WorldLink::WorldLink() : link_(std::make_unique<dds::DdsLink>()) {}
 WorldLink::~WorldLink() { stop(); }
 
-std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id) {
+std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id, const std::vector<std::uint16_t>& agent_ids) {
   run_id_ = run_id;
   dds::LinkConfig config;
   config.agent_id = 0;  // the world writes no agent-keyed topic of its own
@@ -24,6 +24,9 @@ std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id) {
   config.subscribes = dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done,
                                       Topic::agent_descriptor, Topic::connectivity_state);
   config.own_sensor_data_only = false;
+  for (const std::uint16_t id : agent_ids) {
+    if (!config.add_sensor_target(id)) return "DDS link: more than " + std::to_string(dds::kMaxSensorTargets) + " agents, or agent " + std::to_string(id) + " twice";
+  }
   // The world waits for the agents' StepDone, at the join for their descriptors, and between
   // a step's consensus rounds for their states.
   config.wake_on = dds::topic_mask(Topic::step_done, Topic::agent_descriptor, Topic::connectivity_state);

@@ -6,6 +6,7 @@
 // ProximityScan of a step goes out before its SimClock (the link's round order).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dfcov/dds/dds_link.hpp"
 
@@ -17,7 +18,8 @@ class WorldLink {
   ~WorldLink();
 
   // Empty on success, else what failed. Every SimClock goes out with `run_id`.
-  std::string start(std::uint32_t domain_id, std::uint64_t run_id);
+  // agent_ids: the robots the world sends motion-capture fixes and scans to.
+  std::string start(std::uint32_t domain_id, std::uint64_t run_id, const std::vector<std::uint16_t>& agent_ids);
   void stop();
 
   // Each returns false when the link refused the message or did not get it written in time.

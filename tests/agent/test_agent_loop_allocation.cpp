@@ -178,6 +178,7 @@ void run_phase_never_allocates(void** /*state*/) {
                                     Topic::coverage_tile, Topic::waypoint_claim, Topic::mission, Topic::sim_clock,
                                     Topic::mocap_pose, Topic::proximity_scan, Topic::connectivity_state);
   sim_config.subscribes = topic_mask(Topic::step_done, Topic::connectivity_state);
+  (void)sim_config.add_sensor_target(1);  // the agent under test
   assert_int_equal(static_cast<int>(sim->start(sim_config)), static_cast<int>(Status::ok));
   assert_int_equal(static_cast<int>(sim->publish(dfcov::test::mission_msg(1, 3))), 0);
   assert_int_equal(static_cast<int>(sim->publish(dfcov::test::peer_descriptor(2))), 0);

@@ -121,6 +121,7 @@ void dfagent_runs_lockstep(void** /*state*/) {
   sim_config.subscribes = topic_mask(Topic::step_done, Topic::agent_pose, Topic::agent_status,
                                      Topic::coverage_sample, Topic::coverage_tile);
   sim_config.own_sensor_data_only = false;
+  (void)sim_config.add_sensor_target(1);  // the agent under test
   assert_int_equal(static_cast<int>(sim->start(sim_config)), static_cast<int>(Status::ok));
   auto stranger = std::make_unique<DdsLink>();
   LinkConfig stranger_config;

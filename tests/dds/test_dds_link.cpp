@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <thread>
@@ -38,8 +39,11 @@ using dfcov::dds::Topic;
 using dfcov::dds::topic_mask;
 using dfcov::test::wait_until;
 
+// sensor_targets: the robots a publisher of sensor data writes to (agents 1 and 2 by default).
 std::unique_ptr<DdsLink> started_link(std::uint16_t agent_id, dfcov::dds::TopicMask publishes,
-                                      dfcov::dds::TopicMask subscribes, dfcov::dds::TopicMask wake_on = 0) {
+                                      dfcov::dds::TopicMask subscribes, dfcov::dds::TopicMask wake_on = 0,
+                                      std::initializer_list<std::uint16_t> sensor_targets = {1, 2},
+                                      bool own_sensor_data_only = true) {
   auto link = std::make_unique<DdsLink>();
   LinkConfig config;
   config.agent_id = agent_id;
@@ -47,6 +51,8 @@ std::unique_ptr<DdsLink> started_link(std::uint16_t agent_id, dfcov::dds::TopicM
   config.publishes = publishes;
   config.subscribes = subscribes;
   config.wake_on = wake_on;
+  config.own_sensor_data_only = own_sensor_data_only;
+  for (const std::uint16_t id : sensor_targets) assert_true(config.add_sensor_target(id));
   const Status status = link->start(config);
   if (status != Status::ok) {
     std::printf("start(agent %u): %s, dds error %d\n", agent_id, dfcov::status_name(status),
@@ -433,10 +439,12 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
 }
 
 // The simulator's sweep reaches its agent only, with "no return" (+inf) and the maximum range
-// as they were written.
+// as they were written. Another agent's sweep is not even sent to it (its sensor partition),
+// while a reader of every agent's sensor data (the simulator's tools) gets both.
 void a_scan_reaches_its_agent_with_no_return_intact(void** /*state*/) {
   auto world = started_link(0, topic_mask(Topic::proximity_scan), 0);
   auto agent = started_link(1, 0, topic_mask(Topic::proximity_scan));
+  auto monitor = started_link(7, 0, topic_mask(Topic::proximity_scan), 0, {}, false);
   dfcov_msg_ProximityScan scan{};
   scan.agent_id = 1;
   scan.time_s = 3.05;
@@ -465,10 +473,47 @@ void a_scan_reaches_its_agent_with_no_return_intact(void** /*state*/) {
   assert_true(got.ranges_m[2] == 4.7f);
   assert_true(got.bearings_rad[1] == scan.bearings_rad[1]);
   assert_true(got.bearings_rad[2] == scan.bearings_rad[2]);
-  while (agent->take(got)) assert_int_equal(got.agent_id, 1);  // another agent's never reaches us
-  assert_true(agent->counters(Topic::proximity_scan).ignored >= 1);
+  bool monitor_heard_1 = false;
+  bool monitor_heard_2 = false;
+  assert_true(wait_until([&] { return monitor_heard_1 && monitor_heard_2; }, [&] {
+    (void)world->publish(other);
+    (void)world->publish(scan);
+    dfcov_msg_ProximityScan seen{};
+    while (monitor->take(seen)) {
+      monitor_heard_1 = monitor_heard_1 || seen.agent_id == 1;
+      monitor_heard_2 = monitor_heard_2 || seen.agent_id == 2;
+    }
+  }));
+  while (agent->take(got)) assert_int_equal(got.agent_id, 1);
+  const auto agent_counters = agent->counters(Topic::proximity_scan);
+  assert_true(agent_counters.received >= 2);
+  assert_int_equal(agent_counters.ignored, 0);  // agent 2's sweeps never reached it
+  assert_int_equal(monitor->counters(Topic::proximity_scan).ignored, 0);
+
+  // Sensor data for a robot the world was not told about is refused, not sent to nobody.
+  dfcov_msg_ProximityScan stranger = scan;
+  stranger.agent_id = 3;
+  assert_int_equal(static_cast<int>(world->publish(stranger)), static_cast<int>(Status::invalid_argument));
+  monitor->stop();
   agent->stop();
   world->stop();
+}
+
+// A sensor writer per robot: the config lists each robot once, and start() refuses a count
+// beyond its array.
+void sensor_targets_are_listed_once_and_bounded(void** /*state*/) {
+  LinkConfig config;
+  assert_true(config.add_sensor_target(4));
+  assert_false(config.add_sensor_target(4));
+  for (std::uint16_t id = 100; config.sensor_target_count < config.sensor_targets.size(); ++id) {
+    assert_true(config.add_sensor_target(id));
+  }
+  assert_false(config.add_sensor_target(9));
+  config.publishes = topic_mask(Topic::mocap_pose);
+  config.domain_id = dfcov::test::private_domain_id();
+  config.sensor_target_count = config.sensor_targets.size() + 1;
+  DdsLink link;
+  assert_int_equal(static_cast<int>(link.start(config)), static_cast<int>(Status::invalid_argument));
 }
 
 // Publishes poses of `id` from `link` until `done()` or the wait limit; true when done.
@@ -606,6 +651,7 @@ int main() {
       cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
       cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
       cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),
+      cmocka_unit_test(sensor_targets_are_listed_once_and_bounded),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),
       cmocka_unit_test(two_writers_for_one_id_are_reported_and_a_restart_is_not),
       cmocka_unit_test(a_flood_of_made_up_ids_is_bounded),

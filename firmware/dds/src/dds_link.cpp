@@ -89,8 +89,20 @@ std::uint32_t DdsLink::last_conflict_id() const {
   return id;
 }
 
+bool LinkConfig::add_sensor_target(std::uint16_t id) {
+  for (std::size_t i = 0; i < sensor_target_count; ++i) {
+    if (sensor_targets[i] == id) return false;
+  }
+  if (sensor_target_count == sensor_targets.size()) return false;
+  sensor_targets[sensor_target_count++] = id;
+  return true;
+}
+
 Status DdsLink::start(const LinkConfig& config) {
-  if (running() || (config.publishes == 0 && config.subscribes == 0)) return Status::invalid_argument;
+  if (running() || (config.publishes == 0 && config.subscribes == 0) ||
+      config.sensor_target_count > config.sensor_targets.size()) {
+    return Status::invalid_argument;
+  }
   config_ = config;
   stop_requested_.store(false);
   wake_pending_.store(false);
@@ -119,6 +131,8 @@ Status DdsLink::start(const LinkConfig& config) {
     setup.publish = has_topic(config.publishes, topic);
     setup.subscribe = has_topic(config.subscribes, topic);
     setup.own_sensor_data_only = config.own_sensor_data_only;
+    setup.sensor_targets = config.sensor_targets.data();
+    setup.sensor_target_count = config.sensor_target_count;
     rc = channel(topic).open(setup);
   }
   if (rc != DDS_RETCODE_OK) {

@@ -5,6 +5,7 @@
 namespace dfcov::dds {
 
 std::string agent_partition(std::uint16_t agent_id) { return kAgentPartitionPrefix + std::to_string(agent_id); }
+std::string sensor_partition(std::uint16_t agent_id) { return kSensorPartitionPrefix + std::to_string(agent_id); }
 
 std::optional<std::uint16_t> agent_of_partition(const char* name) {
   if (name == nullptr) return std::nullopt;

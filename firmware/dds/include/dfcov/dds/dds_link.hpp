@@ -42,6 +42,7 @@
 #include "dfcov/common/status.hpp"
 #include "dfcov/dds/counters.hpp"
 #include "dfcov/dds/detail/channel.hpp"
+#include "dfcov/dds/resource_limits.hpp"
 #include "dfcov/dds/round_signal.hpp"
 #include "dfcov/dds/topics.hpp"
 
@@ -54,6 +55,13 @@ struct LinkConfig {
   TopicMask subscribes = 0;
   bool own_sensor_data_only = true;  // MocapPose / ProximityScan about other agents are ignored
   TopicMask wake_on = 0;             // a round that delivers one of these ends wait_arrival()
+  // A publisher of sensor data (MocapPose, ProximityScan) gets one writer per robot listed
+  // here, each in that robot's sensor partition (partitions.hpp); publishing sensor data about
+  // an id not listed is refused (invalid_argument). Unused by a link that writes no sensor data.
+  std::array<std::uint16_t, kMaxSensorTargets> sensor_targets{};
+  std::size_t sensor_target_count = 0;
+  // Lists `id` in sensor_targets; false when it is already there or the list is full.
+  bool add_sensor_target(std::uint16_t id);
 };
 
 class DdsLink {

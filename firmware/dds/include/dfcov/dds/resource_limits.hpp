@@ -5,6 +5,7 @@
 // without bound. With one, the reader refuses the instances beyond it and counts them
 // (TopicCounters::limit_rejected). Each limit is several times what a full team uses; a flood
 // that fills it can still hide a real newcomer, which only DDS Security stops (docs/security.md).
+#include <cstddef>
 #include <cstdint>
 
 #include "dfcov/dds/topics.hpp"
@@ -14,6 +15,8 @@ namespace dfcov::dds {
 // Agent-keyed topics (one instance per agent id): 8 × the controller's team capacity (32 + 1),
 // rounded up; also the EStop targets.
 inline constexpr std::int32_t kMaxAgentInstances = 256;
+// Robots one publisher of sensor data can address (LinkConfig::sensor_targets): one writer each.
+inline constexpr std::size_t kMaxSensorTargets = static_cast<std::size_t>(kMaxAgentInstances);
 // CoverageTile, one instance per (sender, tile): 64 senders' full maps of 256 tiles (65,536
 // cells, the controller's default map capacity).
 inline constexpr std::int32_t kMaxCoverageTileInstances = 64 * 256;

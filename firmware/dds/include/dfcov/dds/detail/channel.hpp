@@ -11,6 +11,7 @@
 #include "dfcov/dds/counters.hpp"
 #include "dfcov/dds/mailbox.hpp"
 #include "dfcov/dds/message_traits.hpp"
+#include "dfcov/dds/resource_limits.hpp"
 #include "dfcov/dds/detail/writer_claims.hpp"
 #include "dfcov/dds/detail/writer_partitions.hpp"
 
@@ -23,6 +24,10 @@ dds_qos_t* make_topic_qos(Topic topic);
 // instance) and the latest tile at each place of the map.
 dds_qos_t* make_reader_qos(Topic topic);
 bool has_liveness_deadline(Topic topic);
+// Parents of the sensor topics' entities (partitions.hpp): a publisher whose writers reach
+// robot `id` only, and a subscriber to the link's own robot's data or to every robot's.
+dds_entity_t create_sensor_publisher(dds_entity_t participant, std::uint16_t id);
+dds_entity_t create_sensor_subscriber(dds_entity_t participant, bool own_only, std::uint16_t own_id);
 
 // The key of the instance an `own` topic's writer registers at start.
 inline void set_own_id(dfcov_msg_AgentPose& m, std::uint16_t id) { m.agent_id = id; }
@@ -35,6 +40,11 @@ inline void set_own_id(dfcov_msg_StepDone& m, std::uint16_t id) { m.agent_id = i
 inline void set_own_id(dfcov_msg_ConnectivityState& m, std::uint16_t id) { m.source_id = id; }
 template <typename T>
 void set_own_id(T& /*message*/, std::uint16_t /*id*/) {}
+// The key of the instance a sensor writer registers: the robot it writes to.
+inline void set_sensor_id(dfcov_msg_MocapPose& m, std::uint16_t id) { m.agent_id = id; }
+inline void set_sensor_id(dfcov_msg_ProximityScan& m, std::uint16_t id) { m.agent_id = id; }
+template <typename T>
+void set_sensor_id(T& /*message*/, std::uint16_t /*id*/) {}
 
 struct ChannelSetup {
   dds_entity_t participant = 0;
@@ -48,6 +58,9 @@ struct ChannelSetup {
   bool publish = false;
   bool subscribe = false;
   bool own_sensor_data_only = true;
+  // Sensor topics: the robots a publisher writes to (LinkConfig::sensor_targets).
+  const std::uint16_t* sensor_targets = nullptr;
+  std::size_t sensor_target_count = 0;
 };
 
 class ChannelBase {
@@ -77,6 +90,8 @@ template <typename T>
 class Channel final : public ChannelBase {
   using Traits = MessageTraits<T>;
   static constexpr std::size_t kTakeBatch = 8;
+  static constexpr bool kAgentKeyed = Traits::kAddressing == Addressing::own;
+  static constexpr bool kSensor = Traits::kAddressing == Addressing::sensor;
 
  public:
   static constexpr Topic kTopic = Traits::kTopic;
@@ -91,13 +106,14 @@ class Channel final : public ChannelBase {
     setup_ = setup;
     // A restart must not reuse handles the previous participant took with it.
     topic_ = writer_ = reader_ = read_condition_ = 0;
+    sensor_writer_count_ = 0;
     if (!setup.publish && !setup.subscribe) return DDS_RETCODE_OK;
     dds_qos_t* qos = make_topic_qos(Traits::kTopic);
     dds_return_t rc = DDS_RETCODE_OK;
     topic_ = dds_create_topic(setup.participant, Traits::descriptor(), topic_name(Traits::kTopic), qos, nullptr);
     if (topic_ < 0) rc = topic_;
-    constexpr bool kAgentKeyed = Traits::kAddressing == Addressing::own;
-    if (rc == DDS_RETCODE_OK && setup.publish) {
+    if (rc == DDS_RETCODE_OK && setup.publish && kSensor) rc = open_sensor_writers(setup, qos);
+    if (rc == DDS_RETCODE_OK && setup.publish && !kSensor) {
       writer_ = dds_create_writer(kAgentKeyed ? setup.agent_publisher : setup.participant, topic_, qos, nullptr);
       if (writer_ < 0) rc = writer_;
       if (rc == DDS_RETCODE_OK && Traits::kAddressing == Addressing::own) {
@@ -115,7 +131,9 @@ class Channel final : public ChannelBase {
     }
     if (rc == DDS_RETCODE_OK && setup.subscribe) {
       dds_qos_t* reader_qos = make_reader_qos(Traits::kTopic);
-      reader_ = dds_create_reader(kAgentKeyed ? setup.agent_subscriber : setup.participant, topic_, reader_qos, nullptr);
+      dds_entity_t parent = kAgentKeyed ? setup.agent_subscriber : setup.participant;
+      if (kSensor) parent = create_sensor_subscriber(setup.participant, setup.own_sensor_data_only, setup.agent_id);
+      reader_ = parent < 0 ? parent : dds_create_reader(parent, topic_, reader_qos, nullptr);
       dds_delete_qos(reader_qos);
       if (reader_ < 0) rc = reader_;
       if (rc == DDS_RETCODE_OK) {
@@ -170,13 +188,13 @@ class Channel final : public ChannelBase {
   }
 
   void send_all() override {
-    if (writer_ <= 0) return;
+    if (!writes()) return;
     while (outbox_.pop(write_buffer_)) write_one(write_buffer_);
   }
 
   void stage_sends() override {
     staged_sends_ = 0;
-    if (writer_ <= 0) return;
+    if (!writes()) return;
     while (staged_sends_ < kStagedSends && outbox_.pop(send_stage_[staged_sends_])) ++staged_sends_;
   }
 
@@ -187,10 +205,11 @@ class Channel final : public ChannelBase {
 
   // Loop thread.
   Status publish(const T& message) {
-    if (writer_ <= 0) return Status::not_configured;
+    if (!writes()) return Status::not_configured;
     if (Traits::kAddressing == Addressing::own && Traits::id(message) != setup_.agent_id) {
       return Status::invalid_argument;
     }
+    if (kSensor && sensor_writer(Traits::id(message)) <= 0) return Status::invalid_argument;
     if (outbox_.push(message)) AtomicTopicCounters::add(counters_.outbox_overwritten, 1);
     AtomicTopicCounters::add(counters_.published, 1);
     return Status::ok;
@@ -199,8 +218,40 @@ class Channel final : public ChannelBase {
   std::size_t inbox_size() const { return inbox_.size(); }
 
  private:
+  bool writes() const { return writer_ > 0 || sensor_writer_count_ > 0; }
+
+  // One writer per robot, each under a publisher in that robot's sensor partition, its
+  // instance registered (as for the own topics: a best-effort writer allocates per write
+  // otherwise).
+  dds_return_t open_sensor_writers(const ChannelSetup& setup, const dds_qos_t* qos) {
+    if (setup.sensor_target_count > sensor_writers_.size()) return DDS_RETCODE_BAD_PARAMETER;
+    for (std::size_t i = 0; i < setup.sensor_target_count; ++i) {
+      const std::uint16_t id = setup.sensor_targets[i];
+      const dds_entity_t publisher = create_sensor_publisher(setup.participant, id);
+      if (publisher < 0) return publisher;
+      const dds_entity_t writer = dds_create_writer(publisher, topic_, qos, nullptr);
+      if (writer < 0) return writer;
+      T key{};
+      set_sensor_id(key, id);
+      dds_instance_handle_t instance = 0;
+      const dds_return_t rc = dds_register_instance(writer, &instance, &key);
+      if (rc != DDS_RETCODE_OK) return rc;
+      sensor_writers_[sensor_writer_count_++] = SensorWriter{id, writer};
+    }
+    return DDS_RETCODE_OK;
+  }
+
+  // Linear: a publisher addresses one team, and a lookup costs far less than the datagram.
+  dds_entity_t sensor_writer(std::uint32_t id) const {
+    for (std::size_t i = 0; i < sensor_writer_count_; ++i) {
+      if (sensor_writers_[i].id == id) return sensor_writers_[i].writer;
+    }
+    return 0;
+  }
+
   void write_one(const T& sample) {
-    if (dds_write(writer_, &sample) == DDS_RETCODE_OK) {
+    const dds_entity_t writer = kSensor ? sensor_writer(Traits::id(sample)) : writer_;
+    if (writer > 0 && dds_write(writer, &sample) == DDS_RETCODE_OK) {
       AtomicTopicCounters::add(counters_.written, 1);
     } else {
       AtomicTopicCounters::add(counters_.write_failed, 1);
@@ -252,7 +303,14 @@ class Channel final : public ChannelBase {
     }
   }
 
+  struct SensorWriter {
+    std::uint16_t id = 0;
+    dds_entity_t writer = 0;
+  };
+
   ChannelSetup setup_{};
+  std::array<SensorWriter, kSensor ? kMaxSensorTargets : 0> sensor_writers_{};
+  std::size_t sensor_writer_count_ = 0;
   WriterClaims claims_;
   WriterPartitions partitions_;
   dds_entity_t topic_ = 0;
