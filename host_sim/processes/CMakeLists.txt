@@ -16,7 +16,7 @@ add_library(dfcov_sim_processes STATIC
 )
 target_include_directories(dfcov_sim_processes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dfcov_sim_processes
-  PUBLIC dfcov_sim dfcov_sim_drives dfcov_sim_plant dfcov_socketcan dfcov_dds_link dfcov_agent_io
+  PUBLIC dfcov_sim dfcov_sim_drives dfcov_sim_plant dfcov_socketcan dfcov_dds_link dfcov_agent_io dfcov_runtime
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(dfcov_sim_processes PRIVATE
   DFCOV_SIM_CYCLONEDDS_URI="${DFCOV_CYCLONEDDS_URI}"

@@ -18,6 +18,7 @@
 #include "dfcov/agent/consensus_rounds.hpp"
 #include "dfcov/agent/scan_conversions.hpp"
 #include "dfcov/dds/domain_claim.hpp"
+#include "dfcov/runtime/monotonic_clock.hpp"
 #include "processes/agent_file.hpp"
 #include "processes/agent_process.hpp"
 #include "processes/connectivity_watch.hpp"
@@ -509,6 +510,8 @@ std::string World::run(const ProgressFn& progress) {
   const double period_s = scenario_.period_s;
   const std::int64_t total_steps = step_of(scenario_.duration_s, period_s);
   const auto loop_start = Clock::now();
+  // The agents' own clock (dfagent's timer and stamps), read where the run's time is 0.
+  if (options_.realtime) link_.set_monotonic_epoch_ns(runtime::monotonic_now_ns());
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     if (g_interrupted != 0) return "interrupted";
     const double t_s = static_cast<double>(step) * period_s;

@@ -59,6 +59,7 @@ bool WorldLink::publish_clock(std::uint64_t step, double time_s, double period_s
   clock.time_s = time_s;
   clock.period_s = period_s;
   clock.round = round;
+  clock.monotonic_epoch_ns = monotonic_epoch_ns_;
   // The link writes (and the agents deliver) a round's MocapPose and ProximityScan before its
   // SimClock.
   return is_ok(link_->publish(clock));

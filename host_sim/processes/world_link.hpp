@@ -28,6 +28,9 @@ class WorldLink {
   bool publish_mocap(const dfcov_msg_MocapPose& pose);
   bool publish_scan(const dfcov_msg_ProximityScan& scan);
   bool publish_clock(std::uint64_t step, double time_s, double period_s, std::uint8_t round);
+  // Real time: the CLOCK_MONOTONIC time (ns) at which the run's time was 0, sent in every
+  // SimClock from now on (SimClock.monotonic_epoch_ns).
+  void set_monotonic_epoch_ns(std::int64_t epoch_ns) { monotonic_epoch_ns_ = epoch_ns; }
   // Waits (wall clock, bounded) until everything published on the topic has been written.
   bool flush(dds::Topic topic, double timeout_s = 1.0);
 
@@ -36,6 +39,7 @@ class WorldLink {
  private:
   std::unique_ptr<dds::DdsLink> link_;  // ~0.5 MB of mailboxes: on the heap
   std::uint64_t run_id_ = 0;
+  std::int64_t monotonic_epoch_ns_ = 0;
 };
 
 }  // namespace dfcov::sim

@@ -164,7 +164,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
     (void)link.publish(pose);
     // The peer's round 0 goes out before the agent ticks: the agent must hold it back.
     peer.round(t_s, has_newest ? &newest : nullptr, link);
-    (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, 0});
+    (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, 0, 0});
     if (!wait_taking(link, played, last_done, [&] { return last_done >= k && has_state_at(played, t_s); })) {
       played.stuck = true;
       progress.stuck.store(true);
@@ -174,7 +174,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
       const double round_s = dfcov::agent::consensus_round_time_s(t_s, kPeriod_s, kRounds, r);
       const dfcov_msg_ConnectivityState previous = played.agent_states.back();
       peer.round(round_s, &previous, link);
-      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, static_cast<std::uint8_t>(r)});
+      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, static_cast<std::uint8_t>(r), 0});
       if (!wait_taking(link, played, last_done, [&] { return has_state_at(played, round_s); })) {
         played.stuck = true;
         progress.stuck.store(true);
@@ -185,7 +185,7 @@ void play_lockstep(DdsLink& link, Played& played, PlayProgress& progress, std::a
     // have taken it before the next step's clock, which would replace it in its one-deep
     // history (a load that delays the agent did so).
     if (k == kSteps / 2) {
-      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, kRounds});
+      (void)link.publish(dfcov_msg_SimClock{0, k, t_s, kPeriod_s, kRounds, 0});
       (void)dfcov::test::wait_until([&] { return progress.clocks_ignored.load() >= 1; }, [] {}, 0.001);
     }
     newest = played.agent_states.back();

@@ -96,8 +96,10 @@ void monotonic_keeps_to_its_runs_epoch(void** /*state*/) {
   MonotonicAgent agent;
   assert_true(agent.start(settings));
   AgentLoop& loop = *agent.loop;
-  // Before any clock: its own count from its first tick (a few ticks).
-  assert_true(status_from(agent, 0.0).time_s < 5.0);
+  // Before any clock: its own count from its first tick (a few ticks), below 0 in a dfsim run.
+  const double count_s = status_from(agent, -AgentLoop::kPreClockLead_s).time_s + AgentLoop::kPreClockLead_s;
+  std::printf("count before the clock: %.9f s\n", count_s);
+  assert_true(count_s > -1e-9 && count_s < 5.0);
   // The run's clock sets the epoch.
   assert_int_equal(static_cast<int>(agent.peer2->publish(sim_clock(5, 200, 10.0))), 0);
   const dfcov_msg_AgentStatus on_epoch = status_from(agent, 10.0);
@@ -116,6 +118,45 @@ void monotonic_keeps_to_its_runs_epoch(void** /*state*/) {
   assert_int_equal(static_cast<int>(agent.peer2->publish(sim_clock(5, 300, at_s))), 0);
   assert_true(status_from(agent, at_s).time_s < at_s + 2.0);
   loop.shutdown();
+}
+
+// The clock of a real-time run carries the simulator host's monotonic epoch: an agent that takes
+// it late reads the host's time, not the clock's stamp. Here the step of time 10.0 was sent
+// 0.8 s before the agent took it; with the stamp alone its time would start at 10.0. An epoch
+// that disagrees with the stamp by more than kClockJump_s is another host's, and is not used.
+void a_late_clock_reads_the_simulator_hosts_time(void** /*state*/) {
+  for (const double epoch_says_s : {10.8, 50.0}) {
+    AgentSettings settings = rig_settings(dfcov::test::private_domain_id(), ClockKind::monotonic, 0);
+    settings.time.run_id = 5;
+    MonotonicAgent agent;
+    assert_true(agent.start(settings));
+    dfcov_msg_SimClock clock = sim_clock(5, 200, 10.0);
+    clock.monotonic_epoch_ns = static_cast<std::int64_t>((agent.now_s - epoch_says_s) * 1e9);
+    assert_int_equal(static_cast<int>(agent.peer2->publish(clock)), 0);
+    const double t_s = status_from(agent, 10.0).time_s;
+    if (epoch_says_s < 20.0) {
+      assert_true(t_s >= 10.8 - 1e-6 && t_s < 12.0);
+    } else {
+      assert_true(t_s >= 10.0 && t_s < 10.8);
+    }
+    agent.loop->shutdown();
+  }
+}
+
+// dfsim starts its agents seconds apart and the run's time at 0 once all have joined. An agent
+// that has counted 10 s before its run's first clock takes the run's time: were its count ahead,
+// time (which never goes back) would stand still for 10 s and every stamp read as from the future.
+void an_agent_started_early_takes_the_runs_time(void** /*state*/) {
+  AgentSettings settings = rig_settings(dfcov::test::private_domain_id(), ClockKind::monotonic, 0);
+  settings.time.run_id = 5;
+  MonotonicAgent agent;
+  assert_true(agent.start(settings));
+  const double started_s = agent.now_s;
+  while (agent.now_s < started_s + 10.0) agent.tick();
+  assert_int_equal(static_cast<int>(agent.peer2->publish(sim_clock(5, 1, 0.05))), 0);
+  const dfcov_msg_AgentStatus on_clock = status_from(agent, 0.05);
+  assert_true(on_clock.time_s >= 0.05 && on_clock.time_s < 2.0);
+  agent.loop->shutdown();
 }
 
 void wall_clock_robot_holds_until_its_clock_is_trusted(void** /*state*/) {
@@ -201,6 +242,8 @@ int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(lockstep_follows_only_its_runs_clock),
       cmocka_unit_test(monotonic_keeps_to_its_runs_epoch),
+      cmocka_unit_test(a_late_clock_reads_the_simulator_hosts_time),
+      cmocka_unit_test(an_agent_started_early_takes_the_runs_time),
       cmocka_unit_test(wall_clock_robot_holds_until_its_clock_is_trusted),
       cmocka_unit_test(clock_check_off_drives_on_an_unknown_clock),
       cmocka_unit_test(a_mission_id_far_ahead_is_refused),

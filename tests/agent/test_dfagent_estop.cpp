@@ -99,7 +99,7 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
     if (action.start_step == 0) action.start_step = k + 10;
     while (k + 1 < action.start_step) {
       ++k;
-      assert_int_equal(static_cast<int>(sim->publish(dfcov_msg_SimClock{0, k, k * kPeriod_s, kPeriod_s, 0})), 0);
+      assert_int_equal(static_cast<int>(sim->publish(dfcov_msg_SimClock{0, k, k * kPeriod_s, kPeriod_s, 0, 0})), 0);
       assert_true(dfcov::test::wait_until([&] { return last_done >= k; }, drain, 0.0005));
     }
     const std::string who = action.args;
@@ -114,7 +114,7 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
     while (!estop.exited(action.exit_status)) {
       ++k;
       assert_true(k < kSteps);
-      assert_int_equal(static_cast<int>(sim->publish(dfcov_msg_SimClock{0, k, k * kPeriod_s, kPeriod_s, 0})), 0);
+      assert_int_equal(static_cast<int>(sim->publish(dfcov_msg_SimClock{0, k, k * kPeriod_s, kPeriod_s, 0, 0})), 0);
       assert_true(dfcov::test::wait_until([&] { return last_done >= k; }, drain, 0.0005));
       std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the agent's pace: a robot's, not a test's
     }

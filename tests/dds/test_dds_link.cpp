@@ -414,7 +414,7 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
   for (std::uint64_t step = 1; step <= kSteps; ++step) {
     world->hold_wakes();
     (void)world->publish(dfcov_msg_MocapPose{1, 0.05 * step, 1.0, 2.0, 0.5});
-    (void)world->publish(dfcov_msg_SimClock{0, step, 0.05 * step, 0.05, 0});
+    (void)world->publish(dfcov_msg_SimClock{0, step, 0.05 * step, 0.05, 0, 0});
     world->release_wakes();
     dfcov_msg_SimClock clock{};
     bool got = false;

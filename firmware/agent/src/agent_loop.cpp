@@ -243,13 +243,28 @@ double AgentLoop::monotonic_time_s(double now_s) {
       continue;
     }
     has_clock_ = true;
-    clock_time_s_ = clock.time_s;
+    // On the simulator's host every process reads one CLOCK_MONOTONIC, so the epoch puts every
+    // agent on the same time. Without it each would count from when it took its clock, late by
+    // its own delivery delay, and their stamps would disagree by the difference: under load
+    // fresh poses read as from the future and old ones as younger than they are. An epoch that
+    // disagrees with the clock's own time by more than kClockJump_s is another host's clock.
+    const double epoch_time_s = now_s - 1e-9 * static_cast<double>(clock.monotonic_epoch_ns);
+    const bool epoch_usable = clock.monotonic_epoch_ns > 0 && std::fabs(epoch_time_s - clock.time_s) <= kClockJump_s;
+    clock_time_s_ = epoch_usable ? epoch_time_s : clock.time_s;
     clock_arrival_s_ = now_s;
   }
   // The wall clock is every robot's already. On the simulator's time base: its epoch when there
-  // is one, so every agent's stamps compare; else our own.
-  double t_s = wall ? now_s : has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_) : now_s - first_now_s_;
-  if (t_s < last_t_s_) t_s = last_t_s_;  // a SimClock behind our extrapolation: time does not go back
+  // is one, so every agent's stamps compare; else our own. dfsim starts its agents seconds
+  // apart and the run's time at 0 after the last has joined, so a count from our first tick
+  // would be ahead of the run's: our time would stand still (it never goes back) and our stamps
+  // read as from the future, for as long as we started early. Below 0, the first clock only
+  // moves it forward.
+  const double pre_clock_lead_s = settings_.time.run_id != 0 ? kPreClockLead_s : 0.0;
+  double t_s = wall        ? now_s
+               : has_clock_ ? clock_time_s_ + (now_s - clock_arrival_s_)
+                            : now_s - first_now_s_ - pre_clock_lead_s;
+  // A SimClock behind our extrapolation: time does not go back (from our first tick on).
+  if (counters_.ticks > 0 && t_s < last_t_s_) t_s = last_t_s_;
   return t_s;
 }
 
@@ -394,6 +409,20 @@ void AgentLoop::tick(double t_s, std::uint64_t step, bool lockstep) {
   link_.release_wakes();
 }
 
+// A claim changes only when the agent switches, and a receiver keeps one for
+// claim_timeout_s: sent on every change, and repeated four times per timeout so a receiver
+// never forgets a claim that still holds. Sent every tick, it was a reliable sample to every
+// neighbour each period, about a fifth of the team's traffic, carrying nothing new.
+void AgentLoop::publish_claim_if_due(const dfcov_msg_WaypointClaim& claim, double t_s) {
+  const double repeat_s = 0.25 * settings_.robot.switching.claim_timeout_s;
+  const bool moved = claim.x_m != last_claim_.x_m || claim.y_m != last_claim_.y_m;
+  const bool changed = !claim_sent_ || claim.active != last_claim_.active || (claim.active && moved);
+  if (!changed && t_s - last_claim_.time_s < repeat_s) return;
+  publish(claim);
+  last_claim_ = claim;
+  claim_sent_ = true;
+}
+
 void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   dfcov_msg_AgentPose pose{};
   pose.agent_id = settings_.agent_id;
@@ -410,7 +439,7 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
       to_msg(tile_, tile_msg_);
       publish(tile_msg_);
     }
-    publish(to_msg(controller_.own_claim()));
+    publish_claim_if_due(to_msg(controller_.own_claim()), t_s);
   }
   if (state_due_) publish(to_msg(controller_.connectivity_message()));
   faults_ = tick_faults_;

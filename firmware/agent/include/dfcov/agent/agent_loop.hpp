@@ -102,6 +102,10 @@ class AgentLoop {
   bool clock_trusted() const { return clock_trusted_; }
   // Monotonic, simulator time base: a SimClock this far from our own count is ignored.
   static constexpr double kClockJump_s = 1.0;
+  // Monotonic, simulator time base, in a dfsim run (time.run_id set): before the run's first
+  // SimClock our own count starts this far below 0, so that the run's clock, which starts at 0
+  // once every agent has joined, moves our time forward (docs/time-base.md).
+  static constexpr double kPreClockLead_s = 1000.0;
   std::int64_t worst_cycle_ns() const { return worst_cycle_ns_; }
 
   // Orderly stop frames for the drives (when there is a base), then the DDS link. Idempotent.
@@ -152,6 +156,7 @@ class AgentLoop {
   // mode carries out as the drives' hold, not as a zero wrench.
   void act(const ctrl::Command& command, double t_s, bool hold);
   void tell(double t_s, const ctrl::TickReport& report);
+  void publish_claim_if_due(const dfcov_msg_WaypointClaim& claim, double t_s);
   template <typename T>
   void publish(const T& message);
   bool update_team_heard();
@@ -220,6 +225,8 @@ class AgentLoop {
   dfcov_msg_Mission mission_msg_{};
   dfcov_msg_DensityTile density_msg_{};
   dfcov_msg_CoverageTile tile_msg_{};
+  dfcov_msg_WaypointClaim last_claim_{};  // the last claim published
+  bool claim_sent_ = false;
   ctrl::CoverageTile tile_{};
   dfcov_msg_ProximityScan scan_msg_{};
   ctrl::ProximityScan scan_{};
