@@ -7,7 +7,7 @@ add_library(dfcov_dds_link STATIC
   src/topics.cpp
   src/partitions.cpp
   src/writer_partition.cpp
-  src/sensor_groups.cpp
+  src/partition_groups.cpp
 )
 target_include_directories(dfcov_dds_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

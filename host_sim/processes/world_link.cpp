@@ -14,7 +14,8 @@ constexpr double kFlushTimeout_s = 1.0;
 WorldLink::WorldLink() : link_(std::make_unique<dds::DdsLink>()) {}
 WorldLink::~WorldLink() { stop(); }
 
-std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id, const std::vector<std::uint16_t>& agent_ids) {
+std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id,
+                             const std::vector<std::uint16_t>& agent_ids) {
   run_id_ = run_id;
   dds::LinkConfig config;
   config.agent_id = 0;  // the world writes no agent-keyed topic of its own
@@ -25,7 +26,10 @@ std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id, cons
                                       Topic::agent_descriptor, Topic::connectivity_state);
   config.own_sensor_data_only = false;
   for (const std::uint16_t id : agent_ids) {
-    if (!config.add_sensor_target(id)) return "DDS link: more than " + std::to_string(dds::kMaxSensorTargets) + " agents, or agent " + std::to_string(id) + " twice";
+    if (!config.add_sensor_target(id)) {
+      return "DDS link: more than " + std::to_string(dds::kMaxSensorTargets) + " agents, or agent " +
+             std::to_string(id) + " twice";
+    }
   }
   // The world waits for the agents' StepDone, at the join for their descriptors, and between
   // a step's consensus rounds for their states.

@@ -19,7 +19,8 @@ class WorldLink {
 
   // Empty on success, else what failed. Every SimClock goes out with `run_id`.
   // agent_ids: the robots the world sends motion-capture fixes and scans to.
-  std::string start(std::uint32_t domain_id, std::uint64_t run_id, const std::vector<std::uint16_t>& agent_ids);
+  std::string start(std::uint32_t domain_id, std::uint64_t run_id,
+                    const std::vector<std::uint16_t>& agent_ids);
   void stop();
 
   // Each returns false when the link refused the message or did not get it written in time.

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "dfcov/dds/detail/partition_groups.hpp"
 #include "dfcov/dds/partitions.hpp"
 
 namespace dfcov::dds {
@@ -146,15 +147,8 @@ Status DdsLink::start(const LinkConfig& config) {
 }
 
 dds_return_t DdsLink::create_agent_groups(const LinkConfig& config) {
-  const std::string own = agent_partition(config.agent_id);
-  const char* own_names[] = {own.c_str()};
-  const char* every_names[] = {kAgentPartitionPattern};
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_partition(qos, 1, own_names);
-  agent_publisher_ = dds_create_publisher(participant_, qos, nullptr);
-  dds_qset_partition(qos, 1, every_names);
-  agent_subscriber_ = dds_create_subscriber(participant_, qos, nullptr);
-  dds_delete_qos(qos);
+  agent_publisher_ = detail::create_publisher_in(participant_, agent_partition(config.agent_id).c_str());
+  agent_subscriber_ = detail::create_subscriber_in(participant_, kAgentPartitionPattern);
   if (agent_publisher_ < 0) return agent_publisher_;
   if (agent_subscriber_ < 0) return agent_subscriber_;
   return DDS_RETCODE_OK;

@@ -12,6 +12,7 @@
 #include "dfcov/dds/mailbox.hpp"
 #include "dfcov/dds/message_traits.hpp"
 #include "dfcov/dds/resource_limits.hpp"
+#include "dfcov/dds/detail/partition_groups.hpp"
 #include "dfcov/dds/detail/writer_claims.hpp"
 #include "dfcov/dds/detail/writer_partitions.hpp"
 
@@ -24,10 +25,6 @@ dds_qos_t* make_topic_qos(Topic topic);
 // instance) and the latest tile at each place of the map.
 dds_qos_t* make_reader_qos(Topic topic);
 bool has_liveness_deadline(Topic topic);
-// Parents of the sensor topics' entities (partitions.hpp): a publisher whose writers reach
-// robot `id` only, and a subscriber to the link's own robot's data or to every robot's.
-dds_entity_t create_sensor_publisher(dds_entity_t participant, std::uint16_t id);
-dds_entity_t create_sensor_subscriber(dds_entity_t participant, bool own_only, std::uint16_t own_id);
 
 // The key of the instance an `own` topic's writer registers at start.
 inline void set_own_id(dfcov_msg_AgentPose& m, std::uint16_t id) { m.agent_id = id; }

@@ -1,7 +1,7 @@
-// The publishers and subscribers that carry sensor data to one robot only (partitions.hpp).
+#include "dfcov/dds/detail/partition_groups.hpp"
+
 #include <string>
 
-#include "dfcov/dds/detail/channel.hpp"
 #include "dfcov/dds/partitions.hpp"
 
 namespace dfcov::dds::detail {
@@ -19,13 +19,21 @@ dds_entity_t create_in_partition(dds_entity_t participant, const char* partition
 
 }  // namespace
 
+dds_entity_t create_publisher_in(dds_entity_t participant, const char* partition) {
+  return create_in_partition(participant, partition, true);
+}
+
+dds_entity_t create_subscriber_in(dds_entity_t participant, const char* partition) {
+  return create_in_partition(participant, partition, false);
+}
+
 dds_entity_t create_sensor_publisher(dds_entity_t participant, std::uint16_t id) {
-  return create_in_partition(participant, sensor_partition(id).c_str(), true);
+  return create_publisher_in(participant, sensor_partition(id).c_str());
 }
 
 dds_entity_t create_sensor_subscriber(dds_entity_t participant, bool own_only, std::uint16_t own_id) {
   const std::string own = sensor_partition(own_id);
-  return create_in_partition(participant, own_only ? own.c_str() : kSensorPartitionPattern, false);
+  return create_subscriber_in(participant, own_only ? own.c_str() : kSensorPartitionPattern);
 }
 
 }  // namespace dfcov::dds::detail
