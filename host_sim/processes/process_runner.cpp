@@ -38,6 +38,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::vector<std::uint16_t> agent_ids_of(const Scenario& scenario) {
+  std::vector<std::uint16_t> ids;
+  for (const AgentSpec& spec : scenario.agents) ids.push_back(spec.config.id);
+  return ids;
+}
+
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_interrupt(int) { g_interrupted = 1; }
 
@@ -198,9 +204,7 @@ std::string World::prepare() {
     }
   }
   result_.run_id = draw_run_id();
-  std::vector<std::uint16_t> agent_ids;
-  for (const AgentSpec& spec : scenario_.agents) agent_ids.push_back(spec.config.id);
-  if (const std::string e = link_.start(domain, result_.run_id, agent_ids); !e.empty()) return e;
+  if (const std::string e = link_.start(domain, result_.run_id, agent_ids_of(scenario_)); !e.empty()) return e;
   mission_ = scenario_.mission;
   raster_ = scenario_.density_raster;
   if (const std::string e = publish_mission(mission_id_, mission_, raster_); !e.empty()) return e;
@@ -499,7 +503,7 @@ std::string World::run(const ProgressFn& progress) {
   log_.inside_view = false;
   // Every StepDone carries its tick's price; a real-time run has no StepDone.
   log_.energy_known = !options_.realtime;
-  for (const AgentSpec& spec : scenario_.agents) log_.agent_ids.push_back(spec.config.id);
+  log_.agent_ids = agent_ids_of(scenario_);
   log_.controller_errors.assign(scenario_.agents.size(), 0);
   recorder_ = std::make_unique<StepRecorder>(scenario_, log_);
 
@@ -617,9 +621,7 @@ ProcessResult run_processes(const Scenario& scenario, const ProcessRunOptions& o
   InterruptGuard interrupts;
   result.secure = !options.secure_pki_dir.empty();
   if (result.secure) {
-    std::vector<std::uint16_t> ids;
-    for (const AgentSpec& spec : scenario.agents) ids.push_back(spec.config.id);
-    std::string e = check_pki(options.secure_pki_dir, ids);
+    std::string e = check_pki(options.secure_pki_dir, agent_ids_of(scenario));
     if (e.empty()) {
       e = enter_secure_mode(options.secure_pki_dir,
                             options.secure_config.empty() ? default_secure_config() : options.secure_config);
