@@ -6,6 +6,9 @@
 #   - otherwise inside user-mode Linux (Debian's user-mode-linux), which has the CAN modules,
 #     mounts the host filesystem and runs the command unchanged.
 # Never skips: if neither works, the command fails. DFCOV_CAN_RUNNER=native|uml forces a way.
+# Inside user-mode Linux, every clock read would be a system call (it has no working vDSO): the
+# command's processes get scripts/lib/uml-clock.c preloaded, which reads the clock in user space
+# as a native kernel's vDSO does (docs/processes.md). DFCOV_UML_CLOCK=kernel leaves it out.
 # Usage: run-with-vcan.sh COMMAND [ARG ...]   (exit status is the command's)
 set -uo pipefail
 
@@ -39,6 +42,15 @@ run_uml() {
   local work
   work=$(mktemp -d "${TMPDIR:-/tmp}/dfcov-uml.XXXXXX")
   export -p > "$work/env.sh"
+  local preload=""
+  if [ "${DFCOV_UML_CLOCK:-user}" != kernel ] && [ "$(uname -m)" = x86_64 ]; then
+    if cc -O2 -shared -fPIC -o "$work/uml-clock.so" "$(dirname "${BASH_SOURCE[0]}")/lib/uml-clock.c" 2>"$work/cc.log"; then
+      preload="$work/uml-clock.so"
+    else
+      echo "run_with_vcan: could not build the user-space clock (every clock read stays a system call):" >&2
+      cat "$work/cc.log" >&2
+    fi
+  fi
   printf '%q ' "$@" > "$work/command"
   cat > "$work/init" <<INIT
 #!/bin/bash
@@ -54,6 +66,7 @@ for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko driver
 done
 source "$work/env.sh"
 export DFCOV_VCAN_PREFIX=vcan DFCOV_CAN_RUNNER_USED=uml
+[ -n "$preload" ] && export LD_PRELOAD="$preload\${LD_PRELOAD:+:\$LD_PRELOAD}"
 for ((i = 0; i < $count; i++)); do ip link add dev vcan\$i type vcan && ip link set vcan\$i up; done
 cd "$PWD"
 eval "\$(cat "$work/command")"

@@ -35,3 +35,16 @@ dfcov_add_vcan_test(NAME test_can_faults SOURCES test_can_faults.cpp
                     LIBS dfcov_socketcan dfcov_runtime INTERFACES 1)
 target_compile_definitions(test_can_faults PRIVATE DFCOV_DFDRIVES_PATH="$<TARGET_FILE:dfdrives>")
 add_dependencies(test_can_faults dfdrives)
+
+# The user-space clock scripts/run-with-vcan.sh preloads inside user-mode Linux
+# (docs/processes.md), preloaded into a test program and run through the script like the tests
+# above. x86-64 only (the time-stamp counter), and never beside a sanitizer's runtime, which must
+# be the first library loaded.
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "x86_64" AND NOT CMAKE_CROSSCOMPILING AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  find_package(Threads REQUIRED)
+  add_library(dfcov_uml_clock MODULE ${PROJECT_SOURCE_DIR}/scripts/lib/uml-clock.c)
+  target_compile_options(dfcov_uml_clock PRIVATE -Wall -Wextra -Werror)
+  dfcov_add_vcan_test(NAME test_uml_clock SOURCES test_uml_clock.cpp LIBS dfcov_common ${CMAKE_DL_LIBS} Threads::Threads INTERFACES 1)
+  add_dependencies(test_uml_clock dfcov_uml_clock)
+  set_property(TEST test_uml_clock APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:dfcov_uml_clock>")
+endif()
