@@ -16,7 +16,7 @@ dfcov_restricted(dfcov_agent_core)
 
 # Needs dfcov.h (the generated DDS types); ordinary C++.
 add_library(dfcov_agent_io STATIC src/conversions.cpp src/connectivity_conversions.cpp src/scan_conversions.cpp
-                           src/mission_decoder.cpp src/drive_status.cpp)
+                           src/mission_decoder.cpp src/drive_status.cpp src/status_news.cpp)
 target_link_libraries(dfcov_agent_io PUBLIC dfcov_agent_core dfcov_idl)
 dfcov_warnings(dfcov_agent_io)
 

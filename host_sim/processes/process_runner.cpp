@@ -87,7 +87,7 @@ struct WorldAgent {
   double energy = 0.0;
   double step_power = 0.0;
   std::unique_ptr<AgentProcess> process;
-  std::string mode = "stopped";  // until its first AgentPose
+  std::string mode = "stopped";  // until its first AgentStatus
   std::int64_t last_step_done = -1;
   bool described = false;
   bool killed_by_fault = false;
@@ -125,7 +125,7 @@ std::uint64_t draw_run_id() {
   return id == 0 ? 1 : id;
 }
 
-const char* pose_mode_name(std::uint8_t mode) {
+const char* mode_octet_name(std::uint8_t mode) {
   return mode <= static_cast<std::uint8_t>(ctrl::Mode::idle) ? ctrl::mode_name(static_cast<ctrl::Mode>(mode))
                                                               : "unknown";
 }
@@ -300,12 +300,6 @@ void World::take_agent_messages() {
       a.step_power = std::isfinite(done.input_power) && done.input_power >= 0.0 ? done.input_power : 0.0;
     }
   }
-  dfcov_msg_AgentPose pose{};
-  while (link.take(pose)) {
-    const auto it = index_of_.find(pose.agent_id);
-    if (it == index_of_.end() || agents_[it->second].outcome.dead) continue;
-    agents_[it->second].mode = pose_mode_name(pose.mode);
-  }
   dfcov_msg_AgentDescriptor descriptor{};
   while (link.take(descriptor)) {
     const auto it = index_of_.find(descriptor.agent_id);
@@ -316,6 +310,9 @@ void World::take_agent_messages() {
     const auto it = index_of_.find(status.agent_id);
     if (it == index_of_.end()) continue;
     log_.controller_errors[it->second] = status.controller_errors;
+    // The mode as the status tells it, which the agent sends in the same tick as its pose: the
+    // world reads no AgentPose (5 datagrams a step fewer with the thesis team).
+    if (!agents_[it->second].outcome.dead) agents_[it->second].mode = mode_octet_name(status.mode);
     AgentOutcome& outcome = agents_[it->second].outcome;
     outcome.scans_used = status.scans_used;
     outcome.loop_overruns = status.loop_overruns;

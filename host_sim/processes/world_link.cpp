@@ -22,7 +22,8 @@ std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id,
   config.domain_id = domain_id;
   config.publishes = dds::topic_mask(Topic::sim_clock, Topic::mocap_pose, Topic::proximity_scan, Topic::mission,
                                       Topic::density_tile);
-  config.subscribes = dds::topic_mask(Topic::agent_pose, Topic::agent_status, Topic::step_done,
+  // No AgentPose: the plant knows where each robot is, and AgentStatus carries its mode.
+  config.subscribes = dds::topic_mask(Topic::agent_status, Topic::step_done,
                                       Topic::agent_descriptor, Topic::connectivity_state);
   config.own_sensor_data_only = false;
   for (const std::uint16_t id : agent_ids) {
@@ -34,6 +35,8 @@ std::string WorldLink::start(std::uint32_t domain_id, std::uint64_t run_id,
   // The world waits for the agents' StepDone, at the join for their descriptors, and between
   // a step's consensus rounds for their states.
   config.wake_on = dds::topic_mask(Topic::step_done, Topic::agent_descriptor, Topic::connectivity_state);
+  // AgentStatus waits in its reader for the round a StepDone wakes.
+  config.io_wakes_on = config.wake_on;
   if (const Status s = link_->start(config); !is_ok(s)) {
     return std::string("DDS link: ") + status_name(s) + " (Cyclone " + std::to_string(link_->last_dds_error()) + ")";
   }

@@ -42,7 +42,7 @@ if(TARGET dfcov_agent_core)
                            LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_agent_holds SOURCES test_agent_holds.cpp LIBS dfcov_agent_loop)
   dfcov_add_agent_dds_test(NAME test_agent_time_base SOURCES test_agent_time_base.cpp LIBS dfcov_agent_loop)
-  dfcov_add_agent_dds_test(NAME test_agent_claims SOURCES test_agent_claims.cpp LIBS dfcov_agent_loop)
+  dfcov_add_agent_dds_test(NAME test_agent_cadence SOURCES test_agent_cadence.cpp LIBS dfcov_agent_loop)
   # The loop tests above run in the cross build under qemu too (the loop and its DDS link on the
   # target's libddsc). The process tests are native only: under qemu a test cannot start the
   # aarch64 dfagent as its child (the kernel runs a foreign ELF only through binfmt_misc, which a

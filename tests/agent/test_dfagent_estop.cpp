@@ -69,6 +69,7 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
 
   std::map<std::uint64_t, StepSeen> seen;
   std::uint64_t last_done = 0;
+  std::uint64_t last_status_step = 0;
   bool ready = false;
   auto drain = [&] {
     dfcov_msg_StepDone done{};
@@ -83,6 +84,7 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
       const auto step = static_cast<std::uint64_t>(std::llround(status.time_s / kPeriod_s));
       seen[step].faults = status.faults;
       seen[step].has_status = true;
+      last_status_step = std::max(last_status_step, step);
     }
   };
   assert_true(dfcov::test::wait_until([&] { return ready; }, drain));
@@ -123,7 +125,8 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
                 static_cast<unsigned long long>(k), static_cast<unsigned long long>(action.start_step),
                 estop.output().c_str());
   }
-  (void)dfcov::test::wait_until([&] { return seen[k].has_status; }, drain);
+  // The last repeat of the status (every 0.25 s: five steps) before the agent is stopped.
+  (void)dfcov::test::wait_until([&] { return last_status_step + 5 >= k; }, drain);
   agent.signal(SIGTERM);
   assert_int_equal(agent.wait(), 0);
   const std::string output = agent.output();
@@ -138,14 +141,17 @@ void an_estop_holds_the_robot_until_released(void** /*state*/) {
   assert_int_equal(actions[2].exit_status, 0);
   assert_int_equal(actions[3].exit_status, 1);
   assert_int_equal(actions[4].exit_status, 0);
-  // The held steps: from the first with the fault bit to the last; the robot never moves there,
-  // they lie between our stop and the release of everybody's, and ours released alone did not end it.
+  // The held steps: from the first status with the fault bit to the step before the first
+  // status without it after that (a status goes out on every change of its faults, and between
+  // changes only now and then); the robot never moves there, they lie between our stop and the
+  // release of everybody's, and ours released alone did not end it.
   std::uint64_t first_held = 0;
   std::uint64_t last_held = 0;
   for (const auto& [step, s] : seen) {
-    if (!s.has_status || (s.faults & dfcov::agent::kFaultEStop) == 0) continue;
-    if (first_held == 0) first_held = step;
-    last_held = step;
+    if (!s.has_status) continue;
+    const bool held = (s.faults & dfcov::agent::kFaultEStop) != 0;
+    if (held && first_held == 0) first_held = step;
+    if (!held && first_held != 0 && last_held == 0) last_held = step - 1;
   }
   std::printf("held from step %llu to %llu; exit line: %s\n", static_cast<unsigned long long>(first_held),
               static_cast<unsigned long long>(last_held), output.c_str());

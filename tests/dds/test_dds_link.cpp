@@ -438,6 +438,65 @@ void arrival_wakes_for_the_clock_with_its_fix_delivered_first(void** /*state*/) 
   world->stop();
 }
 
+// A reader outside io_wakes_on does not wake the I/O thread: its samples wait for the next
+// round, and the round a clock wakes delivers them with it. Two agents hear the same 20 poses,
+// 2 ms apart; the one that wakes on everything (the default) wakes for most of them.
+void a_topic_that_wakes_nobody_waits_for_the_next_round(void** /*state*/) {
+  auto world = started_link(0, topic_mask(Topic::sim_clock, Topic::agent_pose), 0);
+  auto lazy = std::make_unique<DdsLink>();
+  LinkConfig config;
+  config.agent_id = 1;
+  config.domain_id = dfcov::test::private_domain_id();
+  config.subscribes = topic_mask(Topic::sim_clock, Topic::agent_pose);
+  config.wake_on = topic_mask(Topic::sim_clock);
+  config.io_wakes_on = config.wake_on;
+  assert_int_equal(static_cast<int>(lazy->start(config)), 0);
+  auto eager = started_link(2, 0, topic_mask(Topic::sim_clock, Topic::agent_pose), topic_mask(Topic::sim_clock));
+  std::uint64_t step = 0;
+  auto clock_reaches_both = [&] {
+    ++step;
+    const std::uint64_t lazy_seen = lazy->arrivals();
+    const std::uint64_t eager_seen = eager->arrivals();
+    (void)world->publish(dfcov_msg_SimClock{0, step, 0.05 * static_cast<double>(step), 0.05, 0, 0});
+    return lazy->wait_arrival(lazy_seen, 500'000'000) && eager->wait_arrival(eager_seen, 500'000'000);
+  };
+  // Matched: a clock reaches both, and a pose does (the lazy link's after the next clock).
+  dfcov_msg_AgentPose pose{};
+  pose.agent_id = 0;
+  assert_true(wait_until([&] { return clock_reaches_both(); }, [] {}));
+  assert_true(wait_until([&] { return eager->pending<dfcov_msg_AgentPose>() > 0; }, [&] { (void)world->publish(pose); }));
+  assert_true(clock_reaches_both());
+  dfcov_msg_SimClock clock{};
+  while (lazy->take(clock) || lazy->take(pose) || eager->take(clock) || eager->take(pose)) {
+  }
+
+  constexpr int kPoses = 20;
+  const std::uint64_t lazy_wakeups = lazy->io_wakeups();
+  const std::uint64_t eager_wakeups = eager->io_wakeups();
+  for (int i = 1; i <= kPoses; ++i) {
+    pose.time_s = i;
+    assert_int_equal(static_cast<int>(world->publish(pose)), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const std::uint64_t lazy_woke = lazy->io_wakeups() - lazy_wakeups;
+  const std::uint64_t eager_woke = eager->io_wakeups() - eager_wakeups;
+  assert_true(clock_reaches_both());
+  double lazy_newest_s = 0.0;
+  while (lazy->take(pose)) lazy_newest_s = std::max(lazy_newest_s, pose.time_s);
+  std::printf("I/O wake-ups for %d poses: %llu (wakes on the clock only), %llu (on everything); newest pose "
+              "after the clock %.0f\n",
+              kPoses, static_cast<unsigned long long>(lazy_woke), static_cast<unsigned long long>(eager_woke),
+              lazy_newest_s);
+  // The lazy link's only wake-up in those 50 ms can be its 100 ms idle timeout.
+  assert_true(lazy_woke <= 1);
+  assert_true(eager_woke >= kPoses / 2);
+  assert_true(lazy_newest_s == kPoses);
+  lazy->stop();
+  eager->stop();
+  world->stop();
+}
+
 // The simulator's sweep reaches its agent only, with "no return" (+inf) and the maximum range
 // as they were written. Another agent's sweep is not even sent to it (its sensor partition),
 // while a reader of every agent's sensor data (the simulator's tools) gets both.
@@ -650,6 +709,7 @@ int main() {
       cmocka_unit_test(missions_beyond_any_instance_limit_keep_flowing),
       cmocka_unit_test(full_inbox_drops_the_oldest_and_counts),
       cmocka_unit_test(arrival_wakes_for_the_clock_with_its_fix_delivered_first),
+      cmocka_unit_test(a_topic_that_wakes_nobody_waits_for_the_next_round),
       cmocka_unit_test(a_scan_reaches_its_agent_with_no_return_intact),
       cmocka_unit_test(sensor_targets_are_listed_once_and_bounded),
       cmocka_unit_test(mailbox_keeps_the_newest_in_order),

@@ -240,7 +240,8 @@ void the_console_stops_and_releases_real_robots(void** /*state*/) {
   wire.clear_stopped();
   wire.listen_for(1.5);
   assert_true(wire.bit_is(1, true) && wire.bit_is(2, true));
-  assert_true(wire.stopped_statuses(1) > 5 && wire.stopped_statuses(2) > 5);
+  // Every status of the 1.5 s says stopped: with nothing new, one per 0.25 s (status_news.hpp).
+  assert_true(wire.stopped_statuses(1) >= 5 && wire.stopped_statuses(2) >= 5);
   const std::string out = launcher.output();
   std::printf("%s", out.c_str());
   robot1.signal(SIGTERM);

@@ -7,6 +7,7 @@
 #include "dfcov/agent/consensus_rounds.hpp"
 #include "dfcov/agent/drive_status.hpp"
 #include "dfcov/agent/fault_bits.hpp"
+#include "dfcov/agent/status_news.hpp"
 #include "dfcov/controller/decide/motion_model.hpp"
 #include "dfcov/controller/estimate/coverage_tile.hpp"
 #include "dfcov/dds/resource_limits.hpp"
@@ -86,6 +87,9 @@ Status AgentLoop::setup(const AgentSettings& settings) {
   link_config.own_sensor_data_only = true;
   // What a lockstep agent waits for: the next step, or (before it joins) its mission.
   link_config.wake_on = dds::topic_mask(dds::Topic::sim_clock, dds::Topic::mission, dds::Topic::density_tile);
+  // Lockstep: the team's samples are taken in the round the clock wakes, as they would be had
+  // each woken the I/O thread on arrival. On a timer the inputs stay as fresh as they come.
+  if (settings.clock == ClockKind::lockstep) link_config.io_wakes_on = link_config.wake_on;
   s = link_.start(link_config);
   if (!is_ok(s)) return s;
   set_up_ = true;
@@ -423,6 +427,8 @@ void AgentLoop::publish_claim_if_due(const dfcov_msg_WaypointClaim& claim, doubl
   claim_sent_ = true;
 }
 
+static_assert(4.0 * kStatusRepeat_s <= dds::kLivenessDeadline_s, "a live robot's AgentStatus must beat its deadline");
+
 void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   dfcov_msg_AgentPose pose{};
   pose.agent_id = settings_.agent_id;
@@ -459,7 +465,17 @@ void AgentLoop::tell(double t_s, const ctrl::TickReport& report) {
   status.scans_used = static_cast<std::uint32_t>(counters_.scans_used);
   // Each drive's state and error, for an operator's monitor; none under ideal actuation.
   if (!settings_.can.ideal()) fill_drive_status(base_, status);
+  publish_status_if_due(status, t_s);
+}
+
+void AgentLoop::publish_status_if_due(const dfcov_msg_AgentStatus& status, double t_s) {
+  // 1 µs of slack: five 50 ms periods must count as 0.25 s whatever the rounding of the stamps.
+  constexpr double kSlack_s = 1e-6;
+  const bool due = t_s - last_status_.time_s >= kStatusRepeat_s - kSlack_s;
+  if (status_sent_ && !due && !status_has_news(status, last_status_)) return;
   publish(status);
+  last_status_ = status;
+  status_sent_ = true;
 }
 
 void AgentLoop::shutdown() {

@@ -132,6 +132,7 @@ Status DdsLink::start(const LinkConfig& config) {
     setup.publish = has_topic(config.publishes, topic);
     setup.subscribe = has_topic(config.subscribes, topic);
     setup.own_sensor_data_only = config.own_sensor_data_only;
+    setup.wakes_io = has_topic(config.io_wakes_on, topic);
     setup.sensor_targets = config.sensor_targets.data();
     setup.sensor_target_count = config.sensor_target_count;
     rc = channel(topic).open(setup);

@@ -157,6 +157,7 @@ class AgentLoop {
   void act(const ctrl::Command& command, double t_s, bool hold);
   void tell(double t_s, const ctrl::TickReport& report);
   void publish_claim_if_due(const dfcov_msg_WaypointClaim& claim, double t_s);
+  void publish_status_if_due(const dfcov_msg_AgentStatus& status, double t_s);
   template <typename T>
   void publish(const T& message);
   bool update_team_heard();
@@ -227,6 +228,8 @@ class AgentLoop {
   dfcov_msg_CoverageTile tile_msg_{};
   dfcov_msg_WaypointClaim last_claim_{};  // the last claim published
   bool claim_sent_ = false;
+  dfcov_msg_AgentStatus last_status_{};  // the last status published (status_news.hpp)
+  bool status_sent_ = false;
   ctrl::CoverageTile tile_{};
   dfcov_msg_ProximityScan scan_msg_{};
   ctrl::ProximityScan scan_{};

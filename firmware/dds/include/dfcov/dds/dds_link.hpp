@@ -55,6 +55,12 @@ struct LinkConfig {
   TopicMask subscribes = 0;
   bool own_sensor_data_only = true;  // MocapPose / ProximityScan about other agents are ignored
   TopicMask wake_on = 0;             // a round that delivers one of these ends wait_arrival()
+  // An arrival of one of these wakes the I/O thread at once. Any other waits in its reader for
+  // the next round: a publish, a waking arrival or the idle timeout (100 ms) starts one, and
+  // every round takes every reader. A lockstep agent needs nothing before its next SimClock, and
+  // each early wake-up is two futex calls and two context switches (dear under user-mode Linux):
+  // it wakes on what it waits for only. Default: every topic.
+  TopicMask io_wakes_on = ~TopicMask{0};
   // A publisher of sensor data (MocapPose, ProximityScan) gets one writer per robot listed
   // here, each in that robot's sensor partition (partitions.hpp); publishing sensor data about
   // an id not listed is refused (invalid_argument). Unused by a link that writes no sensor data.

@@ -55,6 +55,7 @@ struct ChannelSetup {
   bool publish = false;
   bool subscribe = false;
   bool own_sensor_data_only = true;
+  bool wakes_io = true;  // the reader's arrivals wake the I/O thread (LinkConfig::io_wakes_on)
   // Sensor topics: the robots a publisher writes to (LinkConfig::sensor_targets).
   const std::uint16_t* sensor_targets = nullptr;
   std::size_t sensor_target_count = 0;
@@ -133,11 +134,11 @@ class Channel final : public ChannelBase {
       reader_ = parent < 0 ? parent : dds_create_reader(parent, topic_, reader_qos, nullptr);
       dds_delete_qos(reader_qos);
       if (reader_ < 0) rc = reader_;
-      if (rc == DDS_RETCODE_OK) {
+      if (rc == DDS_RETCODE_OK && setup.wakes_io) {
         read_condition_ = dds_create_readcondition(reader_, DDS_ANY_STATE);
         if (read_condition_ < 0) rc = read_condition_;
+        if (rc == DDS_RETCODE_OK) rc = dds_waitset_attach(setup.waitset, read_condition_, 0);
       }
-      if (rc == DDS_RETCODE_OK) rc = dds_waitset_attach(setup.waitset, read_condition_, 0);
     }
     dds_delete_qos(qos);
     return rc;
