@@ -9,7 +9,7 @@
 #
 # Step 1 runs the thesis effective-coverage scenario (5 agents, 100 m square, 400 s simulated).
 # Inside user-mode Linux every system call is ~30× dearer than natively and that run takes
-# about 5 minutes on a 2-core machine (docs/benchmarks.md); DFCOV_DEMO_PROCESS_SCENARIO picks
+# about 2 minutes on a 2-core machine (docs/benchmarks.md); DFCOV_DEMO_PROCESS_SCENARIO picks
 # another scenario, e.g. scenarios/effective_coverage_small.toml (3 agents, 16 s, ~20 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
