@@ -8,7 +8,8 @@
 // dfcov::sim::run_in_process on it: every controller, the message bus, the ideal plant, the
 // ground truth and the metrics log, exactly as `dfsim run` does, but nothing is drawn or
 // written. One team step is one tick of every agent plus everything the runner does around
-// it; the wall time of a repetition is that of the whole run_in_process call (set-up included).
+// it; the wall time of a repetition is that of the whole run_in_process call, and the time per
+// team step leaves out its set-up (building the team, reported as setup_s).
 //
 // The loader reads only files, so the overrides are applied to the loaded Scenario: period_s
 // (and each agent's config.period_s, which the loader copied from it), duration_s = N·T, and
@@ -20,8 +21,8 @@
 //   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no bench_in_process --callgrind
 // The run is bracketed with CALLGRIND_START_INSTRUMENTATION / CALLGRIND_STOP_INSTRUMENTATION
 // (and collection toggled inside, as bench_controller.cpp does), and dumped once with the
-// description "bench_in_process/steps:N": divide that dump's total Ir by N for Ir per team step.
-// scripts/bench-baseline.sh --callgrind does this.
+// description "bench_in_process/steps:N". The dump includes the set-up, so Ir per team step is
+// (Ir of N steps − Ir of 1 step) / (N − 1); scripts/bench-baseline.sh --callgrind does this.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -197,6 +198,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<double> walls;
+  std::vector<double> setups;
   dfcov::sim::RunLog last;
   const std::string label = "bench_in_process/steps:" +
                             std::to_string(std::llround(scenario.duration_s / scenario.period_s));
@@ -223,6 +225,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     walls.push_back(std::chrono::duration<double>(stop - start).count());
+    setups.push_back(result.log.setup_wall_s);
     last = std::move(result.log);
   }
 #ifndef DFCOV_BENCH_CALLGRIND
@@ -231,7 +234,12 @@ int main(int argc, char** argv) {
 
   const std::int64_t steps = last.steps;
   const double wall_s = median(walls);
-  const double us_per_step = steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0;
+  // A team step's cost is that of the steps: building the five controllers (their fixed-size
+  // buffers are first touched then) is counted apart.
+  std::vector<double> stepping;
+  for (std::size_t i = 0; i < walls.size(); ++i) stepping.push_back(walls[i] - setups[i]);
+  const double setup_s = median(setups);
+  const double us_per_step = steps > 0 ? 1e6 * median(stepping) / static_cast<double>(steps) : 0.0;
   const double xi_final = last.metrics.empty() ? std::nan("") : last.metrics.back().xi_norm;
   const double xi_25 = xi_norm_at(last, 25.0, scenario.period_s);
   std::int64_t errors = 0;
@@ -244,7 +252,7 @@ int main(int argc, char** argv) {
                 json_string(scenario.source_path).c_str(), scenario.agents.size(), static_cast<long long>(steps),
                 scenario.period_s, last.simulated_s, scenario.log_every_steps, o.repetitions, wall_s);
     for (std::size_t i = 0; i < walls.size(); ++i) std::printf("%s%.6f", i == 0 ? "" : ", ", walls[i]);
-    std::printf("], \"us_per_step\": %.3f, \"xi_norm_final\": ", us_per_step);
+    std::printf("], \"setup_s\": %.6f, \"us_per_step\": %.3f, \"xi_norm_final\": ", setup_s, us_per_step);
     print_number_or_null(xi_final, true);
     std::printf(", \"xi_norm_25s\": ");
     print_number_or_null(xi_25, true);
@@ -261,7 +269,8 @@ int main(int argc, char** argv) {
     std::printf("; all:");
     for (double w : walls) std::printf(" %.3f", w);
   }
-  std::printf("\nper team step:   %.1f us\n", us_per_step);
+  std::printf("\nof which set-up: %.3f s (median; building the team)\n", setup_s);
+  std::printf("per team step:   %.1f us (the steps only)\n", us_per_step);
   std::printf("xi/xi0 at 25 s:  ");
   print_number_or_null(xi_25, false);
   std::printf("\nxi/xi0 at end:   ");

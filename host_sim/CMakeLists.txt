@@ -26,8 +26,9 @@ foreach(part html:kHtml css:kStyle js:kScript)
     COMMENT "Embedding report/page/page.${extension}")
   list(APPEND DFCOV_REPORT_PAGE_SOURCES ${output})
 endforeach()
-# estimate_gap.cpp's maxima are taken in any order (OpenMP's simd pragma only, no runtime).
-set_source_files_properties(runner/estimate_gap.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
+# estimate_gap.cpp's maxima and ground_truth.cpp's row sums are taken in any order (OpenMP's
+# simd pragma only, no runtime).
+set_source_files_properties(runner/estimate_gap.cpp world/ground_truth.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
 # A page file may be longer than the smallest string literal the standard promises (-Wpedantic).
 set_source_files_properties(${DFCOV_REPORT_PAGE_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 

@@ -5,7 +5,8 @@
 #
 #   scripts/bench-baseline.sh                    the thesis effective-coverage run at 10 ms, 10,000 steps
 #   scripts/bench-baseline.sh --callgrind        adds instructions per team step of the C++ run
-#                                                (valgrind, one more run: minutes)
+#                                                (valgrind: a run of one step and one of all,
+#                                                the difference over the steps; minutes)
 #   options: --scenario FILE (default scenarios/effective_coverage.toml), --period-s T (default
 #   0.01), --steps N (default 10000), --repetitions N (default 3: C++ and numpy run alternately
 #   N times each, medians reported), -h/--help.
@@ -30,7 +31,7 @@ while [ $# -gt 0 ]; do
     --period-s) period=${2:?--period-s needs a value}; shift ;;
     --steps) steps=${2:?--steps needs a value}; shift ;;
     --repetitions) repetitions=${2:?--repetitions needs a value}; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "unknown option: $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -77,20 +78,28 @@ echo "load:      $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) after the run" 
 ir_per_step=""
 if [ "$callgrind" = yes ]; then
   command -v valgrind >/dev/null || { echo "valgrind is not installed" >&2; exit 1; }
-  rm -f "$out"/callgrind.out*
   # Nothing is instrumented before the run starts (loading the scenario runs natively) and
   # nothing is collected outside it: bench_in_process brackets run_in_process and dumps once.
-  valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
-    --callgrind-out-file="$out/callgrind.out" \
-    "$bench" "$scenario" --period-s "$period" --steps "$steps" --callgrind >"$out/callgrind.log" 2>&1 ||
-    { tail -n 20 "$out/callgrind.log" >&2; exit 1; }
-  for dump in "$out"/callgrind.out*; do
-    name=$(sed -n 's/^desc: Trigger: Client Request: //p' "$dump")
-    case "$name" in bench_in_process/steps:*) ;; *) continue ;; esac
-    total=$(sed -n 's/^\(summary\|totals\): *//p' "$dump" | head -n1)
-    ir_per_step=$(echo "$total / ${name##*steps:}" | bc -l)
-  done
-  [ -n "$ir_per_step" ] || { echo "no callgrind dump of the run in $out" >&2; exit 1; }
+  # That call includes building the team, so a run of one step is measured too and taken off.
+  callgrind_total() {  # callgrind_total STEPS: total Ir of the bracketed run of STEPS steps
+    rm -f "$out"/callgrind.out*
+    valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
+      --callgrind-out-file="$out/callgrind.out" \
+      "$bench" "$scenario" --period-s "$period" --steps "$1" --callgrind >"$out/callgrind.log" 2>&1 ||
+      { tail -n 20 "$out/callgrind.log" >&2; return 1; }
+    for dump in "$out"/callgrind.out*; do
+      name=$(sed -n 's/^desc: Trigger: Client Request: //p' "$dump")
+      [ "$name" = "bench_in_process/steps:$1" ] || continue
+      sed -n 's/^\(summary\|totals\): *//p' "$dump" | head -n1
+      return 0
+    done
+    echo "no callgrind dump of the run in $out" >&2
+    return 1
+  }
+  [ "$steps" -ge 2 ] || { echo "--callgrind needs --steps of at least 2" >&2; exit 2; }
+  one=$(callgrind_total 1) || exit 1
+  all=$(callgrind_total "$steps") || exit 1
+  ir_per_step=$(echo "($all - $one) / ($steps - 1)" | bc -l)
 fi
 
 "$python" - "$out" "$ir_per_step" <<'EOF' | tee "$out/baseline.txt"

@@ -112,6 +112,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
   std::vector<double> estimated(scenario.grid.cell_count());  // one agent's Î, at a metrics step
   std::vector<double> information(scenario.grid.cell_count());  // the true I, at a metrics step
 
+  log.setup_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (std::int64_t step = 0; step <= total_steps; ++step) {
     const double t_s = static_cast<double>(step) * scenario.period_s;
     for (const FaultSpec& fault : scenario.faults) {

@@ -49,6 +49,7 @@ struct RunLog {
   std::int64_t steps = 0;
   double simulated_s = 0.0;
   double wall_time_s = 0.0;
+  double setup_wall_s = 0.0;  // of wall_time_s, before the first step (building the team, in-process)
   std::vector<MetricsRow> metrics;
   std::vector<AgentRow> agents;
   std::vector<MapSnapshot> maps;

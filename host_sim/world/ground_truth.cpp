@@ -57,19 +57,36 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
   // A row at a time with the controller's own penalty kernels (the same f, bit for bit, as
   // cell_cost), since this pass covers the whole map at every metrics sample.
   const bool every_cell_reachable = reachable_.empty();
+  const bool coverage_task = information_ != nullptr;
   ctrl::dispatch_penalty(cost_, [&](const auto& penalty) {
     for (std::int32_t row = 0; row < grid_.rows; ++row) {
       task_->desired_row(row, 0, grid_.cols, desired_row_.data());
       const std::size_t first = grid_.index(0, row);
+      const double* desired = desired_row_.data();
+      const double* coverage = coverage_.data() + first;
+      if (every_cell_reachable) {
+        // A row's sum in any order (this file is built with -fopenmp-simd), so the pass over the
+        // whole map vectorises; rows are added in order.
+        double row_xi = 0.0;
+        std::size_t row_met = 0;
+#pragma omp simd reduction(+ : row_xi, row_met)
+        for (std::int32_t col = 0; col < grid_.cols; ++col) {
+          const double cost = penalty.cost(desired[col], coverage[col]);
+          row_xi += cost;
+          // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
+          row_met += (coverage_task ? desired[col] == 0.0 : cost == 0.0) ? 1 : 0;
+        }
+        m.xi += row_xi;
+        met += row_met;
+        continue;
+      }
       for (std::int32_t col = 0; col < grid_.cols; ++col) {
         const std::size_t cell = first + static_cast<std::size_t>(col);
-        const double desired = desired_row_[static_cast<std::size_t>(col)];
-        const double cost = penalty.cost(desired, coverage_[cell]);
+        const double cost = penalty.cost(desired[col], coverage[col]);
         m.xi += cost;
-        // Deployment: met where d ≥ d* now; coverage tasks: where enough has been gathered.
-        const bool cell_met = information_ ? desired == 0.0 : cost == 0.0;
+        const bool cell_met = coverage_task ? desired[col] == 0.0 : cost == 0.0;
         if (cell_met) ++met;
-        if (every_cell_reachable || !reachable_[cell]) continue;
+        if (!reachable_[cell]) continue;
         ++reachable;
         m.xi_reachable += cost;
         if (cell_met) ++met_reachable;
@@ -77,7 +94,7 @@ TruthMetrics GroundTruth::update(const std::vector<ctrl::PlacedAdf>& covering,
     }
     return 0;
   });
-  if (every_cell_reachable) {  // the same sums, in the same order
+  if (every_cell_reachable) {  // the same sums
     m.xi_reachable = m.xi;
     reachable = grid_.cell_count();
     met_reachable = met;

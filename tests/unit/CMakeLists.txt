@@ -19,6 +19,7 @@ dfcov_add_test(NAME test_resource_weights SOURCES test_resource_weights.cpp LIBS
 dfcov_add_test(NAME test_agent_controller SOURCES test_agent_controller.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_coverage_estimate SOURCES test_coverage_estimate.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_coverage_tile SOURCES test_coverage_tile.cpp LIBS dfcov_controller LABELS unit)
+dfcov_add_test(NAME test_grid_window SOURCES test_grid_window.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_switching_policy SOURCES test_switching_policy.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_waypoint_term SOURCES test_waypoint_term.cpp LIBS dfcov_controller LABELS unit)
 dfcov_add_test(NAME test_effective_tick SOURCES test_effective_tick.cpp LIBS dfcov_controller LABELS unit)

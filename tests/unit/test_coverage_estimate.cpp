@@ -12,6 +12,10 @@
 //    to 400 decay products and sums, each ≈ ε); pure decay e^{δΔt}: 1e-12 (one or ten products).
 //  * a gap longer than hold_s credits d(q)·hold_s: 1e-12.
 //  * a tile from the past merged into a later estimate: count·step·e^{δ·age} to 1e-12.
+//  * a sample whose held pose comes with its values already evaluated (the agent's own pose,
+//    from its last coverage pass): bit for bit the estimate that evaluates the ADF itself; the
+//    values are really used (doubled values give another estimate), and they are ignored when
+//    they belong to another pose (one ulp off) or cover a clipped part of the window.
 //
 // Estimates are ≈ 1 MB each, so they live in static storage.
 #include <algorithm>
@@ -34,8 +38,12 @@ using dfcov::GridSpec;
 using dfcov::Pose;
 using dfcov::Span;
 using dfcov::Status;
+using dfcov::CellWindow;
 using dfcov::ctrl::AdfKind;
 using dfcov::ctrl::AdfParams;
+using dfcov::ctrl::AdfRaster;
+using dfcov::ctrl::CellBuffer;
+using dfcov::ctrl::EvaluatedAdf;
 using dfcov::ctrl::CoverageEstimate;
 using dfcov::ctrl::CoverageSample;
 using dfcov::ctrl::CoverageTile;
@@ -559,6 +567,93 @@ void tile_from_the_past_is_decayed_on_merge(void** /*state*/) {
 
 }  // namespace
 
+// ---------------------------------------------------------------------------------------------
+// Values already evaluated
+
+// The raster's values over `block` (0 elsewhere), as the work area holds the own ADF.
+std::vector<double> evaluated_over(const AdfRaster& raster, const CellWindow& block, double factor) {
+  std::vector<double> values(block.cell_count(), 0.0);
+  const CellBuffer buffer{values.data(), block};
+  for (std::int32_t row = raster.cells().row_begin; row < raster.cells().row_end; ++row) {
+    double* out = buffer.at(raster.cells().col_begin, row);
+    raster.values(row, out);
+    for (std::int32_t i = 0; i < raster.width(); ++i) out[i] *= factor;
+  }
+  return values;
+}
+
+CellWindow grown_block(const GridSpec& grid, const CellWindow& w, std::int32_t by) {
+  return CellWindow{std::max(0, w.col_begin - by), std::min(grid.cols, w.col_end + by), std::max(0, w.row_begin - by),
+                    std::min(grid.rows, w.row_end + by)};
+}
+
+bool any_differs(const CoverageEstimate& x, const CoverageEstimate& y) {
+  for (std::size_t i = 0; i < x.grid().cell_count(); ++i) {
+    if (x.value(i) != y.value(i)) return true;
+  }
+  return false;
+}
+
+void evaluated_values_give_the_same_bits(void** /*state*/) {
+  const GridSpec grid = test_grid();
+  Rng rng(0x5a7e0cull);
+  int used = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const AdfParams params = random_params(rng);
+    // Some poses near or past the map's edge, where the window is clipped by the map.
+    const Pose first{rng.uniform(-6.0, 12.0), rng.uniform(-5.0, 9.0), rng.angle()};
+    const Pose second{first.x_m + rng.uniform(-0.2, 0.2), first.y_m + rng.uniform(-0.2, 0.2), rng.angle()};
+    const CoverageSample s1 = sample(7, 0.5, 0.1, params, first);
+    const CoverageSample s2 = sample(7, 0.6, 0.1, params, second);
+    const double decay = trial % 3 == 0 ? -0.05 : 0.0;
+    for (CoverageEstimate* e : {&g_a, &g_b, &g_c}) {
+      assert_int_equal(e->configure(grid, decay, 1.0), Status::ok);
+      assert_int_equal(e->advance_to(0.6), Status::ok);
+      assert_int_equal(e->add_sample(s1), SampleOutcome::first);
+    }
+    assert_int_equal(g_a.add_sample(s2), SampleOutcome::integrated);
+
+    // As the work area holds it: a raster over a block around the window.
+    const dfcov::ctrl::PreparedAdf prepared = dfcov::ctrl::prepare_adf(params, first);
+    const CellWindow window = grid.window_of(prepared.window);
+    if (window.empty()) continue;
+    const CellWindow block = grown_block(grid, window, 2);
+    const AdfRaster raster(prepared, grid, block);
+    std::vector<double> values = evaluated_over(raster, block, 1.0);
+    const EvaluatedAdf held{PlacedAdf{params, first}, raster.cells(), CellBuffer{values.data(), block}};
+    assert_int_equal(g_b.add_sample(s2, held), SampleOutcome::integrated);
+    assert_same(g_a, g_b, "the evaluated values");
+
+    std::vector<double> doubled = evaluated_over(raster, block, 2.0);
+    const EvaluatedAdf wrong{PlacedAdf{params, first}, raster.cells(), CellBuffer{doubled.data(), block}};
+    assert_int_equal(g_c.add_sample(s2, wrong), SampleOutcome::integrated);
+    assert_true(any_differs(g_a, g_c));  // they were used
+    ++used;
+
+    // Another pose's values, and values of a clipped window: not used.
+    Pose off = first;
+    off.x_m = std::nextafter(off.x_m, 1e9);
+    const EvaluatedAdf other_pose{PlacedAdf{params, off}, raster.cells(), CellBuffer{doubled.data(), block}};
+    assert_int_equal(g_c.configure(grid, decay, 1.0), Status::ok);
+    assert_int_equal(g_c.advance_to(0.6), Status::ok);
+    assert_int_equal(g_c.add_sample(s1), SampleOutcome::first);
+    assert_int_equal(g_c.add_sample(s2, other_pose), SampleOutcome::integrated);
+    assert_same(g_a, g_c, "values of another pose");
+    if (window.col_end - window.col_begin > 2) {
+      const CellWindow part{window.col_begin + 1, window.col_end, window.row_begin, window.row_end};
+      const AdfRaster clipped(prepared, grid, part);
+      std::vector<double> clipped_doubled = evaluated_over(clipped, block, 2.0);
+      const EvaluatedAdf partial{PlacedAdf{params, first}, clipped.cells(), CellBuffer{clipped_doubled.data(), block}};
+      assert_int_equal(g_c.configure(grid, decay, 1.0), Status::ok);
+      assert_int_equal(g_c.advance_to(0.6), Status::ok);
+      assert_int_equal(g_c.add_sample(s1), SampleOutcome::first);
+      assert_int_equal(g_c.add_sample(s2, partial), SampleOutcome::integrated);
+      assert_same(g_a, g_c, "values of a clipped window");
+    }
+  }
+  assert_true(used > 250);
+}
+
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(configure_rejects_bad_parameters),
@@ -571,6 +666,7 @@ int main() {
       cmocka_unit_test(stationary_agent_integrates_n_periods),
       cmocka_unit_test(persistent_matches_closed_form),
       cmocka_unit_test(tile_from_the_past_is_decayed_on_merge),
+      cmocka_unit_test(evaluated_values_give_the_same_bits),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -2,7 +2,8 @@
 // tiles between agents' estimates.
 //
 //  * quantise_down: the decoded value count·step (computed exactly as merge_tile decodes it)
-//    never exceeds the value, and falls short of it by less than one step below the clamp.
+//    never exceeds the value, and falls short of it by less than one step below the clamp; the
+//    count is the largest that does not exceed it ((count + 1)·step > value below the clamp).
 //    "Less than one step" is checked as value − decoded < step + 4·ε·value: the exact floor
 //    leaves a gap < step, but the decoded product count·step and the subtraction each round
 //    by ≤ ½ ulp(value), so a correct quantiser can show a gap of step + 1 ulp(value) (seen:
@@ -98,6 +99,12 @@ void check_quantised(double value, double step) {
   if (!(value - back < step + 4.0 * std::numeric_limits<double>::epsilon() * value)) {
     print_error("quantise_down(%.17g, %.17g) = %u decodes to %.17g: short by %.17g ≥ one step\n", value,
                 step, unsigned{q}, back, value - back);
+    fail();
+  }
+  // And it is the largest such count: one more would decode above the value.
+  if (q < kTileMaxCount && !(decoded(static_cast<std::uint16_t>(q + 1), step) > value)) {
+    print_error("quantise_down(%.17g, %.17g) = %u, but %u decodes to %.17g ≤ value\n", value, step, unsigned{q},
+                unsigned{q} + 1u, decoded(static_cast<std::uint16_t>(q + 1), step));
     fail();
   }
 }

@@ -643,7 +643,14 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
     const Status s = estimate_.advance_to(input.time_s);
     if (!is_ok(s)) return s;
     own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
-    (void)estimate_.add_sample(own_sample_);
+    // The pose this sample ends was evaluated by the last tick's coverage pass: its values are
+    // still in the work area (the estimate checks that they are the held pose's).
+    if (work_.own_values_known()) {
+      (void)estimate_.add_sample(own_sample_,
+                                 EvaluatedAdf{work_.own_values_adf(), work_.own_values_cells(), work_.own_values()});
+    } else {
+      (void)estimate_.add_sample(own_sample_);
+    }
   }
 
   sense_neighbours(input, report);

@@ -64,8 +64,10 @@ PreparedAdf prepare_adf(const AdfParams& params, const Pose& pose) {
   adf.inv_sigma_y2 = params.kind == AdfKind::field_of_view
                          ? adf.inv_sigma_x2
                          : 1.0 / (params.sigma_y_m * params.sigma_y_m);
-  adf.cos_half_fov = std::cos(0.5 * params.fov_angle_rad);
-  adf.sin_half_fov = std::sin(0.5 * params.fov_angle_rad);
+  if (params.kind == AdfKind::field_of_view) {  // only the field of view reads them
+    adf.cos_half_fov = std::cos(0.5 * params.fov_angle_rad);
+    adf.sin_half_fov = std::sin(0.5 * params.fov_angle_rad);
+  }
   return adf;
 }
 

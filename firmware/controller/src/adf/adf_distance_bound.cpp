@@ -48,11 +48,7 @@ void AdfDistanceBound::set(const AdfParams& p, double reach_m, double turn_rad, 
 }
 
 bool AdfDistanceBound::made_for(const AdfParams& p, double reach_m, double turn_rad, double cell_m) const {
-  const AdfParams& q = params_;
-  return reach_m == reach_m_ && turn_rad == turn_rad_ && cell_m == cell_m_ && p.kind == q.kind &&
-         p.amplitude == q.amplitude && p.sigma_x_m == q.sigma_x_m && p.sigma_y_m == q.sigma_y_m &&
-         p.fov_slope_per_m == q.fov_slope_per_m && p.fov_angle_rad == q.fov_angle_rad && p.radius_m == q.radius_m &&
-         p.window_sigmas == q.window_sigmas;
+  return reach_m == reach_m_ && turn_rad == turn_rad_ && cell_m == cell_m_ && same_adf_params(p, params_);
 }
 
 double AdfDistanceBound::over(double lo_m, double hi_m, double linf_hi_m) const {

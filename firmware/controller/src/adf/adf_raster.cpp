@@ -24,22 +24,30 @@ bool within_capacity(const CellWindow& cells) {
   return cells.col_end - cells.col_begin <= kMaxWindowSideCells && cells.row_end - cells.row_begin <= kMaxWindowSideCells;
 }
 
-// out[i] = e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): three exps, not n. From the index
+// The index in [0, n) nearest to x = −first/h (n > 0), without a library call: x is clamped
+// first, so the conversion is defined, and for x ≥ 0 truncating x + ½ is rounding to nearest.
+std::int32_t nearest_index(double first, double h, std::int32_t n) {
+  const double x = std::min(std::max(-first / h + 0.5, 0.0), static_cast<double>(n - 1));
+  return static_cast<std::int32_t>(x);
+}
+
+// out[i] = scale·e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): three exps, not n. From the index
 // nearest the peak the ratio of neighbouring values is geometric (ratio e^(−a·h²)) in both
 // directions, so every value is a product of at most n/2 factors (relative error ≈ n·ulp).
-void gaussian_table(double first, double h, double a, std::int32_t n, double* out) {
+void gaussian_table(double first, double h, double a, double scale, std::int32_t n, double* out) {
   if (n <= 0) return;
-  std::int32_t peak = static_cast<std::int32_t>(std::lround(-first / h));
-  peak = std::min(std::max(peak, std::int32_t{0}), n - 1);
+  const std::int32_t peak = nearest_index(first, h, n);
   const double x_peak = first + peak * h;
+  out[peak] = scale * std::exp(-0.5 * a * x_peak * x_peak);
+  const double up = std::exp(-0.5 * a * (2.0 * x_peak * h + h * h));
+  const double down = std::exp(-0.5 * a * (-2.0 * x_peak * h + h * h));
   const double k = std::exp(-a * h * h);
-  out[peak] = std::exp(-0.5 * a * x_peak * x_peak);
-  double ratio = std::exp(-0.5 * a * (2.0 * x_peak * h + h * h));
+  double ratio = up;
   for (std::int32_t i = peak + 1; i < n; ++i) {
     out[i] = out[i - 1] * ratio;
     ratio *= k;
   }
-  ratio = std::exp(-0.5 * a * (-2.0 * x_peak * h + h * h));
+  ratio = down;
   for (std::int32_t i = peak - 1; i >= 0; --i) {
     out[i] = out[i + 1] * ratio;
     ratio *= k;
@@ -49,11 +57,10 @@ void gaussian_table(double first, double h, double a, std::int32_t n, double* ou
 // out[i] = e^(−rate·x_i), x_i = first + i·h: geometric, built outwards from the index nearest 0.
 void exponential_table(double first, double h, double rate, std::int32_t n, double* out) {
   if (n <= 0) return;
-  std::int32_t centre = static_cast<std::int32_t>(std::lround(-first / h));
-  centre = std::min(std::max(centre, std::int32_t{0}), n - 1);
+  const std::int32_t centre = nearest_index(first, h, n);
   out[centre] = std::exp(-rate * (first + centre * h));
   const double up = std::exp(-rate * h);
-  const double down = std::exp(rate * h);
+  const double down = 1.0 / up;
   for (std::int32_t i = centre + 1; i < n; ++i) out[i] = out[i - 1] * up;
   for (std::int32_t i = centre - 1; i >= 0; --i) out[i] = out[i + 1] * down;
 }
@@ -80,11 +87,11 @@ AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWin
     return;
   }
   const std::int32_t n = width();
-  double max_dx = 0.0;
   for (std::int32_t i = 0; i < n; ++i) {
     dx_[static_cast<std::size_t>(i)] = grid.cell_centre(cells_.col_begin + i, 0).x() - adf.pose.x_m;
-    max_dx = std::max(max_dx, std::fabs(dx_[static_cast<std::size_t>(i)]));
   }
+  // dx rises along the row: its largest magnitude is at one end.
+  const double max_dx = n > 0 ? std::max(std::fabs(dx_[0]), std::fabs(dx_[static_cast<std::size_t>(n - 1)])) : 0.0;
   const double max_dy = std::max(std::fabs(dy(cells_.row_begin)), std::fabs(dy(cells_.row_end - 1)));
   const double c = adf.cos_theta;
   const double s = adf.sin_theta;
@@ -121,9 +128,9 @@ AdfRaster::AdfRaster(const PreparedAdf& adf, const GridSpec& grid, const CellWin
       return;
   }
   if (quad_b_ == 0.0 && n > 0) {
-    gaussian_table(dx_[0], grid.cell_m, quad_a_, n, gx_.data());
-    gaussian_table(dy(cells_.row_begin), grid.cell_m, quad_c_, cells_.row_end - cells_.row_begin, gy_.data());
-    for (std::int32_t r = 0; r < cells_.row_end - cells_.row_begin; ++r) gy_[static_cast<std::size_t>(r)] *= adf.params.amplitude;
+    gaussian_table(dx_[0], grid.cell_m, quad_a_, 1.0, n, gx_.data());
+    gaussian_table(dy(cells_.row_begin), grid.cell_m, quad_c_, adf.params.amplitude, cells_.row_end - cells_.row_begin,
+                   gy_.data());
   }
 }
 
@@ -182,8 +189,7 @@ void AdfRaster::anisotropic_row(double y, double* out) const {
   const auto q = [&](double x) { return a * x * x + 2.0 * b * x * y + quad_c_ * y * y; };
   const double peak_x = -b * y / a;
   const double first_dx = dx_[0];
-  std::int32_t peak = static_cast<std::int32_t>(std::lround((peak_x - first_dx) / h));
-  peak = std::min(std::max(peak, std::int32_t{0}), n - 1);
+  const std::int32_t peak = nearest_index(first_dx - peak_x, h, n);
   const double k = std::exp(-a * h * h);
   const double x_peak = dx_[static_cast<std::size_t>(peak)];
   out[peak] = adf_.params.amplitude * std::exp(-0.5 * q(x_peak));

@@ -162,6 +162,7 @@ CoverageTerm coverage_term(WorkArea& work, const CostParams& cost, const Prepare
   const double xi = dispatch_penalty(cost, [&](const auto& penalty) {
     return unit ? window_pass<true>(penalty, work, raster, m) : window_pass<false>(penalty, work, raster, m);
   });
+  if (raster.fits()) work.note_own_values(PlacedAdf{own.params, own.pose}, raster.cells());
   const double area = work.grid().cell_area_m2();
   term.cells = raster.cells().cell_count();
   term.xi_local = xi * area;

@@ -51,6 +51,7 @@ Status WorkArea::block_for(const GridSpec& grid, const AdfParams& own, const Pos
 Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const PlacedAdf& own, double reach_m,
                          Span<const CoveringNeighbour> neighbours) {
   grid_ = task.grid();
+  own_values_known_ = false;
   const Status s = block_for(grid_, own.params, own.pose, reach_m, block_);
   if (!is_ok(s)) {
     block_ = CellWindow{};

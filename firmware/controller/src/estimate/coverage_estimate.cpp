@@ -50,7 +50,18 @@ void CoverageEstimate::renormalise() {
 void CoverageEstimate::values_row(std::size_t first, std::int32_t count, double* out) const {
   const double* d = direct_.data() + first;
   const double* m = merged_.data() + first;
-  for (std::int32_t i = 0; i < count; ++i) out[i] = (d[i] > m[i] ? d[i] : m[i]) * scale_;
+  const double scale = scale_;
+  for (std::int32_t i = 0; i < count; ++i) out[i] = (d[i] > m[i] ? d[i] : m[i]) * scale;
+}
+
+void CoverageEstimate::missing_row(std::size_t first, std::int32_t count, double required, double* out) const {
+  const double* d = direct_.data() + first;
+  const double* m = merged_.data() + first;
+  const double scale = scale_;
+  for (std::int32_t i = 0; i < count; ++i) {
+    const double missing = required - (d[i] > m[i] ? d[i] : m[i]) * scale;
+    out[i] = missing > 0.0 ? missing : 0.0;
+  }
 }
 
 Status CoverageEstimate::advance_to(double time_s) {
@@ -83,7 +94,41 @@ void CoverageEstimate::add_adf(const PlacedAdf& placed, double gain) {
   }
 }
 
-SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample) {
+SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample) { return add_sample(sample, nullptr); }
+
+SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample, const EvaluatedAdf& held) {
+  return add_sample(sample, &held);
+}
+
+bool CoverageEstimate::add_evaluated(const EvaluatedAdf& held, const PlacedAdf& adf, double gain) {
+  const Pose& a = held.adf.pose;
+  const Pose& b = adf.pose;
+  if (!same_adf_params(held.adf.params, adf.params) || a.x_m != b.x_m || a.y_m != b.y_m || a.theta_rad != b.theta_rad) {
+    return false;
+  }
+  const CellWindow& w = held.cells;
+  const CellWindow whole = grid_.window_of(adf_window(adf.params, adf.pose));
+  if (w.empty() || w.col_begin != whole.col_begin || w.col_end != whole.col_end || w.row_begin != whole.row_begin ||
+      w.row_end != whole.row_end) {
+    return false;  // a clipped raster walks its tables from other columns: other bits
+  }
+  const CellWindow& block = held.values.block;
+  if (w.col_begin < block.col_begin || w.col_end > block.col_end || w.row_begin < block.row_begin ||
+      w.row_end > block.row_end) {
+    return false;
+  }
+  const double stored_gain = gain / scale_;
+  const std::int32_t n = w.col_end - w.col_begin;
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
+    const double* in = held.values.at(w.col_begin, row);
+    double* out = direct_.data() + grid_.index(w.col_begin, row);
+    // out += gain·value, as AdfRaster::add_row adds it.
+    for (std::int32_t i = 0; i < n; ++i) out[i] += stored_gain * in[i];
+  }
+  return true;
+}
+
+SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample, const EvaluatedAdf* held) {
   if (!configured_ || !std::isfinite(sample.time_s) || !std::isfinite(sample.hold_s) ||
       !(sample.hold_s > 0.0) || !is_finite(sample.adf.pose) || !is_ok(validate(sample.adf.params)) ||
       sample.time_s > time_s_) {
@@ -103,7 +148,8 @@ SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample) {
   // The previous pose is known to have been held for at most its hold time.
   const double held_s = std::fmin(sample.time_s - track->time_s, track->hold_s);
   const double age_s = time_s_ - (track->time_s + held_s);
-  add_adf(track->adf, credit(held_s, age_s));
+  const double gain = credit(held_s, age_s);
+  if (held == nullptr || !add_evaluated(*held, track->adf, gain)) add_adf(track->adf, gain);
   *track = SourceTrack{sample.source_id, sample.time_s, sample.hold_s, sample.adf};
   return SampleOutcome::integrated;
 }
@@ -157,10 +203,11 @@ Status CoverageEstimate::make_tile(std::uint16_t source_id, std::int32_t tile_co
   const std::int32_t cols = std::min(kTileSideCells, grid_.cols - first_col);
   const std::int32_t rows = std::min(kTileSideCells, grid_.rows - tile_row * kTileSideCells);
   double values[kTileSideCells];
+  const double inverse_step = 1.0 / tile_step_;
   for (std::int32_t r = 0; r < rows; ++r) {
     values_row(grid_.index(first_col, tile_row * kTileSideCells + r), cols, values);
     std::uint16_t* counts = tile.counts.data() + r * kTileSideCells;
-    for (std::int32_t c = 0; c < cols; ++c) counts[c] = quantise_down(values[c], tile_step_);
+    for (std::int32_t c = 0; c < cols; ++c) counts[c] = quantise_down(values[c], tile_step_, inverse_step);
   }
   return Status::ok;
 }

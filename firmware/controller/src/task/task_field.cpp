@@ -136,11 +136,7 @@ void TaskField::desired_row(std::int32_t row, std::int32_t col_begin, std::int32
         for (std::int32_t i = 0; i < count; ++i) out[i] = required;
         return;
       }
-      estimate_->values_row(first, count, out);
-      for (std::int32_t i = 0; i < count; ++i) {
-        const double missing = required - out[i];
-        out[i] = missing > 0.0 ? missing : 0.0;
-      }
+      estimate_->missing_row(first, count, required, out);
       return;
     }
   }

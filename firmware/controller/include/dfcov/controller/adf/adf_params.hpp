@@ -30,4 +30,11 @@ Status validate(const AdfParams& params);
 // True when the ADF does not depend on the heading θ, so ∂ξ/∂θ vanishes.
 bool is_heading_invariant(const AdfParams& params);
 
+// Every field equal: the two describe the same ADF, bit for bit.
+inline bool same_adf_params(const AdfParams& a, const AdfParams& b) {
+  return a.kind == b.kind && a.amplitude == b.amplitude && a.sigma_x_m == b.sigma_x_m && a.sigma_y_m == b.sigma_y_m &&
+         a.fov_slope_per_m == b.fov_slope_per_m && a.fov_angle_rad == b.fov_angle_rad && a.radius_m == b.radius_m &&
+         a.window_sigmas == b.window_sigmas;
+}
+
 }  // namespace dfcov::ctrl

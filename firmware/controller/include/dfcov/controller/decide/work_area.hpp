@@ -104,6 +104,18 @@ class WorkArea {
   // The own ADF at the current pose; written by coverage_term, read by the descent check.
   double* own_now() { return own_now_.data(); }
   const double* own_now() const { return own_now_.data(); }
+  // Which own ADF own_now() holds over which cells, once coverage_term has written it (until
+  // the next prepare): the agent credits that pose to its estimate at its next tick from these
+  // values rather than evaluating the ADF again.
+  void note_own_values(const PlacedAdf& adf, const CellWindow& cells) {
+    own_values_adf_ = adf;
+    own_values_cells_ = cells;
+    own_values_known_ = !cells.empty();
+  }
+  bool own_values_known() const { return own_values_known_; }
+  const PlacedAdf& own_values_adf() const { return own_values_adf_; }
+  const CellWindow& own_values_cells() const { return own_values_cells_; }
+  CellBuffer own_values() { return CellBuffer{own_now_.data(), block_}; }
 
  private:
   // others_ = the raster's values over the block (0 outside its window).
@@ -133,6 +145,9 @@ class WorkArea {
   // The bound's segments, a band of rows at a time (row_segments).
   bool bands_ready_ = false;
   std::array<std::uint8_t, kMaxWindowSideCells> band_of_row_{};
+  PlacedAdf own_values_adf_{};
+  CellWindow own_values_cells_{};
+  bool own_values_known_ = false;
   std::array<std::size_t, kMaxBoundBands> band_size_{};
   std::array<std::array<BoundSegment, kMaxBoundSegments>, kMaxBoundBands> band_segments_{};
   // On cache lines (kHotBufferAlign), so that the packed loads of the row kernels do not move

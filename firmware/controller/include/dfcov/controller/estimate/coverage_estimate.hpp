@@ -16,10 +16,20 @@
 #include "dfcov/common/fixed_vector.hpp"
 #include "dfcov/common/grid.hpp"
 #include "dfcov/controller/adf/adf.hpp"
+#include "dfcov/controller/adf/adf_raster.hpp"
 #include "dfcov/controller/capacity.hpp"
 #include "dfcov/controller/estimate/coverage_tile.hpp"
 
 namespace dfcov::ctrl {
+
+// An ADF whose values are already known over `cells` (which must be inside values.block), as
+// AdfRaster evaluates them: the agent's own ADF of its last tick, which the tick's coverage
+// pass has just evaluated. The values must be those of an AdfRaster over exactly these cells.
+struct EvaluatedAdf {
+  PlacedAdf adf{};
+  CellWindow cells{};
+  CellBuffer values{};
+};
 
 // One time-stamped pose sample of an agent (own or neighbour).
 struct CoverageSample {
@@ -46,6 +56,10 @@ class CoverageEstimate {
   Status advance_to(double time_s);
 
   SampleOutcome add_sample(const CoverageSample& sample);
+  // The same; when the pose that `sample` ends is `held`'s and `held` covers the ADF's whole
+  // window on the map, its values are added instead of evaluating the ADF again (the same
+  // values, so the same bits).
+  SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf& held);
   Status merge_tile(const CoverageTile& tile);
   // Fills `tile` with Î over tile (tile_col, tile_row), quantised down, stamped now.
   Status make_tile(std::uint16_t source_id, std::int32_t tile_col, std::int32_t tile_row,
@@ -58,6 +72,8 @@ class CoverageEstimate {
   }
   // Î of `count` consecutive cells from map index `first` into out.
   void values_row(std::size_t first, std::int32_t count, double* out) const;
+  // max(0, required − Î) of the same cells: what the task still asks for there, in one pass.
+  void missing_row(std::size_t first, std::int32_t count, double required, double* out) const;
   const GridSpec& grid() const { return grid_; }
   double time_s() const { return time_s_; }
   std::int32_t tile_cols() const { return (grid_.cols + kTileSideCells - 1) / kTileSideCells; }
@@ -73,7 +89,10 @@ class CoverageEstimate {
   // Coverage gained at a cell over `duration_s` from an ADF value, decayed over the age of the
   // interval's end: d·(1 − e^{δΔ})/(−δ)·e^{δ·age} (d·Δ for δ = 0), the exact closed form (1.13).
   double credit(double duration_s, double age_s) const;
+  SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf* held);
   void add_adf(const PlacedAdf& adf, double gain);
+  // add_adf from known values, when they are those of the ADF's whole window on the map.
+  bool add_evaluated(const EvaluatedAdf& held, const PlacedAdf& adf, double gain);
 
   // Persistent decay is lazy: both layers hold Î/scale_, and advance_to only shrinks scale_
   // (no pass over the map per tick); a rare renormalisation keeps the stored values finite.

@@ -31,16 +31,21 @@ constexpr double tile_step_for(double required_coverage) {
   return 2.0 * required_coverage / kTileMaxCount;
 }
 
-// floor(value/step), clamped to [0, kTileMaxCount]: the decoded value never exceeds `value`,
-// and falls short of it by less than one step (below the clamp).
+// The largest count q in [0, kTileMaxCount] with q·step ≤ value: the decoded value never exceeds
+// `value`, and falls short of it by less than one step (below the clamp). inverse_step must be
+// 1/step: it only gives the first guess (a multiplication, where value/step would be a division
+// per cell), which the two corrections then make exact.
 // Inline: make_tile calls it for every cell of a tile.
-inline std::uint16_t quantise_down(double value, double step) {
+inline std::uint16_t quantise_down(double value, double step, double inverse_step) {
   if (!(value > 0.0) || !(step > 0.0)) return 0;  // also NaN
-  const double counts = std::floor(value / step);
-  std::uint16_t q = counts >= kTileMaxCount ? kTileMaxCount : static_cast<std::uint16_t>(counts);
-  // value/step can round up across an integer; the decoded value must not exceed `value`.
+  double guess = value * inverse_step;
+  if (!(guess < kTileMaxCount)) guess = kTileMaxCount;  // also +∞ and a NaN inverse
+  std::int32_t q = static_cast<std::int32_t>(guess);  // truncation: the floor, as guess ≥ 0
   while (q > 0 && q * step > value) --q;
-  return q;
+  while (q < kTileMaxCount && (q + 1) * step <= value) ++q;
+  return static_cast<std::uint16_t>(q);
 }
+
+inline std::uint16_t quantise_down(double value, double step) { return quantise_down(value, step, 1.0 / step); }
 
 }  // namespace dfcov::ctrl
