@@ -587,6 +587,13 @@ CellWindow grown_block(const GridSpec& grid, const CellWindow& w, std::int32_t b
                     std::min(grid.rows, w.row_end + by)};
 }
 
+// A fresh estimate at t = 0.6 s that has seen `first` (and so holds its pose).
+void restart_with(CoverageEstimate& e, const GridSpec& grid, double decay, const CoverageSample& first) {
+  assert_int_equal(e.configure(grid, decay, 1.0), Status::ok);
+  assert_int_equal(e.advance_to(0.6), Status::ok);
+  assert_int_equal(e.add_sample(first), SampleOutcome::first);
+}
+
 bool any_differs(const CoverageEstimate& x, const CoverageEstimate& y) {
   for (std::size_t i = 0; i < x.grid().cell_count(); ++i) {
     if (x.value(i) != y.value(i)) return true;
@@ -606,11 +613,7 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     const CoverageSample s1 = sample(7, 0.5, 0.1, params, first);
     const CoverageSample s2 = sample(7, 0.6, 0.1, params, second);
     const double decay = trial % 3 == 0 ? -0.05 : 0.0;
-    for (CoverageEstimate* e : {&g_a, &g_b, &g_c}) {
-      assert_int_equal(e->configure(grid, decay, 1.0), Status::ok);
-      assert_int_equal(e->advance_to(0.6), Status::ok);
-      assert_int_equal(e->add_sample(s1), SampleOutcome::first);
-    }
+    for (CoverageEstimate* e : {&g_a, &g_b, &g_c}) restart_with(*e, grid, decay, s1);
     assert_int_equal(g_a.add_sample(s2), SampleOutcome::integrated);
 
     // As the work area holds it: a raster over a block around the window.
@@ -634,9 +637,7 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     Pose off = first;
     off.x_m = std::nextafter(off.x_m, 1e9);
     const EvaluatedAdf other_pose{PlacedAdf{params, off}, raster.cells(), CellBuffer{doubled.data(), block}};
-    assert_int_equal(g_c.configure(grid, decay, 1.0), Status::ok);
-    assert_int_equal(g_c.advance_to(0.6), Status::ok);
-    assert_int_equal(g_c.add_sample(s1), SampleOutcome::first);
+    restart_with(g_c, grid, decay, s1);
     assert_int_equal(g_c.add_sample(s2, other_pose), SampleOutcome::integrated);
     assert_same(g_a, g_c, "values of another pose");
     if (window.col_end - window.col_begin > 2) {
@@ -644,9 +645,7 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
       const AdfRaster clipped(prepared, grid, part);
       std::vector<double> clipped_doubled = evaluated_over(clipped, block, 2.0);
       const EvaluatedAdf partial{PlacedAdf{params, first}, clipped.cells(), CellBuffer{clipped_doubled.data(), block}};
-      assert_int_equal(g_c.configure(grid, decay, 1.0), Status::ok);
-      assert_int_equal(g_c.advance_to(0.6), Status::ok);
-      assert_int_equal(g_c.add_sample(s1), SampleOutcome::first);
+      restart_with(g_c, grid, decay, s1);
       assert_int_equal(g_c.add_sample(s2, partial), SampleOutcome::integrated);
       assert_same(g_a, g_c, "values of a clipped window");
     }
