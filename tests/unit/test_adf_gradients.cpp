@@ -362,6 +362,19 @@ void validate_rejects_bad_parameters(void** /*state*/) {
   p = good_g;
   p.sigma_y_m = 0.0;
   assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
+  // A σ whose 1/σ² or σ² overflows: the kernels' tables would hold NaN (a fuzzed neighbour
+  // once sent σ = 1e-300).
+  for (const double sigma : {1e-300, 1e-160, 1e160}) {
+    p = good_g;
+    p.sigma_y_m = sigma;
+    assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
+    p = good_f;
+    p.sigma_x_m = sigma;
+    assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
+  }
+  p = good_g;
+  p.sigma_y_m = 1e-150;  // 1/σ² = 1e300: still a number
+  assert_status(dfcov::ctrl::validate(p), Status::ok);
   p = good_g;
   p.amplitude = 0.0;
   assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);

@@ -11,6 +11,12 @@ namespace dfcov::ctrl {
 
 namespace {
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+// The window kernels use 1/σ²: a σ whose square or inverse square overflows (or vanishes) would
+// turn their tables into NaN (0·∞) instead of values.
+bool usable_sigma(double v) {
+  const double square = v * v;
+  return positive_finite(v) && square > 0.0 && std::isfinite(square) && std::isfinite(1.0 / square);
+}
 }  // namespace
 
 Status validate(const AdfParams& p) {
@@ -22,12 +28,10 @@ Status validate(const AdfParams& p) {
   if (!positive_finite(p.amplitude)) return Status::invalid_argument;
   switch (p.kind) {
     case AdfKind::gaussian:
-      if (!positive_finite(p.sigma_x_m) || !positive_finite(p.sigma_y_m)) {
-        return Status::invalid_argument;
-      }
+      if (!usable_sigma(p.sigma_x_m) || !usable_sigma(p.sigma_y_m)) return Status::invalid_argument;
       break;
     case AdfKind::field_of_view:
-      if (!positive_finite(p.sigma_x_m) || !positive_finite(p.fov_slope_per_m)) {
+      if (!usable_sigma(p.sigma_x_m) || !positive_finite(p.fov_slope_per_m)) {
         return Status::invalid_argument;
       }
       if (!(p.fov_angle_rad > 0.0 && p.fov_angle_rad <= 2.0 * kPi)) {

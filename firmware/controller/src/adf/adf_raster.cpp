@@ -24,10 +24,13 @@ bool within_capacity(const CellWindow& cells) {
   return cells.col_end - cells.col_begin <= kMaxWindowSideCells && cells.row_end - cells.row_begin <= kMaxWindowSideCells;
 }
 
-// The index in [0, n) nearest to x = −first/h (n > 0), without a library call: x is clamped
-// first, so the conversion is defined, and for x ≥ 0 truncating x + ½ is rounding to nearest.
+// The index in [0, n) nearest to −first/h (n > 0), without a library call: x = −first/h + ½ is
+// compared with the bounds first (NaN included: an ADF whose 1/σ² overflows gives NaN offsets),
+// so the conversion is defined, and for x > 0 truncating it is rounding to nearest.
 std::int32_t nearest_index(double first, double h, std::int32_t n) {
-  const double x = std::min(std::max(-first / h + 0.5, 0.0), static_cast<double>(n - 1));
+  const double x = -first / h + 0.5;
+  if (!(x > 0.0)) return 0;
+  if (x >= n - 1) return n - 1;
   return static_cast<std::int32_t>(x);
 }
 

@@ -38,7 +38,8 @@ constexpr double tile_step_for(double required_coverage) {
 // Inline: make_tile calls it for every cell of a tile.
 inline std::uint16_t quantise_down(double value, double step, double inverse_step) {
   if (!(value > 0.0) || !(step > 0.0)) return 0;  // also NaN
-  double guess = value * inverse_step;
+  // A step so small that 1/step overflows would make the guess useless and the correction long.
+  double guess = std::isfinite(inverse_step) ? value * inverse_step : value / step;
   if (!(guess < kTileMaxCount)) guess = kTileMaxCount;  // also +∞ and a NaN inverse
   std::int32_t q = static_cast<std::int32_t>(guess);  // truncation: the floor, as guess ≥ 0
   while (q > 0 && q * step > value) --q;
