@@ -27,8 +27,10 @@ foreach(part html:kHtml css:kStyle js:kScript)
   list(APPEND DFCOV_REPORT_PAGE_SOURCES ${output})
 endforeach()
 # estimate_gap.cpp's maxima and ground_truth.cpp's row sums are taken in any order (OpenMP's
-# simd pragma only, no runtime).
-set_source_files_properties(runner/estimate_gap.cpp world/ground_truth.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
+# simd pragma only, no runtime). Clang warns where it cannot vectorise such a loop (it cannot
+# under the sanitizers), which -Werror would make an error: the loop is correct either way.
+set_source_files_properties(runner/estimate_gap.cpp world/ground_truth.cpp PROPERTIES COMPILE_OPTIONS
+  "-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 # A page file may be longer than the smallest string literal the standard promises (-Wpedantic).
 set_source_files_properties(${DFCOV_REPORT_PAGE_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
