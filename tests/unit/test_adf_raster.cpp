@@ -167,7 +167,7 @@ CellWindow intersect(const CellWindow& a, const CellWindow& b) {
 
 bool same_window(const CellWindow& a, const CellWindow& b) {
   if (a.empty() || b.empty()) return a.empty() && b.empty();
-  return a.col_begin == b.col_begin && a.col_end == b.col_end && a.row_begin == b.row_begin && a.row_end == b.row_end;
+  return a.same_cells(b);
 }
 
 double safe_logistic(double u) {

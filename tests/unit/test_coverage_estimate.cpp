@@ -624,12 +624,12 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     const AdfRaster raster(prepared, grid, block);
     std::vector<double> values = evaluated_over(raster, block, 1.0);
     const EvaluatedAdf held{PlacedAdf{params, first}, raster.cells(), CellBuffer{values.data(), block}};
-    assert_int_equal(g_b.add_sample(s2, held), SampleOutcome::integrated);
+    assert_int_equal(g_b.add_sample(s2, &held), SampleOutcome::integrated);
     assert_same(g_a, g_b, "the evaluated values");
 
     std::vector<double> doubled = evaluated_over(raster, block, 2.0);
     const EvaluatedAdf wrong{PlacedAdf{params, first}, raster.cells(), CellBuffer{doubled.data(), block}};
-    assert_int_equal(g_c.add_sample(s2, wrong), SampleOutcome::integrated);
+    assert_int_equal(g_c.add_sample(s2, &wrong), SampleOutcome::integrated);
     assert_true(any_differs(g_a, g_c));  // they were used
     ++used;
 
@@ -638,7 +638,7 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     off.x_m = std::nextafter(off.x_m, 1e9);
     const EvaluatedAdf other_pose{PlacedAdf{params, off}, raster.cells(), CellBuffer{doubled.data(), block}};
     restart_with(g_c, grid, decay, s1);
-    assert_int_equal(g_c.add_sample(s2, other_pose), SampleOutcome::integrated);
+    assert_int_equal(g_c.add_sample(s2, &other_pose), SampleOutcome::integrated);
     assert_same(g_a, g_c, "values of another pose");
     if (window.col_end - window.col_begin > 2) {
       const CellWindow part{window.col_begin + 1, window.col_end, window.row_begin, window.row_end};
@@ -646,7 +646,7 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
       std::vector<double> clipped_doubled = evaluated_over(clipped, block, 2.0);
       const EvaluatedAdf partial{PlacedAdf{params, first}, clipped.cells(), CellBuffer{clipped_doubled.data(), block}};
       restart_with(g_c, grid, decay, s1);
-      assert_int_equal(g_c.add_sample(s2, partial), SampleOutcome::integrated);
+      assert_int_equal(g_c.add_sample(s2, &partial), SampleOutcome::integrated);
       assert_same(g_a, g_c, "values of a clipped window");
     }
   }

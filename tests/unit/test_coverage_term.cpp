@@ -148,8 +148,7 @@ double untruncated_xi(const GridSpec& grid, const CostParams& cost, const Placed
 }
 
 bool same_window(const CellWindow& a, const CellWindow& b) {
-  return a.col_begin == b.col_begin && a.col_end == b.col_end && a.row_begin == b.row_begin &&
-         a.row_end == b.row_end;
+  return a.same_cells(b);
 }
 
 // True when moving the agent by ±h in x and in y changes no cell of its window.

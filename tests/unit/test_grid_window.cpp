@@ -40,8 +40,7 @@ CellWindow reference_window(const GridSpec& g, const Box& box) {
 void expect_reference(const GridSpec& g, const Box& box) {
   const CellWindow got = g.window_of(box);
   const CellWindow want = reference_window(g, box);
-  if (got.col_begin != want.col_begin || got.col_end != want.col_end || got.row_begin != want.row_begin ||
-      got.row_end != want.row_end) {
+  if (!got.same_cells(want)) {
     print_error("box [%.17g, %.17g] × [%.17g, %.17g]: window cols [%d, %d) rows [%d, %d), expected [%d, %d) [%d, %d)\n",
                 box.min_x_m, box.max_x_m, box.min_y_m, box.max_y_m, got.col_begin, got.col_end, got.row_begin,
                 got.row_end, want.col_begin, want.col_end, want.row_begin, want.row_end);

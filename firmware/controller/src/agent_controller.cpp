@@ -645,12 +645,8 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
     own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
     // The pose this sample ends was evaluated by the last tick's coverage pass: its values are
     // still in the work area (the estimate checks that they are the held pose's).
-    if (work_.own_values_known()) {
-      (void)estimate_.add_sample(own_sample_,
-                                 EvaluatedAdf{work_.own_values_adf(), work_.own_values_cells(), work_.own_values()});
-    } else {
-      (void)estimate_.add_sample(own_sample_);
-    }
+    const EvaluatedAdf held{work_.own_values_adf(), work_.own_values_cells(), work_.own_values()};
+    (void)estimate_.add_sample(own_sample_, work_.own_values_known() ? &held : nullptr);
   }
 
   sense_neighbours(input, report);

@@ -17,6 +17,14 @@ struct CellWindow {
   std::int32_t row_end = 0;
 
   bool empty() const { return col_begin >= col_end || row_begin >= row_end; }
+  bool same_cells(const CellWindow& o) const {
+    return col_begin == o.col_begin && col_end == o.col_end && row_begin == o.row_begin && row_end == o.row_end;
+  }
+  // Every cell of `inner` is one of these.
+  bool contains(const CellWindow& inner) const {
+    return inner.col_begin >= col_begin && inner.col_end <= col_end && inner.row_begin >= row_begin &&
+           inner.row_end <= row_end;
+  }
   std::size_t cell_count() const {
     return empty() ? 0u
                    : static_cast<std::size_t>(col_end - col_begin) *

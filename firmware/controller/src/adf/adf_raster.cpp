@@ -34,7 +34,7 @@ std::int32_t nearest_index(double first, double h, std::int32_t n) {
   return static_cast<std::int32_t>(x);
 }
 
-// out[i] = scale·e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): three exps, not n. From the index
+// out[i] = scale·e^(−½·a·x_i²), x_i = first + i·h, for i in [0, n): four exps, not n. From the index
 // nearest the peak the ratio of neighbouring values is geometric (ratio e^(−a·h²)) in both
 // directions, so every value is a product of at most n/2 factors (relative error ≈ n·ulp).
 void gaussian_table(double first, double h, double a, double scale, std::int32_t n, double* out) {

@@ -94,12 +94,6 @@ void CoverageEstimate::add_adf(const PlacedAdf& placed, double gain) {
   }
 }
 
-SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample) { return add_sample(sample, nullptr); }
-
-SampleOutcome CoverageEstimate::add_sample(const CoverageSample& sample, const EvaluatedAdf& held) {
-  return add_sample(sample, &held);
-}
-
 bool CoverageEstimate::add_evaluated(const EvaluatedAdf& held, const PlacedAdf& adf, double gain) {
   const Pose& a = held.adf.pose;
   const Pose& b = adf.pose;
@@ -107,16 +101,9 @@ bool CoverageEstimate::add_evaluated(const EvaluatedAdf& held, const PlacedAdf& 
     return false;
   }
   const CellWindow& w = held.cells;
-  const CellWindow whole = grid_.window_of(adf_window(adf.params, adf.pose));
-  if (w.empty() || w.col_begin != whole.col_begin || w.col_end != whole.col_end || w.row_begin != whole.row_begin ||
-      w.row_end != whole.row_end) {
-    return false;  // a clipped raster walks its tables from other columns: other bits
-  }
-  const CellWindow& block = held.values.block;
-  if (w.col_begin < block.col_begin || w.col_end > block.col_end || w.row_begin < block.row_begin ||
-      w.row_end > block.row_end) {
-    return false;
-  }
+  // A clipped raster walks its tables from other columns: other bits.
+  if (w.empty() || !w.same_cells(grid_.window_of(adf_window(adf.params, adf.pose)))) return false;
+  if (!held.values.block.contains(w)) return false;
   const double stored_gain = gain / scale_;
   const std::int32_t n = w.col_end - w.col_begin;
   for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {

@@ -55,11 +55,10 @@ class CoverageEstimate {
   // Brings both layers to time_s (decay for persistent tasks). Time never goes back.
   Status advance_to(double time_s);
 
-  SampleOutcome add_sample(const CoverageSample& sample);
-  // The same; when the pose that `sample` ends is `held`'s and `held` covers the ADF's whole
-  // window on the map, its values are added instead of evaluating the ADF again (the same
-  // values, so the same bits).
-  SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf& held);
+  // When the pose that `sample` ends is `held`'s and `held` covers the ADF's whole window on the
+  // map, its values are added instead of evaluating the ADF again (the same values, so the same
+  // bits).
+  SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf* held = nullptr);
   Status merge_tile(const CoverageTile& tile);
   // Fills `tile` with Î over tile (tile_col, tile_row), quantised down, stamped now.
   Status make_tile(std::uint16_t source_id, std::int32_t tile_col, std::int32_t tile_row,
@@ -89,7 +88,6 @@ class CoverageEstimate {
   // Coverage gained at a cell over `duration_s` from an ADF value, decayed over the age of the
   // interval's end: d·(1 − e^{δΔ})/(−δ)·e^{δ·age} (d·Δ for δ = 0), the exact closed form (1.13).
   double credit(double duration_s, double age_s) const;
-  SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf* held);
   void add_adf(const PlacedAdf& adf, double gain);
   // add_adf from known values, when they are those of the ADF's whole window on the map.
   bool add_evaluated(const EvaluatedAdf& held, const PlacedAdf& adf, double gain);
