@@ -1,12 +1,14 @@
 #include "scenario/adf_table.hpp"
 
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
 
 #include "dfcov/common/geometry.hpp"
 #include "scenario/field_blame.hpp"
+#include "scenario/range_rule.hpp"
 #include "scenario/toml_fields.hpp"
 
 namespace dfcov::sim::scenario_read {
@@ -98,35 +100,33 @@ void read_fov_angle(const TableView& view, Diagnostics& diag, AdfRead& out) {
   out.origins["fov_angle_rad"] = origin;
 }
 
+// Each field is judged alone by the controller, in the default descriptor of the same kind;
+// the rule is its row's range (kAdfRealFields), in degrees where the file gave the angle so.
 void blame(const AdfRead& read, const TableView& view, Diagnostics& diag) {
-  using P = Probe<AdfParams>;
+  const Status status = ctrl::validate(read.params);
+  if (is_ok(status)) return;
   const auto angle = read.origins.find("fov_angle_rad");
   const std::string_view suffix = "angle_rad";
   const bool in_radians = angle != read.origins.end() && angle->second.path.size() >= suffix.size() &&
                           angle->second.path.compare(angle->second.path.size() - suffix.size(),
                                                      suffix.size(), suffix) == 0;
-  const std::vector<P> probes = {
-      {"amplitude", [](const AdfParams& f, AdfParams& t) { t.amplitude = f.amplitude; }, "must be > 0"},
-      {"sigma_x_m", [](const AdfParams& f, AdfParams& t) { t.sigma_x_m = f.sigma_x_m; }, "must be > 0"},
-      {"sigma_y_m", [](const AdfParams& f, AdfParams& t) { t.sigma_y_m = f.sigma_y_m; }, "must be > 0"},
-      {"fov_slope_per_m",
-       [](const AdfParams& f, AdfParams& t) { t.fov_slope_per_m = f.fov_slope_per_m; },
-       "must be > 0"},
-      {"fov_angle_rad", [](const AdfParams& f, AdfParams& t) { t.fov_angle_rad = f.fov_angle_rad; },
-       in_radians ? "must be in (0, 2π] rad" : "must be in (0, 360] degrees"},
-      {"radius_m", [](const AdfParams& f, AdfParams& t) { t.radius_m = f.radius_m; }, "must be > 0"},
-      {"window_sigmas", [](const AdfParams& f, AdfParams& t) { t.window_sigmas = f.window_sigmas; },
-       "must be in [1, 10]"},
-  };
   AdfParams baseline{};
   baseline.kind = read.params.kind;
-  const auto validate = [](const AdfParams& p) { return ctrl::validate(p); };
-  if (blame_fields(read.params, baseline, validate, probes, read.origins, diag) == 0) {
-    const Status status = ctrl::validate(read.params);
-    if (!is_ok(status)) {
-      diag.error(view.place(), view.path() + ": the controller rejects this descriptor (" +
-                                   status_name(status) + ')');
-    }
+  std::size_t blamed = 0;
+  for (const ctrl::AdfRealField& row : ctrl::kAdfRealFields) {
+    AdfParams alone = baseline;
+    alone.*row.member = read.params.*row.member;
+    const Status alone_status = ctrl::validate(alone);
+    if (is_ok(alone_status)) continue;
+    const auto origin = read.origins.find(row.key);
+    if (origin == read.origins.end()) continue;
+    const bool degrees = row.member == &AdfParams::fov_angle_rad && !in_radians;
+    const std::string range = range_of(row, std::numeric_limits<double>::infinity(), degrees ? 180.0 / kPi : 1.0);
+    report_field(origin->second, "must be " + range + (degrees ? " degrees" : ""), alone_status, diag);
+    ++blamed;
+  }
+  if (blamed == 0) {
+    diag.error(view.place(), view.path() + ": the controller rejects this descriptor (" + status_name(status) + ')');
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scenario/field_blame.hpp"
+#include "scenario/range_rule.hpp"
 #include "scenario/round_timing.hpp"
 #include "scenario/toml_fields.hpp"
 
@@ -24,14 +25,7 @@ std::vector<std::string_view> known_keys() {
 
 // The row's range and meaning, worded for a message: "must be in [0, 0.99] (the weight ...)".
 std::string rule_of(const ConnectivityRealField& row) {
-  std::string range;
-  if (row.max >= ctrl::kConnectivityUnbounded) {
-    range = std::string(row.min_open ? "> " : "≥ ") + format_number(row.min);
-  } else {
-    range = std::string("in ") + (row.min_open ? "(" : "[") + format_number(row.min) + ", " +
-            format_number(row.max) + "]";
-  }
-  return "must be " + range + " (" + row.doc + ")";
+  return "must be " + range_of(row, ctrl::kConnectivityUnbounded) + " (" + row.doc + ")";
 }
 
 // Each value is judged alone by the controller in this baseline, where k1 and k3 cannot

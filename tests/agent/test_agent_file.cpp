@@ -194,6 +194,10 @@ void unknown_keys_and_bad_values_are_errors_with_lines(void** /*state*/) {
   expect_error("agent_id = 1\n[loop]\nperiod_s = -0.05\n", "agent.toml:3:", "'loop.period_s' must be > 0");
   expect_error("agent_id = 1\n[robot]\nmax_speed_mps = \"fast\"\n", "agent.toml:3:", "must be a number");
   expect_error("agent_id = 1\n[adf]\nsigma_x_m = nan\n", "agent.toml:3:", "must be finite");
+  // The ranges are the controller's table (kAdfRealFields), checked for every kind.
+  expect_error("agent_id = 1\n[adf]\nkind = \"gaussian\"\nradius_m = 0\n", "agent.toml:4:",
+               "'adf.radius_m' must be in [1e-06, 10000]");
+  expect_error("agent_id = 1\n[adf]\namplitude = 2e6\n", "agent.toml:3:", "'adf.amplitude' must be in (0, 1e+06]");
   expect_error("agent_id = -4\n", "agent.toml:1:", "'agent_id' must be in 0..65535");
   expect_error("agent_id = 1\n[can]\ninterface = \"vcan0\"\nnodes = [1, 2, 3]\n", "agent.toml:4:", "needs 2 node ids");
   expect_error("agent_id = 1\n[can]\nnodes = [1, 64]\n", "agent.toml:3:", "0..63");

@@ -545,7 +545,12 @@ void test_out_of_range_values(void** /*state*/) {
   ScenarioLoad load = load_text(
       replace_line(kMinimal, 14, "adf = { kind = \"gaussian\", amplitude = 3.0, sigma_m = -1.0 }"));
   assert_error_count(load, 1);
-  assert_error(load, kInline, 14, 55, "agents[0].adf.sigma_m: must be > 0, got -1");
+  assert_error(load, kInline, 14, 55, "agents[0].adf.sigma_m: must be in [1e-06, 10000], got -1");
+
+  // The upper ends of the controller's ranges (kAdfRealFields) are named too.
+  load = load_text(replace_line(kMinimal, 14, "adf = { kind = \"gaussian\", amplitude = 2e6, sigma_m = 1.0 }"));
+  assert_error_count(load, 1);
+  assert_error(load, kInline, 14, 40, "agents[0].adf.amplitude: must be in (0, 1000000], got 2000000");
 
   load = load_text(replace_line(
       kMinimal, 14, "adf = { kind = \"gaussian\", amplitude = 3.0, sigma_m = 1.0, window_sigmas = 20 }"));
@@ -742,7 +747,7 @@ void test_error_inherited_from_defaults_is_reported_once(void** /*state*/) {
                            "start = [7.0, 5.0, 0.0]\n";
   const ScenarioLoad load = load_text(text);
   assert_error_count(load, 1);
-  assert_error(load, kInline, 16, 55, "defaults.adf.sigma_m: must be > 0, got -2");
+  assert_error(load, kInline, 16, 55, "defaults.adf.sigma_m: must be in [1e-06, 10000], got -2");
 }
 
 void test_several_errors_in_file_order(void** /*state*/) {
@@ -753,7 +758,7 @@ void test_several_errors_in_file_order(void** /*state*/) {
     const char* message;
   };
   const Expected expected[] = {
-      {8, "agents[0].adf.sigma_m: must be > 0, got 0"},
+      {8, "agents[0].adf.sigma_m: must be in [1e-06, 10000], got 0"},
       {11, "agents[1].id: duplicate id 1 (agents[0] at line 6 has it already)"},
       {14, "unknown key 'max_turn' in agents[1].limits (did you mean 'max_turn_radps'?)"},
       {23, "time.period_s: must be > 0, got -0.05"},

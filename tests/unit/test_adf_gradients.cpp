@@ -11,9 +11,13 @@
 // The same comparison must catch a gradient that is wrong by 0.1 %: the "mutant" check
 // below applies it to 1.001 × the analytic gradient and requires that it fails.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 
+#include "dfcov/common/grid.hpp"
 #include "dfcov/controller/adf/adf.hpp"
+#include "dfcov/controller/adf/adf_raster.hpp"
 #include "dfcov/controller/adf/field_of_view.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
 
@@ -373,9 +377,6 @@ void validate_rejects_bad_parameters(void** /*state*/) {
     assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
   }
   p = good_g;
-  p.sigma_y_m = 1e-150;  // 1/σ² = 1e300: still a number
-  assert_status(dfcov::ctrl::validate(p), Status::ok);
-  p = good_g;
   p.amplitude = 0.0;
   assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
   p = good_g;
@@ -419,6 +420,78 @@ void validate_rejects_bad_parameters(void** /*state*/) {
   assert_status(dfcov::ctrl::validate(p), Status::invalid_argument);
 }
 
+// Every row of kAdfRealFields, for every kind: its ends are taken or refused as the row says,
+// and the next double beyond either end is refused. A kind that does not read the parameter
+// takes any finite value of it.
+void validate_applies_each_row_of_the_table(void** /*state*/) {
+  const AdfParams good[] = {gaussian(2.0, 1.5, 0.7), field_of_view(3.0, 2.0, 4.0, kPi / 2.0), polynomial(3.0, 2.0)};
+  std::size_t checked_ends = 0;
+  for (const AdfParams& base : good) {
+    const auto bit = dfcov::ctrl::adf_kind_bit(base.kind);
+    for (const dfcov::ctrl::AdfRealField& row : dfcov::ctrl::kAdfRealFields) {
+      AdfParams p = base;
+      const auto with = [&](double v) {
+        p.*row.member = v;
+        return dfcov::ctrl::validate(p);
+      };
+      if ((row.kinds & bit) == 0) {
+        assert_status(with(-1e300), Status::ok);
+        continue;
+      }
+      assert_status(with(row.min), row.min_open ? Status::invalid_argument : Status::ok);
+      assert_status(with(std::nextafter(row.min, -1e308)), Status::invalid_argument);
+      assert_status(with(std::nextafter(row.min, 1e308)), Status::ok);
+      assert_status(with(row.max), Status::ok);
+      assert_status(with(std::nextafter(row.max, 1e308)), Status::invalid_argument);
+      checked_ends += 2;
+    }
+  }
+  assert_int_equal(checked_ends, 2 * (4 + 5 + 2));  // a Gaussian reads 4 rows, a field of view 5, a polynomial 2
+}
+
+// What validate accepts, the kernels can evaluate: at every corner of the ranges (each
+// parameter at its smallest or largest accepted value), value and gradient are finite
+// wherever they are taken, near the pose and at the window's corner.
+void accepted_descriptors_give_finite_values(void** /*state*/) {
+  const AdfParams good[] = {gaussian(2.0, 1.5, 0.7), field_of_view(3.0, 2.0, 4.0, kPi / 2.0), polynomial(3.0, 2.0)};
+  constexpr std::size_t kRows = std::size(dfcov::ctrl::kAdfRealFields);
+  std::size_t evaluated = 0;
+  for (const AdfParams& base : good) {
+    for (unsigned corner = 0; corner < (1u << kRows); ++corner) {
+      AdfParams p = base;
+      for (std::size_t k = 0; k < kRows; ++k) {
+        const dfcov::ctrl::AdfRealField& row = dfcov::ctrl::kAdfRealFields[k];
+        const double low = row.min_open ? std::nextafter(row.min, 1e308) : row.min;
+        p.*row.member = (corner >> k & 1u) != 0 ? row.max : low;
+      }
+      assert_status(dfcov::ctrl::validate(p), Status::ok);
+      const Pose pose{1.0, -2.0, 0.3};
+      const dfcov::Box w = adf_window(p, pose);
+      const Vec2 points[] = {Vec2(1.0, -2.0), Vec2(1.0 + 1e-7, -2.0 - 3e-7), Vec2(w.max_x_m, w.max_y_m),
+                             Vec2(0.5 * (w.min_x_m + 1.0), -2.0)};
+      for (const Vec2& q : points) {
+        const AdfSample s = adf_sample(p, pose, q);
+        assert_true(std::isfinite(s.value) && s.value >= 0.0 && s.value <= p.amplitude * (1.0 + 1e-12));
+        assert_true(std::isfinite(s.gradient.x()) && std::isfinite(s.gradient.y()) && std::isfinite(s.gradient.z()));
+        ++evaluated;
+      }
+      // The row kernels too (their tables once held NaN for σ = 1e-300), over a 20 m square.
+      const dfcov::GridSpec grid{-9.0, -12.0, 0.5, 40, 40};
+      const dfcov::ctrl::AdfRaster raster(dfcov::ctrl::prepare_adf(p, pose), grid, dfcov::CellWindow{0, 40, 0, 40});
+      assert_true(raster.fits());
+      std::array<double, 40> row_values{};
+      for (std::int32_t row = raster.cells().row_begin; row < raster.cells().row_end; ++row) {
+        raster.values(row, row_values.data());
+        for (std::int32_t i = 0; i < raster.width(); ++i) {
+          const double v = row_values[static_cast<std::size_t>(i)];
+          assert_true(std::isfinite(v) && v >= 0.0 && v <= p.amplitude * (1.0 + 1e-9));
+        }
+      }
+    }
+  }
+  assert_int_equal(evaluated, 3 * (1u << kRows) * 4);
+}
+
 }  // namespace
 
 int main() {
@@ -433,6 +506,8 @@ int main() {
       cmocka_unit_test(polynomial_has_compact_support_and_continuous_gradient),
       cmocka_unit_test(field_of_view_shape_conventions),
       cmocka_unit_test(validate_rejects_bad_parameters),
+      cmocka_unit_test(validate_applies_each_row_of_the_table),
+      cmocka_unit_test(accepted_descriptors_give_finite_values),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -44,6 +44,7 @@
 #include "dfcov/controller/task/cost.hpp"
 #include "dfcov/controller/task/task_field.hpp"
 #include "dfcov_test.hpp"  // last: cmocka.h's macros must not reach other headers
+#include "random_adf.hpp"
 
 namespace {
 
@@ -69,6 +70,7 @@ using dfcov::ctrl::TaskKind;
 using dfcov::ctrl::TaskSpec;
 using dfcov::ctrl::WorkArea;
 using dfcov::test::Rng;
+using dfcov::test::random_adf;
 
 constexpr std::size_t kMaxTeam = 6;
 
@@ -101,36 +103,6 @@ void set_task(const GridSpec& grid, TaskKind kind, double level) {
   spec.uniform_level = level;  // static_density: the default sinusoid, d* ∈ [0, 2]
   assert_status(g_task.set_task(spec), Status::ok);
   assert_true(g_task.ready());
-}
-
-AdfParams random_adf(Rng& rng) {
-  AdfParams p;
-  p.amplitude = rng.uniform(0.5, 3.0);
-  switch (rng.integer(0, 3)) {
-    case 0:
-      p.kind = AdfKind::gaussian;
-      p.sigma_x_m = p.sigma_y_m = rng.uniform(1.0, 3.0);
-      break;
-    case 1:
-      p.kind = AdfKind::gaussian;
-      p.sigma_x_m = rng.uniform(1.0, 3.0);
-      p.sigma_y_m = p.sigma_x_m / rng.uniform(1.2, 4.0);
-      if (rng.chance(0.5)) std::swap(p.sigma_x_m, p.sigma_y_m);
-      break;
-    case 2:
-      p.kind = AdfKind::field_of_view;
-      p.sigma_x_m = p.sigma_y_m = rng.uniform(1.0, 3.0);
-      p.fov_slope_per_m = rng.uniform(0.5, 6.0);
-      p.fov_angle_rad = rng.uniform(kPi / 6.0, 2.0 * kPi);
-      break;
-    default:
-      p.kind = AdfKind::polynomial;
-      p.radius_m = rng.uniform(1.5, 6.0);
-      break;
-  }
-  p.window_sigmas = rng.chance(0.7) ? 4.0 : rng.uniform(1.5, 4.0);  // short windows: big edge jumps
-  assert_status(dfcov::ctrl::validate(p), Status::ok);
-  return p;
 }
 
 // N agents: clustered within ±cluster of a random centre, or anywhere on the map.

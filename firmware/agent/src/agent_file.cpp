@@ -18,6 +18,8 @@ namespace {
 
 using detail::Bound;
 using detail::Reader;
+using detail::bounds_of;
+using detail::text_of;
 
 // The drives' send rates, checked against what the drive layer builds on them
 // (drive::validate).
@@ -158,17 +160,24 @@ void read_robot(Reader& r, const toml::table* robot, AgentSettings& out) {
 
 void read_adf(Reader& r, const toml::table* adf, ctrl::AdfParams& a) {
   if (adf == nullptr) return;
-  r.check_keys(*adf, "adf", {"kind", "amplitude", "sigma_x_m", "sigma_y_m", "fov_slope_per_m", "fov_angle_rad",
-                             "radius_m", "window_sigmas"});
+  std::vector<std::string> keys = {"kind"};
+  for (const ctrl::AdfRealField& f : ctrl::kAdfRealFields) keys.emplace_back(f.key);
+  r.check_keys(*adf, "adf", keys);
   const int kind = r.choice(adf, "adf", "kind", {"gaussian", "field_of_view", "polynomial"});
   if (kind >= 0) a.kind = static_cast<ctrl::AdfKind>(kind);
-  r.number(adf, "adf", "amplitude", Bound::positive, a.amplitude);
-  r.number(adf, "adf", "sigma_x_m", Bound::positive, a.sigma_x_m);
-  r.number(adf, "adf", "sigma_y_m", Bound::positive, a.sigma_y_m);
-  r.number(adf, "adf", "fov_slope_per_m", Bound::positive, a.fov_slope_per_m);
-  r.number(adf, "adf", "fov_angle_rad", Bound::positive, a.fov_angle_rad);
-  r.number(adf, "adf", "radius_m", Bound::positive, a.radius_m);
-  r.number(adf, "adf", "window_sigmas", Bound::positive, a.window_sigmas);
+  // Every row is checked, read by this kind or not: a file that sets one wrong is wrong either way.
+  for (const ctrl::AdfRealField& f : ctrl::kAdfRealFields) {
+    double v = 0.0;
+    const toml::node* node = r.finite_number(adf, "adf", f.key, v);
+    if (node == nullptr) continue;
+    if (!ctrl::within(f, v)) {
+      r.error_at(node->source(), "'" + Reader::qualified("adf", f.key) + "' must be " +
+                                     bounds_of(f, std::numeric_limits<double>::infinity()) + " (" + f.doc +
+                                     "), got " + text_of(v));
+      continue;
+    }
+    a.*f.member = v;
+  }
 }
 
 void read_switching(Reader& r, const toml::table* sw, ctrl::SwitchingParams& p) {

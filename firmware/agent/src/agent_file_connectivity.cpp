@@ -15,12 +15,6 @@ constexpr const char* kLeader = "leader";
 constexpr const char* kTeamSize = "team_size";
 constexpr const char* kRounds = "rounds_per_period";
 
-// "> 0", "in [0, 0.99]", ... as the row says.
-std::string bounds_of(const ctrl::ConnectivityRealField& f) {
-  if (f.max >= ctrl::kConnectivityUnbounded) return std::string(f.min_open ? "> " : ">= ") + text_of(f.min);
-  return std::string("in ") + (f.min_open ? "(" : "[") + text_of(f.min) + ", " + text_of(f.max) + "]";
-}
-
 bool within(const ctrl::ConnectivityRealField& f, double v) {
   const bool above_min = f.min_open ? v > f.min : v >= f.min;
   return above_min && v <= f.max;
@@ -54,7 +48,7 @@ void read_connectivity(Reader& r, const toml::table* table, ctrl::ConnectivityPa
     const toml::node* node = r.finite_number(table, kTable, f.key, v);
     if (node == nullptr) continue;
     if (!within(f, v)) {
-      r.error_at(node->source(), "'" + qualified(f.key) + "' must be " + bounds_of(f) + " (" + f.doc + "), got " +
+      r.error_at(node->source(), "'" + qualified(f.key) + "' must be " + bounds_of(f, ctrl::kConnectivityUnbounded) + " (" + f.doc + "), got " +
                                      text_of(v));
       continue;
     }

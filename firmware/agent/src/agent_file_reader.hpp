@@ -23,6 +23,14 @@ inline std::string text_of(double v) {
   return o.str();
 }
 
+// A table row's range as a message writes it: "> 0", "in [0, 0.99]" (rows with min, max and
+// min_open; a max at or above `unbounded` is no bound).
+template <typename Row>
+std::string bounds_of(const Row& row, double unbounded) {
+  if (row.max >= unbounded) return std::string(row.min_open ? "> " : ">= ") + text_of(row.min);
+  return std::string("in ") + (row.min_open ? "(" : "[") + text_of(row.min) + ", " + text_of(row.max) + "]";
+}
+
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}

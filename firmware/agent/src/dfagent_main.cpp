@@ -25,6 +25,9 @@
 
 namespace {
 
+// The wall time base: how often the kernel is asked about the clock's synchronisation.
+constexpr std::int64_t kClockSyncCheck_ns = 1'000'000'000;
+
 volatile std::sig_atomic_t g_stop_requested = 0;
 void request_stop(int) { g_stop_requested = 1; }
 
@@ -141,8 +144,13 @@ int main(int argc, char** argv) {
               settings.clock == agent::ClockKind::lockstep ? "lockstep" : "monotonic",
               settings.time.base == agent::TimeBase::wall ? "wall" : "simulator", settings.period_s,
               settings.domain_id, interface_name, runtime::describe(settings.realtime, realtime).c_str());
+  // The wall time base: the kernel's word on the clock, printed and handed to the loop (one
+  // reading for both); the loop asks again about once a second.
+  std::int64_t next_sync_check_ns = 0;
   if (settings.time.base == agent::TimeBase::wall) {
     const runtime::ClockSync sync = runtime::read_clock_sync();
+    g_loop.note_clock_sync(sync.synchronised, sync.max_error_s);
+    next_sync_check_ns = runtime::monotonic_now_ns() + kClockSyncCheck_ns;
     std::printf("dfagent %u: wall clock %s, error bound %.6f s (limit %.6f s, check %s)\n", settings.agent_id,
                 sync.synchronised ? "synchronised" : "NOT synchronised", sync.max_error_s,
                 settings.time.max_clock_error_s, settings.time.check == agent::ClockCheck::off ? "off" : "required");
@@ -164,8 +172,6 @@ int main(int argc, char** argv) {
     // The timer and the cycle times run on the monotonic clock; on the wall time base the
     // stamps are the synchronised wall clock's, whose state the kernel is asked once a second.
     const bool wall = settings.time.base == agent::TimeBase::wall;
-    constexpr std::int64_t kClockSyncCheck_ns = 1'000'000'000;
-    std::int64_t next_sync_check_ns = 0;
     runtime::PeriodicTimer timer(static_cast<std::int64_t>(agent::monotonic_timer_period_s(settings) * 1e9));
     while (g_stop_requested == 0) {
       timer.wait_next();

@@ -9,42 +9,16 @@
 
 namespace dfcov::ctrl {
 
-namespace {
-bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
-// The window kernels use 1/σ²: a σ whose square or inverse square overflows (or vanishes) would
-// turn their tables into NaN (0·∞) instead of values.
-bool usable_sigma(double v) {
-  const double square = v * v;
-  return positive_finite(v) && square > 0.0 && std::isfinite(square) && std::isfinite(1.0 / square);
-}
-}  // namespace
-
 Status validate(const AdfParams& p) {
-  const double numbers[] = {p.amplitude,       p.sigma_x_m,     p.sigma_y_m,  p.fov_slope_per_m,
-                            p.fov_angle_rad,   p.radius_m,      p.window_sigmas};
-  for (double v : numbers) {
-    if (!std::isfinite(v)) return Status::not_finite;
+  for (const AdfRealField& row : kAdfRealFields) {
+    if (!std::isfinite(p.*row.member)) return Status::not_finite;
   }
-  if (!positive_finite(p.amplitude)) return Status::invalid_argument;
-  switch (p.kind) {
-    case AdfKind::gaussian:
-      if (!usable_sigma(p.sigma_x_m) || !usable_sigma(p.sigma_y_m)) return Status::invalid_argument;
-      break;
-    case AdfKind::field_of_view:
-      if (!usable_sigma(p.sigma_x_m) || !positive_finite(p.fov_slope_per_m)) {
-        return Status::invalid_argument;
-      }
-      if (!(p.fov_angle_rad > 0.0 && p.fov_angle_rad <= 2.0 * kPi)) {
-        return Status::invalid_argument;
-      }
-      break;
-    case AdfKind::polynomial:
-      if (!positive_finite(p.radius_m)) return Status::invalid_argument;
-      return Status::ok;  // no window in sigmas
-    default:
-      return Status::invalid_argument;
+  if (p.kind != AdfKind::gaussian && p.kind != AdfKind::field_of_view && p.kind != AdfKind::polynomial) {
+    return Status::invalid_argument;
   }
-  if (!(p.window_sigmas >= 1.0 && p.window_sigmas <= 10.0)) return Status::invalid_argument;
+  for (const AdfRealField& row : kAdfRealFields) {
+    if ((row.kinds & adf_kind_bit(p.kind)) != 0 && !within(row, p.*row.member)) return Status::invalid_argument;
+  }
   return Status::ok;
 }
 

@@ -20,7 +20,8 @@ struct ConnectivityParams {
   double range_m = 30.0;          // R_com: no link beyond it
   double weight_sigma_m = 15.0;   // σ_c of a_ij = exp(−ρ²/2σ_c²)·fade(ρ)
   double fade_share = 0.8;        // the C¹ fade to 0 at R_com starts at fade_share·R_com
-  double k1 = 8.0;                // deflation gain: pushes Ave(x) to 0; λ̂2 saturates at k1/k2
+  double k1 = 8.0;                // deflation gain: pushes Ave(x) to 0; in continuous time λ̂2
+                                  // saturates at k1/k2 (with R rounds a period: validate() below)
   double k2 = 2.0;                // power-iteration gain on −L x
   double k3 = 20.0;               // normalisation gain, > k1
   double consensus_gamma = 10.0;  // γ of the PI average consensus
