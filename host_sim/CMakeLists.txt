@@ -41,6 +41,7 @@ add_library(dfcov_sim STATIC
   runner/estimate_gap.cpp
   runner/in_process_runner.cpp
   runner/message_bus.cpp
+  runner/sent_values.cpp
   runner/step_recorder.cpp
   report/csv_outputs.cpp
   report/summary_json.cpp

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 
 #include "runner/connectivity_rounds.hpp"
 #include "runner/estimate_gap.hpp"
 #include "runner/message_bus.hpp"
+#include "runner/sent_values.hpp"
 #include "runner/step_recorder.hpp"
 #include "world/drift_plant.hpp"
 #include "world/obstacle_world.hpp"
@@ -27,6 +29,7 @@ struct SimAgent {
   double energy = 0.0;  // E_i: Σ uᵀRu · T over the commands sent
   bool dead = false;
   const char* mode = "coverage";
+  SentValues sent;  // what its coverage pass evaluated for its last two samples
 };
 
 // Holds the command for one period. First-order robots are the ideal plant (the controller's
@@ -93,6 +96,8 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
 
   StepRecorder recorder(scenario, log);
   std::vector<TrueAgentState> states(agents.size());
+  std::unordered_map<std::uint16_t, std::size_t> index_of_id;  // a sample names its sender by id
+  for (std::size_t i = 0; i < agents.size(); ++i) index_of_id[scenario.agents[i].config.id] = i;
 
   const std::int64_t total_steps = step_of(scenario.duration_s, scenario.period_s);
   std::vector<ctrl::NeighbourState> neighbours;
@@ -153,6 +158,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       states[i] = {agents[i].pose, !agents[i].dead, agents[i].mode};
       states[i].energy = agents[i].energy;
       states[i].speed_mps = agents[i].velocity.linear_mps.norm();
+      states[i].last_values = agents[i].sent.last();
       // A dead robot's estimate is frozen, not an estimate of anything.
       if (rounds.enabled() && !agents[i].dead) {
         states[i].lambda2_estimate = agents[i].controller->lambda2_estimate();
@@ -212,6 +218,7 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
         if (agents[i].dead) continue;
         m.kind = Message::Kind::sample;
         m.sample = agents[i].controller->own_sample();
+        agents[i].sent.sent(*agents[i].controller);
         bus.broadcast(m, i, t_s, positions, alive);
         m.kind = Message::Kind::claim;
         m.claim = agents[i].controller->own_claim();
@@ -224,7 +231,11 @@ InProcessResult run_in_process(const Scenario& scenario, const ProgressFn& progr
       bus.deliver_due(t_s, [&](std::size_t receiver, const Message& message) {
         ctrl::AgentController& to = *agents[receiver].controller;
         if (agents[receiver].dead) return;
-        if (message.kind == Message::Kind::sample) (void)to.receive_sample(message.sample);
+        if (message.kind == Message::Kind::sample) {
+          const auto sender = index_of_id.find(message.sample.source_id);
+          const ctrl::EvaluatedAdf* held = sender == index_of_id.end() ? nullptr : agents[sender->second].sent.before_last();
+          (void)to.receive_sample(message.sample, held);
+        }
         if (message.kind == Message::Kind::claim) (void)to.receive_claim(message.claim);
         if (message.kind == Message::Kind::tile) (void)to.receive_tile(message.tile);
       });

@@ -39,12 +39,14 @@ void StepRecorder::record(std::int64_t step, double t_s, const std::vector<TrueA
   // The true information I: every covering agent's pose at t, held since the last step.
   if (coverage_task_) {
     samples_.clear();
+    held_.clear();
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (!agents[i].covering) continue;
       const ctrl::AgentConfig& config = scenario_.agents[i].config;
       samples_.push_back({config.id, t_s, scenario_.period_s, {config.adf, agents[i].pose}});
+      held_.push_back(agents[i].last_values);
     }
-    truth_.integrate(t_s, samples_);
+    truth_.integrate(t_s, samples_, held_);
   }
   // Every step, logged or not: no agent may come within r_o of an obstacle at any instant.
   all_bodies_.clear();

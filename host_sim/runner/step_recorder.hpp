@@ -26,6 +26,9 @@ struct TrueAgentState {
   double lambda2_estimate = std::numeric_limits<double>::quiet_NaN();
   double energy = 0.0;  // E_i = ∫ uᵀRu dt up to now (docs/framework.md §15)
   double speed_mps = 0.0;  // |velocity| of the plant
+  // The agent's ADF evaluated at its pose of the last step, when the runner has it
+  // (runner/sent_values.hpp); read during record() only.
+  const ctrl::EvaluatedAdf* last_values = nullptr;
 };
 
 class StepRecorder {
@@ -56,6 +59,7 @@ class StepRecorder {
   bool mapped_ = false;
   double xi0_ = 0.0;
   std::vector<ctrl::CoverageSample> samples_;
+  std::vector<const ctrl::EvaluatedAdf*> held_;  // samples_[k]'s source's last values, or null
   std::vector<ctrl::PlacedAdf> covering_;
   std::vector<Vec2> bodies_;
   // The parameters of the true graph; unset when the scenario has none.

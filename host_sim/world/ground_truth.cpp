@@ -23,10 +23,13 @@ GroundTruth::GroundTruth(const GridSpec& grid, const ctrl::Mission& mission,
   }
 }
 
-void GroundTruth::integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples) {
+void GroundTruth::integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples,
+                            const std::vector<const ctrl::EvaluatedAdf*>& held) {
   if (!information_) return;
   (void)information_->advance_to(t_s);
-  for (const ctrl::CoverageSample& sample : samples) (void)information_->add_sample(sample);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    (void)information_->add_sample(samples[k], k < held.size() ? held[k] : nullptr);
+  }
 }
 
 void GroundTruth::set_reachable(std::vector<bool> reachable) {

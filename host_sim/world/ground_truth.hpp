@@ -32,7 +32,10 @@ class GroundTruth {
 
   // Time-varying tasks: advances the true information I to t_s and credits every covering
   // agent's sample (its pose at t_s held since the last step), exactly as (1.10)/(1.13).
-  void integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples);
+  // held[k], when given and not null, may hold sample k's source's ADF evaluated at the pose
+  // that sample ends (runner/sent_values.hpp): the same bits, without evaluating it again.
+  void integrate(double t_s, const std::vector<ctrl::CoverageSample>& samples,
+                 const std::vector<const ctrl::EvaluatedAdf*>& held = {});
   // The true I per cell into `out` (time-varying tasks; emptied otherwise). Reuses out's storage.
   void information_map(std::vector<double>& out) const;
   bool time_varying() const { return information_ != nullptr; }

@@ -4,6 +4,7 @@ dfcov_add_test(NAME test_discrete_safety SOURCES test_discrete_safety.cpp LIBS d
 dfcov_add_test(NAME test_run_outputs SOURCES test_run_outputs.cpp LIBS dfcov_sim LABELS scenario)
 # The simulated radio and the estimate-gap metric.
 dfcov_add_test(NAME test_message_bus SOURCES test_message_bus.cpp LIBS dfcov_sim LABELS unit)
+dfcov_add_test(NAME test_sent_values SOURCES test_sent_values.cpp LIBS dfcov_sim LABELS unit)
 dfcov_add_test(NAME test_run_comparison SOURCES test_run_comparison.cpp LIBS dfcov_sim LABELS sim)
 dfcov_add_test(NAME test_effective_coverage SOURCES test_effective_coverage.cpp LIBS dfcov_sim LABELS scenario)
 # Connectivity: the true λ2 against its closed form, the estimators in the in-process runner.

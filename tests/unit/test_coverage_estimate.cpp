@@ -623,12 +623,12 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     const CellWindow block = grown_block(grid, window, 2);
     const AdfRaster raster(prepared, grid, block);
     std::vector<double> values = evaluated_over(raster, block, 1.0);
-    const EvaluatedAdf held{PlacedAdf{params, first}, raster.cells(), CellBuffer{values.data(), block}};
+    const EvaluatedAdf held{grid, PlacedAdf{params, first}, raster.cells(), values.data(), block};
     assert_int_equal(g_b.add_sample(s2, &held), SampleOutcome::integrated);
     assert_same(g_a, g_b, "the evaluated values");
 
     std::vector<double> doubled = evaluated_over(raster, block, 2.0);
-    const EvaluatedAdf wrong{PlacedAdf{params, first}, raster.cells(), CellBuffer{doubled.data(), block}};
+    const EvaluatedAdf wrong{grid, PlacedAdf{params, first}, raster.cells(), doubled.data(), block};
     assert_int_equal(g_c.add_sample(s2, &wrong), SampleOutcome::integrated);
     assert_true(any_differs(g_a, g_c));  // they were used
     ++used;
@@ -636,15 +636,25 @@ void evaluated_values_give_the_same_bits(void** /*state*/) {
     // Another pose's values, and values of a clipped window: not used.
     Pose off = first;
     off.x_m = std::nextafter(off.x_m, 1e9);
-    const EvaluatedAdf other_pose{PlacedAdf{params, off}, raster.cells(), CellBuffer{doubled.data(), block}};
+    const EvaluatedAdf other_pose{grid, PlacedAdf{params, off}, raster.cells(), doubled.data(), block};
     restart_with(g_c, grid, decay, s1);
     assert_int_equal(g_c.add_sample(s2, &other_pose), SampleOutcome::integrated);
     assert_same(g_a, g_c, "values of another pose");
+    // Values evaluated on another map's grid (its origin one ulp off, or one column more): not used.
+    for (int k = 0; k < 2; ++k) {
+      GridSpec other_grid = grid;
+      if (k == 0) other_grid.origin_x_m = std::nextafter(grid.origin_x_m, 1e9);
+      if (k == 1) other_grid.cols = grid.cols + 1;
+      const EvaluatedAdf foreign{other_grid, PlacedAdf{params, first}, raster.cells(), doubled.data(), block};
+      restart_with(g_c, grid, decay, s1);
+      assert_int_equal(g_c.add_sample(s2, &foreign), SampleOutcome::integrated);
+      assert_same(g_a, g_c, "values on another grid");
+    }
     if (window.col_end - window.col_begin > 2) {
       const CellWindow part{window.col_begin + 1, window.col_end, window.row_begin, window.row_end};
       const AdfRaster clipped(prepared, grid, part);
       std::vector<double> clipped_doubled = evaluated_over(clipped, block, 2.0);
-      const EvaluatedAdf partial{PlacedAdf{params, first}, clipped.cells(), CellBuffer{clipped_doubled.data(), block}};
+      const EvaluatedAdf partial{grid, PlacedAdf{params, first}, clipped.cells(), clipped_doubled.data(), block};
       restart_with(g_c, grid, decay, s1);
       assert_int_equal(g_c.add_sample(s2, &partial), SampleOutcome::integrated);
       assert_same(g_a, g_c, "values of a clipped window");

@@ -212,11 +212,17 @@ Status AgentController::move_target(std::size_t index, double x_m, double y_m) {
   return task_.move_target(index, x_m, y_m);
 }
 
-SampleOutcome AgentController::receive_sample(const CoverageSample& sample) {
+SampleOutcome AgentController::receive_sample(const CoverageSample& sample, const EvaluatedAdf* held) {
   if (!has_mission_ || !is_time_varying(mission_.task.kind) || sample.source_id == config_.id) {
     return SampleOutcome::rejected;
   }
-  return estimate_.add_sample(sample);
+  return estimate_.add_sample(sample, held);
+}
+
+bool AgentController::last_own_values(EvaluatedAdf& out) const {
+  if (!work_.own_values_known()) return false;
+  out = EvaluatedAdf{work_.grid(), work_.own_values_adf(), work_.own_values_cells(), work_.own_now(), work_.block()};
+  return true;
 }
 
 Status AgentController::receive_tile(const CoverageTile& tile) {
@@ -645,8 +651,9 @@ Status AgentController::tick(const TickInput& input, TickReport& report) {
     own_sample_ = CoverageSample{config_.id, input.time_s, config_.period_s, PlacedAdf{config_.adf, input.pose}};
     // The pose this sample ends was evaluated by the last tick's coverage pass: its values are
     // still in the work area (the estimate checks that they are the held pose's).
-    const EvaluatedAdf held{work_.own_values_adf(), work_.own_values_cells(), work_.own_values()};
-    (void)estimate_.add_sample(own_sample_, work_.own_values_known() ? &held : nullptr);
+    EvaluatedAdf held;
+    const bool known = last_own_values(held);
+    (void)estimate_.add_sample(own_sample_, known ? &held : nullptr);
   }
 
   sense_neighbours(input, report);

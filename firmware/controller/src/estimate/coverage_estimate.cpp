@@ -94,23 +94,38 @@ void CoverageEstimate::add_adf(const PlacedAdf& placed, double gain) {
   }
 }
 
+namespace {
+// out[i] += gain·in[i], as AdfRaster::add_row adds a row of values. Not inlined: GCC 12
+// vectorises this loop alone (with a check that the two rows do not overlap), but not once it
+// is inlined into add_evaluated, where it then costs twice the instructions.
+[[gnu::noinline]] void add_scaled(const double* in, double gain, std::int32_t n, double* out) {
+  for (std::int32_t i = 0; i < n; ++i) out[i] += gain * in[i];
+}
+}  // namespace
+
 bool CoverageEstimate::add_evaluated(const EvaluatedAdf& held, const PlacedAdf& adf, double gain) {
   const Pose& a = held.adf.pose;
   const Pose& b = adf.pose;
   if (!same_adf_params(held.adf.params, adf.params) || a.x_m != b.x_m || a.y_m != b.y_m || a.theta_rad != b.theta_rad) {
     return false;
   }
+  const GridSpec& g = held.grid;
+  if (g.origin_x_m != grid_.origin_x_m || g.origin_y_m != grid_.origin_y_m || g.cell_m != grid_.cell_m ||
+      g.cols != grid_.cols || g.rows != grid_.rows) {
+    return false;
+  }
   const CellWindow& w = held.cells;
   // A clipped raster walks its tables from other columns: other bits.
   if (w.empty() || !w.same_cells(grid_.window_of(adf_window(adf.params, adf.pose)))) return false;
-  if (!held.values.block.contains(w)) return false;
+  if (held.values == nullptr || !held.block.contains(w)) return false;
   const double stored_gain = gain / scale_;
   const std::int32_t n = w.col_end - w.col_begin;
-  for (std::int32_t row = w.row_begin; row < w.row_end; ++row) {
-    const double* in = held.values.at(w.col_begin, row);
-    double* out = direct_.data() + grid_.index(w.col_begin, row);
-    // out += gain·value, as AdfRaster::add_row adds it.
-    for (std::int32_t i = 0; i < n; ++i) out[i] += stored_gain * in[i];
+  const double* in = held.at(w.col_begin, w.row_begin);
+  const std::ptrdiff_t in_stride = held.block.col_end - held.block.col_begin;
+  double* out = direct_.data() + grid_.index(w.col_begin, w.row_begin);
+  const auto out_stride = static_cast<std::ptrdiff_t>(grid_.cols);
+  for (std::int32_t row = w.row_begin; row < w.row_end; ++row, in += in_stride, out += out_stride) {
+    add_scaled(in, stored_gain, n, out);
   }
   return true;
 }

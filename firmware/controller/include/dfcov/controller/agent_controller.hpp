@@ -157,7 +157,9 @@ class AgentController {
 
   // Messages of the time-varying tasks (effective, persistent). The link layer builds samples
   // from neighbours' pose broadcasts and their ADF parameters; tiles arrive as sent.
-  SampleOutcome receive_sample(const CoverageSample& sample);
+  // `held`, when given, may hold the sender's own ADF as its coverage pass evaluated it for the
+  // pose this sample ends (the simulator's shortcut: see EvaluatedAdf); the estimate checks it.
+  SampleOutcome receive_sample(const CoverageSample& sample, const EvaluatedAdf* held = nullptr);
   Status receive_claim(const WaypointClaim& claim);
   // This agent's waypoint as of its last tick, to broadcast.
   WaypointClaim own_claim() const;
@@ -165,6 +167,10 @@ class AgentController {
   Status receive_tile(const CoverageTile& tile);
   // This agent's pose sample of its last tick, to broadcast.
   const CoverageSample& own_sample() const { return own_sample_; }
+  // The own ADF at the pose of own_sample(), as the last tick's coverage pass evaluated it;
+  // false when that pass kept no values (its window did not fit). `out` points into the
+  // controller, valid until the next tick.
+  bool last_own_values(EvaluatedAdf& out) const;
   // The next tile of its estimate to broadcast (round robin over the map).
   Status next_tile(CoverageTile& tile);
   const CoverageEstimate& estimate() const { return estimate_; }

@@ -115,7 +115,6 @@ class WorkArea {
   bool own_values_known() const { return own_values_known_; }
   const PlacedAdf& own_values_adf() const { return own_values_adf_; }
   const CellWindow& own_values_cells() const { return own_values_cells_; }
-  CellBuffer own_values() { return CellBuffer{own_now_.data(), block_}; }
 
  private:
   // others_ = the raster's values over the block (0 outside its window).

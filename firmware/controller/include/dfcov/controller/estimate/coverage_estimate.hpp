@@ -22,13 +22,20 @@
 
 namespace dfcov::ctrl {
 
-// An ADF whose values are already known over `cells` (which must be inside values.block), as
-// AdfRaster evaluates them: the agent's own ADF of its last tick, which the tick's coverage
-// pass has just evaluated. The values must be those of an AdfRaster over exactly these cells.
+// An ADF whose values are already known over `cells`, as AdfRaster evaluates them on `grid`:
+// `values` is row-major over `block`, which holds `cells`. The agent's own ADF of its last
+// tick, which the tick's coverage pass has just evaluated; in the simulator, also another
+// agent's (AgentController::last_own_values), so that its receivers need not evaluate it again.
 struct EvaluatedAdf {
+  GridSpec grid{};
   PlacedAdf adf{};
   CellWindow cells{};
-  CellBuffer values{};
+  const double* values = nullptr;
+  CellWindow block{};
+  const double* at(std::int32_t map_col, std::int32_t map_row) const {
+    return values + static_cast<std::ptrdiff_t>(map_row - block.row_begin) * (block.col_end - block.col_begin) +
+           (map_col - block.col_begin);
+  }
 };
 
 // One time-stamped pose sample of an agent (own or neighbour).
@@ -55,9 +62,9 @@ class CoverageEstimate {
   // Brings both layers to time_s (decay for persistent tasks). Time never goes back.
   Status advance_to(double time_s);
 
-  // When the pose that `sample` ends is `held`'s and `held` covers the ADF's whole window on the
-  // map, its values are added instead of evaluating the ADF again (the same values, so the same
-  // bits).
+  // When the pose that `sample` ends is `held`'s, `held` was evaluated on this map's grid and
+  // covers the ADF's whole window on the map, its values are added instead of evaluating the
+  // ADF again (the same values, so the same bits); any other `held` is ignored.
   SampleOutcome add_sample(const CoverageSample& sample, const EvaluatedAdf* held = nullptr);
   Status merge_tile(const CoverageTile& tile);
   // Fills `tile` with Î over tile (tile_col, tile_row), quantised down, stamped now.
