@@ -42,6 +42,11 @@ struct GridSpec {
   std::size_t cell_count() const {
     return static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
   }
+  // The same cells at the same places, bit for bit.
+  bool same_grid(const GridSpec& o) const {
+    return origin_x_m == o.origin_x_m && origin_y_m == o.origin_y_m && cell_m == o.cell_m && cols == o.cols &&
+           rows == o.rows;
+  }
   double cell_area_m2() const { return cell_m * cell_m; }
   double width_m() const { return cell_m * cols; }
   double height_m() const { return cell_m * rows; }

@@ -109,11 +109,7 @@ bool CoverageEstimate::add_evaluated(const EvaluatedAdf& held, const PlacedAdf& 
   if (!same_adf_params(held.adf.params, adf.params) || a.x_m != b.x_m || a.y_m != b.y_m || a.theta_rad != b.theta_rad) {
     return false;
   }
-  const GridSpec& g = held.grid;
-  if (g.origin_x_m != grid_.origin_x_m || g.origin_y_m != grid_.origin_y_m || g.cell_m != grid_.cell_m ||
-      g.cols != grid_.cols || g.rows != grid_.rows) {
-    return false;
-  }
+  if (!held.grid.same_grid(grid_)) return false;
   const CellWindow& w = held.cells;
   // A clipped raster walks its tables from other columns: other bits.
   if (w.empty() || !w.same_cells(grid_.window_of(adf_window(adf.params, adf.pose)))) return false;
