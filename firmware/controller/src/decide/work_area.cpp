@@ -99,6 +99,8 @@ Status WorkArea::prepare(const TaskField& task, Span<const float> weights, const
   // around its window; the others are added in neighbour order.
   const CellBuffer others{others_.data(), block_};
   for (const CoveringNeighbour& n_j : neighbours) {
+    // Most neighbours' windows miss the block: they need no trigonometry and no tables.
+    if (clipped(grid_.window_of(adf_window(n_j.adf.params, n_j.adf.pose)), block_).empty()) continue;
     const AdfRaster raster(prepare_adf(n_j.adf.params, n_j.adf.pose), grid_, block_);
     if (!raster.fits()) return Status::capacity_exceeded;
     if (raster.empty()) continue;
